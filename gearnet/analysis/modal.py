@@ -1,0 +1,99 @@
+"""Modal analysis: linearised at the static operating point (mean mesh stiffness, tangent
+stiffness of nonlinear connectors), undamped, with the gyroscopic terms of rotating frames.
+
+Natural frequencies in Hz (rigid-body modes as 0 Hz), mode shapes by DOF name, and each mode's
+kinetic-energy share by body and by DOF type.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+
+from .static import rigid_body_modes, tangent_stiffness
+
+
+@dataclass(frozen=True)
+class Modes:
+    frequency_hz: np.ndarray  # (m,)
+    shapes: np.ndarray  # (n, m), real for undamped non-gyroscopic systems, complex otherwise
+    dof_names: list
+
+    def energy_share(self, k: int) -> np.ndarray:
+        """Kinetic-energy share of each DOF in mode k (sums to 1); M is diagonal."""
+        e = self._mass * np.abs(self.shapes[:, k]) ** 2
+        return e / e.sum()
+
+    def energy_by_body(self, k: int) -> dict:
+        out = {}
+        for name, e in zip(self.dof_names, self.energy_share(k)):
+            body = name.rsplit(".", 1)[0]
+            out[body] = out.get(body, 0.0) + float(e)
+        return out
+
+    def energy_by_dof_type(self, k: int) -> dict:
+        out = {"x": 0.0, "y": 0.0, "z": 0.0, "theta": 0.0}
+        for name, e in zip(self.dof_names, self.energy_share(k)):
+            out[name.rsplit(".", 1)[1]] += float(e)
+        return out
+
+    def shape(self, k: int) -> dict:
+        return dict(zip(self.dof_names, self.shapes[:, k]))
+
+    def to_json(self) -> dict:
+        modes = []
+        for k, f in enumerate(self.frequency_hz):
+            by_body = self.energy_by_body(k)
+            modes.append({
+                "index": k + 1,
+                "frequency_hz": float(f),
+                "dominant_body": max(by_body, key=by_body.get),
+                "energy_by_dof_type": self.energy_by_dof_type(k),
+                "energy_by_body": by_body,
+                "shape": {n: _jsonable(v) for n, v in self.shape(k).items()},
+            })
+        return {"dof_names": self.dof_names, "modes": modes}
+
+
+def _jsonable(v):
+    return float(v.real) if abs(v.imag) < 1e-12 * max(abs(v), 1e-300) else [float(v.real), float(v.imag)]
+
+
+def modal_analysis(cm, q_static) -> Modes:
+    M, G = cm.M, cm.G
+    K = tangent_stiffness(cm, q_static)
+    mass = np.diag(M)
+    n_rigid = rigid_body_modes(M, K).shape[1]
+    if not G.any() and np.allclose(K, K.T, rtol=1e-10, atol=1e-12 * np.abs(K).max()):
+        w2, phi = scipy.linalg.eigh(0.5 * (K + K.T), M)
+        w2[:n_rigid] = 0.0
+        if (w2 < 0).any():
+            raise ValueError("the linearised drivetrain is unstable (negative stiffness eigenvalue)")
+        freq = np.sqrt(w2) / (2 * np.pi)
+        shapes = phi / np.abs(phi).max(axis=0)
+    else:
+        freq, shapes = _gyroscopic(M, G, K, n_rigid)
+    m = Modes(freq, shapes, list(cm.dof_names))
+    object.__setattr__(m, "_mass", mass)
+    return m
+
+
+def _gyroscopic(M, G, K, n_rigid):
+    """Undamped gyroscopic eigenproblem in first-order form; one entry per conjugate pair."""
+    n = M.shape[0]
+    Minv = np.diag(1.0 / np.diag(M))
+    A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ K, -Minv @ G]])
+    lam, vec = np.linalg.eig(A)
+    order = np.argsort(np.abs(lam))
+    rigid = np.zeros(len(lam), bool)
+    rigid[order[:2 * n_rigid]] = True  # each rigid-body mode is a double zero eigenvalue
+    idx = np.nonzero(~rigid & (lam.imag > 0))[0]
+    idx = idx[np.argsort(lam.imag[idx])]
+    freq = np.concatenate([np.zeros(n_rigid), lam.imag[idx] / (2 * np.pi)])
+    zero_vecs = vec[:n, order[:2 * n_rigid:2]]
+    shapes = np.hstack([zero_vecs, vec[:n, idx]])
+    for k in range(shapes.shape[1]):
+        j = np.argmax(np.abs(shapes[:, k]))
+        shapes[:, k] /= shapes[j, k]
+    return freq, shapes

@@ -1,0 +1,206 @@
+"""YAML -> component objects: bodies, connectors and loads, with library parts and stage blocks.
+
+Every problem is collected and raised together as SpecErrors, each naming file, line and key.
+"""
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..components.bodies import BODY_TYPES, body_from_spec
+from ..components.loads import torque_from_spec
+from ..components.mesh import mesh_from_spec
+from ..components.support import bearing_from_spec, shaft_from_spec
+from ..errors import SpecError, SpecErrors
+from ..params import Param, read_params
+from ..yamlio import LocatedMap, deep_merge, load_yaml, located_from_python
+from .layout import GROUND
+from .planetary import expand_planetary
+
+LIBRARY_DIR = Path(__file__).resolve().parents[2] / "library"
+TOP_KEYS = {"name", "description", "library", "options", "speed", "bodies", "stages", "connectors", "loads"}
+OPTION_PARAMS = {
+    "gravity": Param(kind="bool", default=True),
+    "dofs": Param(kind="dofs", default=("x", "y", "z", "theta")),
+    "gravity_acceleration": Param("acceleration", 9.81),
+}
+SPEED_PARAMS = {"body": Param(kind="str"), "value": Param("angular_velocity")}
+
+
+@dataclass
+class Spec:
+    """The drivetrain as authored: component objects, before placement and lowering."""
+
+    name: str
+    file: str
+    bodies: dict = field(default_factory=dict)  # name -> Body
+    connectors: dict = field(default_factory=dict)  # name -> Mesh | Bearing | Shaft
+    loads: dict = field(default_factory=dict)  # name -> Torque
+    stages: dict = field(default_factory=dict)  # name -> StageInfo
+    input_speed: tuple | None = None  # (body, rad/s)
+    gravity: float = 9.81  # 0 when off
+    where: dict = field(default_factory=dict)  # component name -> LocatedMap it came from
+    description: str = ""
+
+
+class Library:
+    """Reusable parts: `library/<file>.yaml` holds `parts: {name: spec}`, referenced as `<file>.<name>`."""
+
+    def __init__(self, dirs):
+        self.parts = {}
+        for d in dirs:
+            for path in sorted(Path(d).glob("*.yaml")):
+                doc = load_yaml(str(path))
+                parts = doc.get("parts") if isinstance(doc, LocatedMap) else None
+                if not isinstance(parts, LocatedMap):
+                    raise SpecError("a library file needs a 'parts' mapping", str(path), 1, "parts")
+                for name, spec in parts.items():
+                    self.parts[f"{path.stem}.{name}"] = spec
+
+    def resolve(self, spec, errors):
+        """The spec with its `part` expanded (overrides applied), or None if the part is unknown."""
+        if not isinstance(spec, LocatedMap) or "part" not in spec:
+            return spec
+        ref = spec["part"]
+        if ref not in self.parts:
+            import difflib
+            near = difflib.get_close_matches(str(ref), list(self.parts), n=1)
+            hint = f" (did you mean {near[0]!r}?)" if near else ""
+            errors.append(spec.error("part", f"unknown part {ref!r}{hint}"))
+            return None
+        base = self.resolve(self.parts[ref], errors)
+        if base is None:
+            return None
+        merged = deep_merge(base, spec)
+        merged.pop("part", None)
+        return merged
+
+
+def load_spec(source, file: str | None = None) -> Spec:
+    """Parse a drivetrain from a YAML path or a Python dict into component objects."""
+    if isinstance(source, (str, os.PathLike)):
+        file = str(source)
+        doc = load_yaml(file)
+    else:
+        file = file or "<dict>"
+        doc = located_from_python(source, file)
+    if not isinstance(doc, LocatedMap):
+        raise SpecErrors([SpecError("expected a mapping at the top of the file", file, 1)])
+    errors: list = []
+    for key in doc:
+        if key not in TOP_KEYS:
+            errors.append(doc.error(key, f"unknown top-level key; expected one of {', '.join(sorted(TOP_KEYS))}"))
+    dirs = [LIBRARY_DIR]
+    for extra in _as_list(doc.get("library")):
+        dirs.append(Path(file).parent / str(extra))
+    library = Library([d for d in dirs if Path(d).is_dir()])
+    opts = read_params(_map(doc, "options", errors), OPTION_PARAMS, errors)
+    spec = Spec(name=str(doc.get("name", Path(file).stem)), file=file, description=str(doc.get("description", "")),
+                gravity=opts.get("gravity_acceleration", 9.81) if opts.get("gravity", True) else 0.0)
+    default_dofs = opts.get("dofs", ("x", "y", "z", "theta"))
+
+    def add(kind, table, name, obj, where):
+        if name in spec.bodies or name in spec.connectors or name in spec.loads or name == GROUND:
+            errors.append(where.error_here(f"duplicate name {name!r}"))
+            return
+        if obj is not None:
+            table[name] = obj
+            spec.where[name] = where
+
+    bodies = _map(doc, "bodies", errors)
+    for name, raw in bodies.items():
+        body_spec = library.resolve(raw, errors) if isinstance(raw, LocatedMap) else None
+        if raw is not None and not isinstance(raw, LocatedMap):
+            errors.append(bodies.error(name, "expected a mapping"))
+            continue
+        if body_spec is None:
+            continue
+        type_name = body_spec.get("type")
+        if type_name not in BODY_TYPES:
+            errors.append(body_spec.error("type" if "type" in body_spec else "part",
+                                          f"unknown body type {type_name!r}; one of {', '.join(BODY_TYPES)}"))
+            continue
+        add("body", spec.bodies, name, body_from_spec(type_name, name, body_spec, errors, default_dofs), body_spec)
+
+    stages = _map(doc, "stages", errors)
+    for stage_name, raw in stages.items():
+        if not isinstance(raw, LocatedMap):
+            errors.append(stages.error(stage_name, "expected a mapping"))
+            continue
+        if raw.get("type", "Planetary") != "Planetary":
+            errors.append(raw.error("type", "unknown stage type; only Planetary"))
+            continue
+        made = expand_planetary(stage_name, raw, library, errors, default_dofs)
+        if made is None:
+            continue
+        info, new_bodies, new_connectors = made
+        spec.stages[stage_name] = info
+        for name, (obj, where) in new_bodies.items():
+            add("body", spec.bodies, name, obj, where)
+        for name, (obj, where) in new_connectors.items():
+            add("connector", spec.connectors, name, obj, where)
+
+    connectors = _map(doc, "connectors", errors)
+    for name, raw in connectors.items():
+        con_spec = library.resolve(raw, errors) if isinstance(raw, LocatedMap) else None
+        if con_spec is None:
+            if raw is not None and not isinstance(raw, LocatedMap):
+                errors.append(connectors.error(name, "expected a mapping"))
+            continue
+        add("connector", spec.connectors, name, connector_from_spec(name, con_spec, errors), con_spec)
+
+    loads = _map(doc, "loads", errors)
+    for name, raw in loads.items():
+        if not isinstance(raw, LocatedMap):
+            errors.append(loads.error(name, "expected a mapping"))
+            continue
+        if raw.get("type") != "Torque":
+            errors.append(raw.error("type" if "type" in raw else "body", f"unknown load type {raw.get('type')!r}; one of Torque"))
+            continue
+        add("load", spec.loads, name, torque_from_spec(name, raw, errors), raw)
+
+    if "speed" in doc:
+        sp = read_params(_map(doc, "speed", errors), SPEED_PARAMS, errors)
+        if "body" in sp and "value" in sp:
+            spec.input_speed = (sp["body"], sp["value"])
+            spec.where["<speed>"] = doc["speed"]
+    if errors:
+        raise SpecErrors(errors)
+    return spec
+
+
+CONNECTOR_TYPES = ("Mesh", "Bearing", "Shaft")
+
+
+def connector_from_spec(name, spec, errors):
+    type_name = spec.get("type")
+    if type_name == "Bearing":
+        return bearing_from_spec(name, spec, errors)
+    if type_name not in CONNECTOR_TYPES:
+        errors.append(spec.error("type" if "type" in spec else "between",
+                                 f"unknown connector type {type_name!r}; one of {', '.join(CONNECTOR_TYPES)}"))
+        return None
+    pair = spec.get("between")
+    if not (isinstance(pair, list) and len(pair) == 2 and all(isinstance(p, str) for p in pair)):
+        errors.append(spec.error("between" if "between" in spec else "type", "needs between: [body_a, body_b]"))
+        return None
+    if type_name == "Mesh":
+        return mesh_from_spec(name, spec, errors, tuple(pair))
+    return shaft_from_spec(name, spec, errors, tuple(pair))
+
+
+def _map(doc, key, errors) -> LocatedMap:
+    value = doc.get(key)
+    if value is None:
+        return LocatedMap(file=doc.file, line=doc.line, path=key)
+    if not isinstance(value, LocatedMap):
+        errors.append(doc.error(key, "expected a mapping"))
+        return LocatedMap(file=doc.file, line=doc.line, path=key)
+    return value
+
+
+def _as_list(v):
+    if v is None:
+        return []
+    return v if isinstance(v, list) else [v]

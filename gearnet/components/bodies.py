@@ -1,0 +1,219 @@
+"""Bodies: rigid components that own DOFs (x, y, z, theta) and carry mass and polar inertia.
+
+A body's x, y live in its frame (inertial, or the rotating frame of its planetary stage's carrier),
+along axes turned by `axis_angle` in that frame (a planet's x is radial, y tangential).
+theta is the small deviation from the nominal rotation Omega t (MODEL.md section 1).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from .. import geometry as geo
+from ..params import REQUIRED, Param, angle_between, nonnegative, positive, positive_int, read_params
+
+STEEL_DENSITY = 7850.0
+
+
+@dataclass
+class Body:
+    name: str
+    dofs: tuple
+    mass: float
+    inertia: float
+    # Placed by the assembler:
+    frame: str | None = None  # name of the carrier whose rotating frame holds x, y; None: inertial
+    axis_angle: float = 0.0
+    position: tuple = (0.0, 0.0)  # nominal centre in its frame, m
+    stage: str | None = None
+    eccentricity: float = 0.0  # mass eccentricity rho (issue: unbalance), m
+    eccentricity_phase: float = 0.0
+
+    kind = "Body"
+
+    @property
+    def translational(self):
+        return [d for d in self.dofs if d != "theta"]
+
+    def check(self):
+        """Problems that need no YAML location (the parser attaches one)."""
+        problems = []
+        if any(d in self.dofs for d in ("x", "y", "z")) and not self.mass > 0:
+            problems.append(("mass", "must be positive for a body with translational DOFs"))
+        if "theta" in self.dofs and not self.inertia > 0:
+            problems.append(("inertia", "must be positive for a body with a theta DOF"))
+        if ("x" in self.dofs) != ("y" in self.dofs):
+            problems.append(("dofs", "x and y come together (planar translation)"))
+        return problems
+
+
+MASS_PARAMS = {
+    "mass": Param("mass", None, check=positive, doc="kg; derived from geometry and density if absent"),
+    "inertia": Param("inertia", None, check=positive, doc="polar moment of inertia about z, kg m^2"),
+    "density": Param("density", STEEL_DENSITY, check=positive),
+    "dofs": Param(kind="dofs", default=None),
+    "eccentricity": Param("length", 0.0, check=nonnegative, doc="mass eccentricity rho, m"),
+    "eccentricity_phase": Param("angle", 0.0),
+}
+
+GEAR_PARAMS = {
+    "teeth": Param(kind="int", default=None, check=positive_int),
+    "module": Param("length", None, check=positive, doc="normal module m_n"),
+    "pressure_angle": Param("angle", REQUIRED, check=angle_between(5, 45), doc="normal pressure angle"),
+    "helix_angle": Param("angle", 0.0, check=angle_between(0, 45)),
+    "hand": Param(kind="choice", default=None, choices=("right", "left")),
+    "face_width": Param("length", None, check=positive),
+    "base_radius": Param("length", None, check=positive, doc="overrides the one from teeth and module"),
+    "bore_diameter": Param("length", 0.0, check=nonnegative),
+    "outer_diameter": Param("length", None, check=positive, doc="ring rim outer diameter"),
+    **MASS_PARAMS,
+}
+
+
+@dataclass
+class Gear(Body):
+    """External spur or helical gear (with Sun, Planet, Ring as its named roles)."""
+
+    teeth: int = 0
+    module: float = 0.0
+    pressure_angle: float = 0.0
+    helix_angle: float = 0.0
+    hand: str | None = None
+    face_width: float | None = None
+    base_radius_override: float | None = None
+
+    kind = "Gear"
+    internal = False
+
+    @property
+    def transverse_pressure_angle(self):
+        return geo.transverse_pressure_angle(self.pressure_angle, self.helix_angle)
+
+    @property
+    def pitch_radius(self):
+        if self.base_radius_override is not None and not self.teeth:
+            return self.base_radius_override / math.cos(self.transverse_pressure_angle)
+        return geo.pitch_radius(self.teeth, self.module, self.helix_angle)
+
+    @property
+    def base_radius(self):
+        if self.base_radius_override is not None:
+            return self.base_radius_override
+        return geo.base_radius(self.teeth, self.module, self.pressure_angle, self.helix_angle)
+
+    @property
+    def base_helix_angle(self):
+        return geo.base_helix_angle(self.pressure_angle, self.helix_angle)
+
+    @property
+    def hand_sign(self):
+        """+1 right hand, -1 left hand, 0 spur."""
+        if self.helix_angle == 0.0:
+            return 0
+        return 1 if self.hand == "right" else -1
+
+    def check(self):
+        problems = super().check()
+        if self.helix_angle > 0 and self.hand is None:
+            problems.append(("hand", "a helical gear needs hand: right or left"))
+        if not self.teeth and self.base_radius_override is None:
+            problems.append(("teeth", "give teeth (with module) or base_radius"))
+        if self.teeth and not self.module:
+            problems.append(("module", "teeth need a module"))
+        return problems
+
+
+class Sun(Gear):
+    kind = "Sun"
+
+
+class Planet(Gear):
+    kind = "Planet"
+
+
+class Ring(Gear):
+    kind = "Ring"
+    internal = True
+
+
+CARRIER_PARAMS = {
+    "radius": Param("length", None, check=positive, doc="planet centre radius; default sun + planet pitch radii"),
+    "diameter": Param("length", None, check=positive, doc="plate diameter, to derive mass/inertia"),
+    "width": Param("length", None, check=positive, doc="plate width, to derive mass/inertia"),
+    **MASS_PARAMS,
+}
+
+
+@dataclass
+class Carrier(Body):
+    radius: float | None = None
+    kind = "Carrier"
+
+
+INERTIA_PARAMS = {
+    "inertia": Param("inertia", REQUIRED, check=positive),
+    "mass": Param("mass", 0.0, check=nonnegative),
+    "dofs": Param(kind="dofs", default=("theta",)),
+}
+
+
+@dataclass
+class Inertia(Body):
+    """Torsion-only terminal: rotor hub, generator rotor."""
+
+    kind = "Inertia"
+
+
+BODY_TYPES = {"Gear": Gear, "Sun": Sun, "Planet": Planet, "Ring": Ring, "Carrier": Carrier, "Inertia": Inertia}
+BODY_SCHEMAS = {"Gear": GEAR_PARAMS, "Sun": GEAR_PARAMS, "Planet": GEAR_PARAMS, "Ring": GEAR_PARAMS,
+                "Carrier": CARRIER_PARAMS, "Inertia": INERTIA_PARAMS}
+
+
+def body_from_spec(type_name: str, name: str, spec, errors: list, default_dofs: tuple):
+    """Build a body from its (merged) YAML mapping; problems go to `errors`. None if unusable."""
+    n_err = len(errors)
+    p = read_params(spec, BODY_SCHEMAS[type_name], errors, ignore=("type", "part"))
+    if len(errors) > n_err:
+        return None
+    cls = BODY_TYPES[type_name]
+    dofs = p["dofs"] or default_dofs
+    mass, inertia = p.get("mass"), p.get("inertia")
+    common = dict(eccentricity=p.get("eccentricity", 0.0), eccentricity_phase=p.get("eccentricity_phase", 0.0))
+    if issubclass(cls, Gear):
+        body = cls(name=name, dofs=dofs, mass=mass or 0.0, inertia=inertia or 0.0, teeth=p["teeth"] or 0,
+                   module=p["module"] or 0.0, pressure_angle=p["pressure_angle"], helix_angle=p["helix_angle"],
+                   hand=p["hand"], face_width=p["face_width"], base_radius_override=p["base_radius"], **common)
+        if mass is None or inertia is None:
+            derived = _derive_gear_mass(body, p, spec, errors)
+            if derived is None:
+                return None
+            body.mass = mass if mass is not None else derived[0]
+            body.inertia = inertia if inertia is not None else derived[1]
+    elif cls is Carrier:
+        body = Carrier(name=name, dofs=dofs, mass=mass or 0.0, inertia=inertia or 0.0, radius=p["radius"], **common)
+        if mass is None or inertia is None:
+            if p["diameter"] is None or p["width"] is None:
+                errors.append(spec.error_here("a carrier needs mass and inertia, or diameter and width to derive them"))
+                return None
+            m, j = geo.mass_inertia_disc(p["diameter"] / 2, p["width"], p["density"])
+            body.mass = mass if mass is not None else m
+            body.inertia = inertia if inertia is not None else j
+    else:
+        body = Inertia(name=name, dofs=dofs, mass=p["mass"], inertia=p["inertia"])
+    for key, msg in body.check():
+        errors.append(spec.error(key, msg) if key in spec else spec.error_here(f"{key}: {msg}"))
+    return body
+
+
+def _derive_gear_mass(body: Gear, p, spec, errors):
+    """(m, J) of the gear blank: a disc of the pitch radius, or the ring rim up to its outer diameter."""
+    if body.face_width is None:
+        errors.append(spec.error_here("give mass and inertia, or face_width to derive them from the geometry"))
+        return None
+    r = body.pitch_radius
+    if body.internal:
+        if p["outer_diameter"] is None:
+            errors.append(spec.error_here("a ring needs mass and inertia, or outer_diameter to derive them"))
+            return None
+        return geo.mass_inertia_disc(p["outer_diameter"] / 2, body.face_width, p["density"], bore_radius=r)
+    return geo.mass_inertia_disc(r, body.face_width, p["density"], bore_radius=p["bore_diameter"] / 2)

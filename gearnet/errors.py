@@ -1,0 +1,36 @@
+"""Errors raised for problems in input specs."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+
+class SpecError(Exception):
+    """One problem in an input file, located by file, line and dotted key."""
+
+    def __init__(self, message, file=None, line=None, key=None):
+        super().__init__(message)
+        self.message = message
+        self.file = file
+        self.line = line
+        self.key = key
+
+    def __str__(self):
+        where = ":".join(str(p) for p in (self.file, self.line) if p is not None)
+        parts = [p for p in (where, self.key) if p]
+        return ": ".join(parts + [str(self.message)])
+
+    def __repr__(self):
+        return (f"SpecError({self.message!r}, file={self.file!r}, "
+                f"line={self.line!r}, key={self.key!r})")
+
+
+class SpecErrors(Exception):
+    """Several SpecErrors reported together, one per line."""
+
+    def __init__(self, errors: Iterable[SpecError]):
+        self.errors = list(errors)
+        super().__init__(self.errors)
+
+    def __str__(self):
+        return "\n".join(str(e) for e in self.errors)

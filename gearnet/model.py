@@ -1,0 +1,113 @@
+"""The assembled drivetrain: spec -> graph -> kinematics -> layout -> compiled model, and the
+analyses run on it (static, modes, simulate)."""
+from __future__ import annotations
+
+import math
+from functools import cached_property
+
+import numpy as np
+
+from .analysis.modal import Modes, modal_analysis
+from .analysis.static import StaticResult, solve_static
+from .assembly.graph import validate
+from .assembly.kinematics import nominal_speeds
+from .assembly.layout import Layout
+from .assembly.lower import CompiledModel, lower
+from .assembly.parse import Spec, load_spec
+from .components.mesh import Mesh
+from .results import Results
+from .simulate import make_results, run_adaptive, run_rk4
+
+FLANK_TOL = 1e-9  # N: a mesh force below minus this is carried by the other flank
+
+
+class Model:
+    """One drivetrain, assembled and compiled. Immutable; runs keep their own state."""
+
+    def __init__(self, spec: Spec):
+        self.spec = spec
+        self.graph = validate(spec)
+        self.speeds = nominal_speeds(spec)
+        self.layout = Layout(spec.bodies, self.speeds)
+        self.compiled = self._compile_with_loaded_flanks()
+
+    def _compile_with_loaded_flanks(self) -> CompiledModel:
+        """The loaded flank of each `auto` mesh follows the transmitted torque of the static load."""
+        meshes = {n: c for n, c in self.spec.connectors.items() if isinstance(c, Mesh)}
+        sigmas = {n: (c.flank or (-1 if self.spec.bodies[c.gear_j].internal else 1)) for n, c in meshes.items()}
+        cm = lower(self.spec, self.layout, sigmas)
+        for _ in range(4):
+            forces = solve_static(cm).mesh_force
+            flip = [n for n, c in meshes.items() if c.flank == 0 and forces[n] < -FLANK_TOL]
+            if not flip:
+                break
+            for n in flip:
+                sigmas[n] = -sigmas[n]
+            cm = lower(self.spec, self.layout, sigmas)
+        return cm
+
+    # --- naming -------------------------------------------------------------------------------
+    @property
+    def name(self) -> str:
+        return self.spec.name
+
+    @property
+    def dof_names(self) -> list:
+        return self.compiled.dof_names
+
+    @property
+    def n_dofs(self) -> int:
+        return len(self.dof_names)
+
+    def characteristic_frequencies(self) -> dict:
+        """name -> Hz: every shaft speed (`<body>.shaft`) and mesh frequency (`<mesh>.mesh`)."""
+        out = {}
+        for name, w in self.speeds.items():
+            out[f"{name}.shaft"] = abs(w) / (2 * math.pi)
+        for name, f in zip(self.compiled.meshes.names, self.compiled.meshes.freq):
+            out[f"{name}.mesh"] = float(f)
+        return out
+
+    # --- analyses ----------------------------------------------------------------------------
+    @cached_property
+    def _static(self) -> StaticResult:
+        return solve_static(self.compiled)
+
+    def static(self) -> StaticResult:
+        """Static equilibrium under the mean load (mesh and support loads, planet load sharing)."""
+        return self._static
+
+    def modes(self) -> Modes:
+        """Natural frequencies and mode shapes, linearised at the static operating point."""
+        return modal_analysis(self.compiled, self._static.q)
+
+    def initial_state(self, initial="static") -> np.ndarray:
+        n = self.n_dofs
+        y0 = np.zeros(2 * n)
+        if initial == "static":
+            y0[:n] = self._static.q
+        elif initial != "rest":
+            raise ValueError("initial is 'static' or 'rest'")
+        return y0
+
+    def simulate(self, t_end, dt=1e-5, output_dt=None, method="rk4", initial="static", y0=None,
+                 progress=None, rtol=1e-8, atol=None) -> Results:
+        """Integrate from the static equilibrium (default) to t_end.
+
+        method 'rk4': compiled fixed step dt, output every output_dt (a multiple of dt).
+        Otherwise a scipy solve_ivp method ('DOP853', 'RK45', 'Radau', 'LSODA'), output every output_dt.
+        """
+        y0 = self.initial_state(initial) if y0 is None else np.asarray(y0, dtype=float)
+        output_dt = output_dt or dt
+        if method == "rk4":
+            times, Y, status = run_rk4(self.compiled, y0, t_end, dt, output_dt, progress=progress)
+        else:
+            times, Y, status = run_adaptive(self.compiled, y0, t_end, output_dt, method=method, rtol=rtol, atol=atol)
+        meta = {"model": self.name, "file": self.spec.file, "method": method, "dt": dt, "output_dt": output_dt,
+                "characteristic_frequencies": self.characteristic_frequencies()}
+        return make_results(self.compiled, times, Y, status, meta)
+
+
+def load(source) -> Model:
+    """Assemble a drivetrain from a YAML file (or a dict with the same layout)."""
+    return Model(load_spec(source))

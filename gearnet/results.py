@@ -1,0 +1,74 @@
+"""Results of a run: time, DOF names, displacements and velocities, and derived channels
+(mesh forces, dynamic transmission errors, support forces) by connector name.
+
+Saved as .npz holding at least `time` (n), `dof_names` (m), `q` (n x m) and `v` (n x m).
+"""
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+
+@dataclass
+class Results:
+    time: np.ndarray
+    dof_names: list
+    q: np.ndarray
+    v: np.ndarray
+    mesh_names: list = field(default_factory=list)
+    mesh_force: np.ndarray | None = None  # (n, meshes), N
+    mesh_dte: np.ndarray | None = None  # (n, meshes), dynamic transmission error delta, m
+    support_force: dict = field(default_factory=dict)  # name -> (n, k) force on the connector's first body
+    support_dofs: dict = field(default_factory=dict)  # name -> DOF types of those k columns
+    status: str = "ok"  # or the reason the run stopped early
+    meta: dict = field(default_factory=dict)
+
+    def dof(self, name: str) -> np.ndarray:
+        """Displacement history of one DOF by name (`stage1.planet2.theta`)."""
+        try:
+            return self.q[:, self.dof_names.index(name)]
+        except ValueError:
+            raise KeyError(f"no DOF {name!r}") from None
+
+    def velocity(self, name: str) -> np.ndarray:
+        return self.v[:, self.dof_names.index(name)]
+
+    def mesh(self, name: str) -> np.ndarray:
+        return self.mesh_force[:, self.mesh_names.index(name)]
+
+    def save(self, path) -> None:
+        """Write .npz atomically (temporary file in the same folder, then rename)."""
+        path = Path(path)
+        tmp = path.with_name(f".{path.name}.tmp.npz")
+        arrays = {"time": self.time, "dof_names": np.array(self.dof_names), "q": self.q, "v": self.v,
+                  "mesh_names": np.array(self.mesh_names, dtype=str),
+                  "status": np.array(self.status), "meta": np.array(json.dumps(self.meta))}
+        if self.mesh_force is not None:
+            arrays["mesh_force"] = self.mesh_force
+            arrays["mesh_dte"] = self.mesh_dte
+        for name, f in self.support_force.items():
+            arrays[f"support_force/{name}"] = f
+            arrays[f"support_dofs/{name}"] = np.array(self.support_dofs[name], dtype=str)
+        try:
+            np.savez(tmp, **arrays)
+            os.replace(tmp, path)
+        finally:
+            if tmp.exists():
+                tmp.unlink()
+
+    @classmethod
+    def load(cls, path) -> "Results":
+        with np.load(path, allow_pickle=False) as z:
+            support = {k.split("/", 1)[1]: z[k] for k in z.files if k.startswith("support_force/")}
+            dofs = {k.split("/", 1)[1]: list(z[k]) for k in z.files if k.startswith("support_dofs/")}
+            return cls(time=z["time"], dof_names=[str(s) for s in z["dof_names"]], q=z["q"], v=z["v"],
+                       mesh_names=[str(s) for s in z["mesh_names"]] if "mesh_names" in z.files else [],
+                       mesh_force=z["mesh_force"] if "mesh_force" in z.files else None,
+                       mesh_dte=z["mesh_dte"] if "mesh_dte" in z.files else None,
+                       support_force=support, support_dofs=dofs,
+                       status=str(z["status"]) if "status" in z.files else "ok",
+                       meta=json.loads(str(z["meta"])) if "meta" in z.files else {})

@@ -1,0 +1,86 @@
+"""Time integration: the compiled fixed-step RK4 (production) and scipy's adaptive solvers over
+the same compiled right-hand side (reference). The run state lives here, apart from the model."""
+from __future__ import annotations
+
+import math
+import time as wallclock
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from .kernel.rhs import mesh_channels_series, state_derivative
+from .kernel.rk4 import NOT_FINITE, OK, rk4_chunk
+from .results import Results
+
+TRANSLATION_LIMIT = 1.0  # m: a gearbox body one metre off its seat has diverged
+ROTATION_LIMIT = 1e4  # rad of deviation from the nominal rotation
+
+
+def divergence_limits(dof_names) -> np.ndarray:
+    lim = [ROTATION_LIMIT if n.endswith(".theta") else TRANSLATION_LIMIT for n in dof_names]
+    return np.array(lim + [np.inf] * len(lim))
+
+
+def run_rk4(cm, y0, t_end, dt, output_dt=None, t0=0.0, progress=None):
+    """(times, Y, status): fixed-step RK4 from t0 to t_end, output every output_dt (a multiple of dt)."""
+    n_steps = int(round((t_end - t0) / dt))
+    if n_steps < 1:
+        raise ValueError("t_end must exceed the start time by at least one step")
+    decimation = max(1, int(round((output_dt or dt) / dt)))
+    n_out = n_steps // decimation + 1
+    out = np.empty((n_out, len(y0)))
+    out[0] = y0
+    y = np.array(y0, dtype=float)
+    work = np.zeros((5, len(y0)))
+    limit = divergence_limits(cm.dof_names)
+    chunk = max(decimation, (n_steps // 200) // decimation * decimation)
+    done, count, status = 0, 1, ""
+    start = wallclock.perf_counter()
+    while done < n_steps:
+        steps = min(chunk, n_steps - done)
+        count, code, bad = rk4_chunk(cm.kernel, y, t0 + done * dt, dt, steps, decimation, done, out, count,
+                                     limit, work)
+        done += steps
+        if code != OK:
+            t_bad = t0 + (count - 1) * decimation * dt
+            what = "is not finite" if code == NOT_FINITE else "ran away (beyond 1 m or 1e4 rad)"
+            status = f"diverged at t = {t_bad:.6g} s: {cm.dof_names[bad % len(cm.dof_names)]}" \
+                     f"{'' if bad < len(cm.dof_names) else ' velocity'} {what}"
+            break
+        if progress is not None:
+            progress(done / n_steps, wallclock.perf_counter() - start)
+    times = t0 + np.arange(count) * decimation * dt
+    return times, out[:count], status or "ok"
+
+
+def run_adaptive(cm, y0, t_end, output_dt, method="DOP853", t0=0.0, rtol=1e-8, atol=None):
+    """(times, Y, status) from scipy's solve_ivp over the compiled right-hand side."""
+    d = cm.kernel
+    n2 = len(y0)
+    if atol is None:
+        atol = 1e-12
+    def fun(t, y):
+        dy = np.empty(n2)
+        state_derivative(t, y, d, dy)
+        return dy
+    times = t0 + np.arange(int(math.floor((t_end - t0) / output_dt + 1e-9)) + 1) * output_dt
+    sol = solve_ivp(fun, (t0, times[-1]), y0, method=method, t_eval=times, rtol=rtol, atol=atol)
+    status = "ok" if sol.success else f"solver stopped: {sol.message}"
+    return sol.t, sol.y.T.copy(), status
+
+
+def make_results(cm, times, Y, status, meta) -> Results:
+    n = len(cm.dof_names)
+    nm = len(cm.meshes.names)
+    force = np.zeros((len(times), nm))
+    dte = np.zeros((len(times), nm))
+    if nm:
+        mesh_channels_series(np.ascontiguousarray(times), np.ascontiguousarray(Y), cm.kernel, force, dte)
+    q, v = Y[:, :n], Y[:, n:]
+    support, support_dofs = {}, {}
+    for name, (B, Kb, Cb) in cm.supports.items():
+        support[name] = -(q @ B.T) @ Kb.T - (v @ B.T) @ Cb.T
+        support_dofs[name] = list(cm.support_dofs[name])
+    return Results(time=np.asarray(times), dof_names=list(cm.dof_names), q=q.copy(), v=v.copy(),
+                   mesh_names=list(cm.meshes.names), mesh_force=force, mesh_dte=dte, support_force=support,
+                   support_dofs=support_dofs, status=status, meta=meta)

@@ -1,0 +1,194 @@
+"""Conversion of numbers with units ("12 mm", "17 rpm") to SI floats, via pint."""
+
+from __future__ import annotations
+
+import math
+import numbers
+import re
+
+QUANTITIES: dict[str, str] = {
+    "length": "m",
+    "angle": "rad",
+    "angular_velocity": "rad/s",
+    "frequency": "Hz",
+    "time": "s",
+    "mass": "kg",
+    "inertia": "kg*m^2",
+    "stiffness": "N/m",
+    "torsional_stiffness": "N*m/rad",
+    "damping": "N*s/m",
+    "torsional_damping": "N*m*s/rad",
+    "force": "N",
+    "torque": "N*m",
+    "density": "kg/m^3",
+    "pressure": "Pa",
+    "speed": "m/s",
+    "power": "W",
+    "acceleration": "m/s^2",
+    "mesh_stiffness_per_width": "N/m^2",
+    "dimensionless": "",
+    "ratio": "",
+}
+
+# Units named in error messages, to say what would have been accepted.
+_EXAMPLES = {
+    "angle": "rad, deg",
+    "angular_velocity": "rpm, rad/s",
+    "frequency": "Hz, 1/s",
+    "inertia": "kg*m^2",
+    "torsional_stiffness": "N*m/rad, N*m/deg",
+    "torsional_damping": "N*m*s/rad",
+    "mesh_stiffness_per_width": "N/(mm*um)",
+    "dimensionless": "a plain number or %",
+    "ratio": "a plain number or %",
+}
+
+# Torsional values are often written per radian implicitly ("N*m").
+_IMPLICIT_PER_RADIAN = {"torsional_stiffness", "torsional_damping"}
+
+_NUMBER = r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"
+_NUMBER_RE = re.compile(rf"\s*({_NUMBER})\s*")
+_QUANTITY_RE = re.compile(rf"\s*({_NUMBER})\s*(.*?)\s*")
+_VECTOR_RE = re.compile(r"\s*\[(.*)\]\s*(.*?)\s*")
+
+_registry = None
+
+
+class UnitError(ValueError):
+    """A value whose unit is missing, unknown or of the wrong kind."""
+
+
+def _ureg():
+    """The shared registry, in which radian is a base dimension [angle].
+
+    Stock pint makes radian dimensionless, so 1 Hz would convert to 1 rad/s
+    and "5 mm/m" would pass as an angle. The registry is therefore built from
+    an edited copy of pint's own definitions file.
+    """
+    global _registry
+    if _registry is None:
+        import importlib.resources
+
+        import pint
+
+        files = importlib.resources.files("pint")
+        text = (files / "default_en.txt").read_text(encoding="utf-8")
+        constants = (files / "constants_en.txt").read_text(encoding="utf-8")
+        edits = {
+            "\nradian = [] = rad\n": "\nradian = [angle] = rad\n",
+            # load_definitions() cannot follow @import for in-memory text
+            "\n@import constants_en.txt\n": "\n" + constants + "\n",
+        }
+        for old, new in edits.items():
+            if text.count(old) != 1:
+                raise RuntimeError(f"unexpected pint definitions file: no {old.strip()!r}")
+            text = text.replace(old, new)
+        registry = pint.UnitRegistry(None)
+        registry.load_definitions(text.splitlines())
+        registry.define("@alias turn = rev")
+        _registry = registry
+    return _registry
+
+
+def _check_quantity(quantity):
+    if quantity not in QUANTITIES:
+        raise ValueError(f"unknown quantity {quantity!r}")
+
+
+def _kind(dimensionality):
+    """Quantity name with this dimensionality, else the dimensionality itself."""
+    ureg = _ureg()
+    if not dimensionality:
+        return "is dimensionless"
+    for name, unit in QUANTITIES.items():
+        if ureg.get_dimensionality(unit) == dimensionality:
+            return f"is {'an' if name[0] in 'aeiou' else 'a'} {name}"
+    return f"has dimension {dimensionality}"
+
+
+def _expected(quantity):
+    return f"expected {quantity} ({_EXAMPLES.get(quantity, QUANTITIES[quantity])})"
+
+
+def to_si(value, quantity) -> float:
+    """Convert a number or a "<number> <unit>" string to a float in the SI unit of `quantity`.
+
+    Bare numbers, and strings holding only a number, are taken as already SI.
+    """
+    _check_quantity(quantity)
+    if isinstance(value, bool) or not isinstance(value, (numbers.Real, str)):
+        raise UnitError(f"'{value}' is not a number with a unit")
+    if isinstance(value, str) and not _NUMBER_RE.fullmatch(value):
+        return _convert(value, quantity)
+    result = float(value)
+    if not math.isfinite(result):
+        raise UnitError(f"'{value}' is not a finite number")
+    return result
+
+
+def _convert(text, quantity):
+    match = _QUANTITY_RE.fullmatch(text)
+    ureg = _ureg()
+    if match and match.group(2):
+        try:
+            q = ureg.Quantity(float(match.group(1)), match.group(2))
+        except Exception:  # pint raises many kinds for malformed unit expressions
+            q = _expression(text, ureg)
+    else:
+        q = _expression(text, ureg)
+    target = QUANTITIES[quantity]
+    if target == "":
+        # q.unitless would also let "5 mm/m" through
+        if q.units in (ureg.dimensionless, ureg.percent):
+            return float(q.to("dimensionless").magnitude)
+        raise UnitError(f"'{text}' has a unit, {_expected(quantity)}")
+    if quantity in _IMPLICIT_PER_RADIAN and q.dimensionality == ureg.get_dimensionality(target + "*rad"):
+        q = q / ureg.radian
+    if q.dimensionality != ureg.get_dimensionality(target):
+        raise UnitError(f"'{text}' {_kind(q.dimensionality)}, {_expected(quantity)}")
+    result = float(q.to(target).magnitude)
+    if not math.isfinite(result):
+        raise UnitError(f"'{text}' is not a finite number")
+    return result
+
+
+def _expression(text, ureg):
+    """Arithmetic of quantities, e.g. "0.39 kg * (38.7 mm)**2", evaluated by pint's own parser."""
+    if not any(ch.isdigit() for ch in text):
+        raise UnitError(f"'{text}' is not a number with a unit")
+    try:
+        q = ureg.parse_expression(text)
+    except Exception:  # pint raises many kinds for malformed expressions
+        raise UnitError(f"'{text}' has an unknown unit or is not a valid expression") from None
+    return q if isinstance(q, ureg.Quantity) else ureg.Quantity(float(q))
+
+
+def to_si_vector(values, quantity) -> list[float]:
+    """Convert each element of a list, or a "[0, 120, 240] deg" string, to SI floats."""
+    _check_quantity(quantity)
+    if isinstance(values, str):
+        match = _VECTOR_RE.fullmatch(values)
+        if not match:
+            raise UnitError(f"'{values}' is not a list of numbers")
+        inner, unit = match.groups()
+        items = [item.strip() for item in inner.split(",")] if inner.strip() else []
+        for item in items:
+            if not _NUMBER_RE.fullmatch(item):
+                raise UnitError(f"'{values}': '{item}' is not a number")
+        return [to_si(f"{item} {unit}" if unit else item, quantity) for item in items]
+    if isinstance(values, (list, tuple)):
+        result = []
+        for i, item in enumerate(values):
+            try:
+                result.append(to_si(item, quantity))
+            except UnitError as exc:
+                raise UnitError(f"item {i}: {exc}") from None
+        return result
+    raise UnitError(f"'{values}' is not a list")
+
+
+def format_si(value, quantity) -> str:
+    """Short display of an SI value with its unit, e.g. "5e+08 N/m"."""
+    _check_quantity(quantity)
+    unit = QUANTITIES[quantity]
+    return f"{value:g} {unit}" if unit else f"{value:g}"

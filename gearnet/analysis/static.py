@@ -3,7 +3,10 @@
 Mean conditions: mean mesh stiffness, mean transmission error e0, loads at their mean values,
 gravity as at t = 0. A drivetrain free to turn (rigid-body modes) is solved for the deformed
 state orthogonal to its rigid-body motion; an unbalanced load's rigid-body acceleration is
-reported rather than hidden.
+reported rather than hidden. (In a rotating carrier frame the linearised centripetal terms
+-m Omega^2 make a rigid rotation cost a little energy, about (m Omega^2 / k) of a planet: the
+loads then look unbalanced by that much, ~1e-6 at 17 rpm; the centrifugal preload's geometric
+stiffness that would cancel it is not modelled.)
 """
 from __future__ import annotations
 
@@ -22,6 +25,7 @@ class StaticResult:
     mesh_force: dict  # mesh name -> N (compression along the line of action)
     support_force: dict  # bearing/shaft name -> force on its first body, per DOF of the connector
     rigid_acceleration: np.ndarray  # modal accelerations of the rigid-body modes (0 when balanced)
+    load_imbalance: float  # |net rigid-body load| / sum of its parts: ~1e-6 is balanced, 1 is a free spin-up
     iterations: int
 
     def load_sharing(self, meshes: list) -> dict:
@@ -74,6 +78,8 @@ def solve_static(cm, max_iter=50, tol=1e-10) -> StaticResult:
     Kt = tangent_stiffness(cm, np.zeros(len(f_ext)))
     phi = rigid_body_modes(M, Kt)
     rigid_acc = phi.T @ f_ext
+    parts = np.abs(phi * f_ext[:, None]).sum(axis=0)
+    imbalance = float(np.max(np.abs(rigid_acc) / np.maximum(parts, 1e-300))) if phi.shape[1] else 0.0
     # Remove the rigid-body part of the load: M phi a is what accelerates the free drivetrain.
     projector = M @ phi
     f_def = f_ext - projector @ rigid_acc
@@ -94,4 +100,5 @@ def solve_static(cm, max_iter=50, tol=1e-10) -> StaticResult:
     F, _ = mesh_mean_forces(cm, q)
     support = {name: -(Kb @ (B @ q)) for name, (B, Kb, Cb) in cm.supports.items()}
     return StaticResult(q=q, dof_names=cm.dof_names, mesh_force=dict(zip(cm.meshes.names, F)),
-                        support_force=support, rigid_acceleration=rigid_acc, iterations=it)
+                        support_force=support, rigid_acceleration=rigid_acc,
+                        load_imbalance=imbalance, iterations=it)

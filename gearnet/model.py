@@ -59,6 +59,11 @@ class Model:
     def n_dofs(self) -> int:
         return len(self.dof_names)
 
+    def body_positions(self) -> dict:
+        """{body: (x, y)} nominal centres in the inertial plane at t = 0, m (for schematics)."""
+        from .assembly.placement import body_positions
+        return body_positions(self.spec)
+
     def characteristic_frequencies(self) -> dict:
         """name -> Hz: every shaft speed (`<body>.shaft`) and mesh frequency (`<mesh>.mesh`)."""
         out = {}

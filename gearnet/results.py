@@ -24,6 +24,7 @@ class Results:
     mesh_dte: np.ndarray | None = None  # (n, meshes), dynamic transmission error delta, m
     support_force: dict = field(default_factory=dict)  # name -> (n, k) force on the connector's first body
     support_dofs: dict = field(default_factory=dict)  # name -> DOF types of those k columns
+    channels: dict = field(default_factory=dict)  # other signals by name, each (n,): "loads.rotor_torque", "wind.speed"
     status: str = "ok"  # or the reason the run stopped early
     meta: dict = field(default_factory=dict)
 
@@ -50,6 +51,8 @@ class Results:
         if self.mesh_force is not None:
             arrays["mesh_force"] = self.mesh_force
             arrays["mesh_dte"] = self.mesh_dte
+        for name, c in self.channels.items():
+            arrays[f"channel/{name}"] = c
         for name, f in self.support_force.items():
             arrays[f"support_force/{name}"] = f
             arrays[f"support_dofs/{name}"] = np.array(self.support_dofs[name], dtype=str)
@@ -64,11 +67,12 @@ class Results:
     def load(cls, path) -> "Results":
         with np.load(path, allow_pickle=False) as z:
             support = {k.split("/", 1)[1]: z[k] for k in z.files if k.startswith("support_force/")}
-            dofs = {k.split("/", 1)[1]: list(z[k]) for k in z.files if k.startswith("support_dofs/")}
+            dofs = {k.split("/", 1)[1]: [str(s) for s in z[k]] for k in z.files if k.startswith("support_dofs/")}
+            channels = {k.split("/", 1)[1]: z[k] for k in z.files if k.startswith("channel/")}
             return cls(time=z["time"], dof_names=[str(s) for s in z["dof_names"]], q=z["q"], v=z["v"],
                        mesh_names=[str(s) for s in z["mesh_names"]] if "mesh_names" in z.files else [],
                        mesh_force=z["mesh_force"] if "mesh_force" in z.files else None,
                        mesh_dte=z["mesh_dte"] if "mesh_dte" in z.files else None,
-                       support_force=support, support_dofs=dofs,
+                       support_force=support, support_dofs=dofs, channels=channels,
                        status=str(z["status"]) if "status" in z.files else "ok",
                        meta=json.loads(str(z["meta"])) if "meta" in z.files else {})

@@ -81,6 +81,7 @@ def make_results(cm, times, Y, status, meta) -> Results:
     for name, (B, Kb, Cb) in cm.supports.items():
         support[name] = -(q @ B.T) @ Kb.T - (v @ B.T) @ Cb.T
         support_dofs[name] = list(cm.support_dofs[name])
-    return Results(time=np.asarray(times), dof_names=list(cm.dof_names), q=q.copy(), v=v.copy(),
+    channels = {f"loads.{name}": np.full(len(times), T) for name, T in cm.torques.items()}
+    return Results(time=np.asarray(times), dof_names=list(cm.dof_names), q=q.copy(), v=v.copy(), channels=channels,
                    mesh_names=list(cm.meshes.names), mesh_force=force, mesh_dte=dte, support_force=support,
                    support_dofs=support_dofs, status=status, meta=meta)

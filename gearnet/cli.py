@@ -80,7 +80,7 @@ def _progress_bar(stream):
         eta = elapsed * (1 - fraction) / fraction if fraction > 0 else float("nan")
         eta_txt = f"{eta:6.1f} s left" if math.isfinite(eta) else ""
         stream.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {100 * fraction:5.1f}%  "
-                     f"{elapsed:6.1f} s  {eta_txt}")
+                     f"{elapsed:6.1f} s  {eta_txt:<14}")
         stream.flush()
 
     return progress

@@ -124,7 +124,8 @@ def find_peaks(freq, amp, max_peaks=20, min_relative_height=0.01, min_separation
           Hann kernel at d (the parabola's vertex alone overestimates by up to 3.8 %).
           Isolated sine: frequency within 0.016 bin, amplitude within 0.7 %.
       "hann": the exact three-bin Hann estimate d = 2 (a+ - a-) / (a- + 2 a0 + a+) with the
-          same amplitude correction; isolated sine: ~1e-9 (bin and relative).
+          same amplitude correction; isolated sine: <= 1e-6 (bin and relative; the residue is
+          the negative-frequency image, ~1e-10 at bin 300).
       None: bin frequency and bin amplitude (use with other windows).
     Close peaks (within a few bins) bias every refinement.
     """

@@ -8,6 +8,7 @@ import networkx as nx
 
 from ..components.bodies import Gear
 from ..components.mesh import Mesh
+from ..components.rolling_bearing import RollingBearing
 from ..components.support import Bearing, Shaft
 from ..errors import SpecError, SpecErrors
 from .layout import GROUND
@@ -37,7 +38,7 @@ def validate(spec) -> nx.MultiGraph:
     errors = []
     bodies = spec.bodies
     for name, con in spec.connectors.items():
-        port_keys = ("body", "other") if isinstance(con, Bearing) else ("between", "between")
+        port_keys = ("body", "other") if isinstance(con, (Bearing, RollingBearing)) else ("between", "between")
         for port, key in zip(con.ports, port_keys):
             if port != GROUND and port not in bodies:
                 import difflib
@@ -52,6 +53,9 @@ def validate(spec) -> nx.MultiGraph:
             errors.append(_err(spec, name, "body", f"unknown body {ld.body!r}"))
         elif "theta" not in bodies[ld.body].dofs:
             errors.append(_err(spec, name, "body", f"body {ld.body!r} has no theta DOF for a torque"))
+    for name, body in bodies.items():
+        if body.eccentricity and body.frame is not None:
+            errors.append(_err(spec, name, "eccentricity", "unbalance is modelled for bodies in fixed axes only"))
     if spec.input_speed is not None and spec.input_speed[0] not in bodies:
         errors.append(spec.where["<speed>"].error("body", f"unknown body {spec.input_speed[0]!r}"))
     if errors:
@@ -112,6 +116,14 @@ def _check_connector(spec, name, con):
                     out.append(_err(spec, name, "stiffness", "a support to ground of a body in a rotating frame "
                                                               "must be isotropic in x and y"))
                     break
+    elif isinstance(con, RollingBearing):
+        inner = bodies[con.body]
+        if "x" not in inner.dofs:
+            out.append(_err(spec, name, "body", f"a rolling bearing needs x and y DOFs, {con.body!r} has none"))
+        if con.contact_angle and "z" not in inner.dofs:
+            out.append(_err(spec, name, "contact_angle", f"an angular-contact bearing needs a z DOF on {con.body!r}"))
+        if con.other != GROUND and bodies[con.other].frame != inner.frame:
+            out.append(_err(spec, name, "other", f"{con.body!r} and {con.other!r} are in different frames"))
     elif isinstance(con, Shaft):
         for b in con.ports:
             if "theta" not in bodies[b].dofs:

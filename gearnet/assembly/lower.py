@@ -13,13 +13,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..components.loads import resolve_balance
+from ..components.loads import lower_loads
 from ..components.mesh import Mesh
+from ..components.rolling_bearing import RollingBearing
 from ..components.support import Bearing, Shaft
-from .layout import Layout, rot
+from ..kernel.rolling import pack_rb_par
+from .layout import GROUND, Layout, rot
 
 TABLE_POINTS = 2048
 MESH_SLOTS = 8  # x, y, z, theta of two gears
+ROW_SLOTS = 8  # entries of one rolling-bearing displacement row (x, y, theta of two bodies)
 
 KernelData = namedtuple("KernelData", [
     "n", "inv_mass", "f_const",
@@ -27,6 +30,11 @@ KernelData = namedtuple("KernelData", [
     "rot_dof", "rot_f0", "rot_rate",  # forces fixed in the inertial frame, seen from rotating frames
     "mesh_dof", "mesh_w", "mesh_k", "mesh_c", "mesh_freq", "mesh_phase", "mesh_table",
     "mesh_e0", "mesh_er", "mesh_ephase", "mesh_backlash",
+    "mesh_ro_amp", "mesh_ro_w", "mesh_ro_phase",  # runout of gears i, j: delta += a cos(w t + p)
+    "rb_row_dof", "rb_row_w", "rb_par", "rb_int",  # rolling bearings: rows of d = inner - outer
+    "ts_dof", "ts_t0", "ts_dt", "ts_len", "ts_val",  # torque series on uniform grids
+    "sp_dof", "sp_k", "sp_w",  # speed-law torques -k w |w|, w = Omega + theta'
+    "ub_dof", "ub_par",  # unbalanced bodies: (x, y, theta) and (m, J, m rho, Omega, phase, g)
 ])
 
 
@@ -53,7 +61,9 @@ class CompiledModel:
     meshes: MeshArrays
     supports: dict  # name -> (B, Kb, Cb) of each linear bearing or shaft, for the post-pass
     support_dofs: dict  # name -> DOF types of the rows of its B
-    torques: dict  # load name -> signed torque, N m
+    torques: dict  # load name -> mean signed torque, N m
+    rolling: dict  # name -> (B (3 x n) rows of d = inner - outer, RollingBearing)
+    loads: object  # LoweredLoads: series and laws, for the post-pass channels
     kernel: KernelData
 
 
@@ -109,9 +119,41 @@ def lower(spec, layout: Layout, sigmas: dict) -> CompiledModel:
                 for i, j, v in con.ground_frame_damping(layout) or ():
                     K[i, j] += v
 
-    torques = resolve_balance(list(spec.loads.values()), layout.speeds)
-    for name, ld in spec.loads.items():
-        f[layout.dof(ld.body, "theta")] += torques[name]
+    _planet_preload(spec, layout, K)
+
+    loads = lower_loads(list(spec.loads.values()), layout.speeds)
+    for body, T in loads.constant.items():
+        f[layout.dof(body, "theta")] += T
+    ts_len = np.array([len(v) for _, _, _, v in loads.series], dtype=np.int64)
+    ts_val = np.zeros((len(loads.series), max(ts_len, default=1)))
+    for k, (_, _, _, vals) in enumerate(loads.series):
+        ts_val[k, :len(vals)] = vals
+    rb_names = [nm for nm, c in spec.connectors.items() if isinstance(c, RollingBearing)]
+    rb_row_dof = np.zeros((len(rb_names), 3, ROW_SLOTS), dtype=np.int64)
+    rb_row_w = np.zeros((len(rb_names), 3, ROW_SLOTS))
+    rb_par = np.zeros((len(rb_names), 9))
+    rb_int = np.zeros((len(rb_names), 1), dtype=np.int64)
+    rolling = {}
+    for b, name in enumerate(rb_names):
+        rb = spec.connectors[name]
+        rows = rb.rows(layout)
+        B = np.zeros((3, n))
+        for c, row in enumerate(rows):
+            for slot, (i, v) in enumerate(sorted(row.items())):
+                rb_row_dof[b, c, slot], rb_row_w[b, c, slot] = i, v
+                B[c, i] = v
+        rolling[name] = (B, rb)
+        cage_rel = rb.cage_speed(layout) - layout.frame_speed(rb.body)
+        rb_par[b] = pack_rb_par(rb.hertz_constant(), rb.exponent, rb.clearance, rb.contact_angle,
+                                rb.curvature_centre_distance(), cage_rel, rb.cage_phase, rb.damping_radial,
+                                rb.damping_axial)
+        rb_int[b, 0] = rb.elements
+    unbalanced = [b for b in layout.bodies.values() if b.eccentricity]
+    ub_dof = np.full((len(unbalanced), 3), -1, dtype=np.int64)
+    ub_par = np.zeros((len(unbalanced), 6))
+    for k, b in enumerate(unbalanced):
+        ub_dof[k] = [layout.dof(b.name, "x"), layout.dof(b.name, "y"), layout.dof(b.name, "theta") or -1]
+        ub_par[k] = [b.mass, b.inertia, b.mass * b.eccentricity, layout.speed(b.name), b.eccentricity_phase, g]
 
     mesh_names = [nm for nm, c in spec.connectors.items() if isinstance(c, Mesh)]
     nm = len(mesh_names)
@@ -121,6 +163,7 @@ def lower(spec, layout: Layout, sigmas: dict) -> CompiledModel:
     k_mean, c_mesh, freq, phase = np.zeros(nm), np.zeros(nm), np.zeros(nm), np.zeros(nm)
     table = np.ones((nm, TABLE_POINTS))
     e0, er, ephase, backlash, sig = np.zeros(nm), np.zeros(nm), np.zeros(nm), np.zeros(nm), np.zeros(nm)
+    ro_amp, ro_w, ro_phase = np.zeros((nm, 2)), np.zeros((nm, 2)), np.zeros((nm, 2))
     for m, name in enumerate(mesh_names):
         mesh = spec.connectors[name]
         sig[m] = sigmas[name]
@@ -134,6 +177,14 @@ def lower(spec, layout: Layout, sigmas: dict) -> CompiledModel:
         phase[m] = mesh_phase(mesh, layout)
         table[m] = mesh.stiffness_table(layout, TABLE_POINTS)
         e0[m], er[m], ephase[m], backlash[m] = mesh.te_mean, mesh.te_amplitude, mesh.te_phase, mesh.backlash
+        n_vec = mesh.vectors(layout, int(sig[m]))[0]
+        for side, (gear, sign) in enumerate(((mesh.gear_i, 1.0), (mesh.gear_j, -1.0))):
+            body = layout.bodies[gear]
+            if body.runout:
+                # the pitch-circle centre offset e_g (cos, sin)(Omega t + phase) displaces the gear along n
+                ro_amp[m, side] = sign * body.runout
+                ro_w[m, side] = layout.speed(gear) - layout.frame_speed(gear)
+                ro_phase[m, side] = body.runout_phase + body.axis_angle - math.atan2(n_vec[1], n_vec[0])
 
     inv_mass = np.zeros(n)
     diag = np.diag(M)
@@ -155,10 +206,54 @@ def lower(spec, layout: Layout, sigmas: dict) -> CompiledModel:
         mesh_dof=_lock(dof), mesh_w=_lock(wts), mesh_k=_lock(k_mean), mesh_c=_lock(c_mesh),
         mesh_freq=_lock(freq), mesh_phase=_lock(phase), mesh_table=_lock(table),
         mesh_e0=_lock(e0), mesh_er=_lock(er), mesh_ephase=_lock(ephase), mesh_backlash=_lock(backlash),
+        mesh_ro_amp=_lock(ro_amp), mesh_ro_w=_lock(ro_w), mesh_ro_phase=_lock(ro_phase),
+        rb_row_dof=_lock(rb_row_dof), rb_row_w=_lock(rb_row_w), rb_par=_lock(rb_par), rb_int=_lock(rb_int),
+        ts_dof=_lock(np.array([layout.dof(b, "theta") for b, _, _, _ in loads.series], dtype=np.int64)),
+        ts_t0=_lock(np.array([t0 for _, t0, _, _ in loads.series], dtype=np.float64)),
+        ts_dt=_lock(np.array([dt for _, _, dt, _ in loads.series], dtype=np.float64)),
+        ts_len=_lock(ts_len), ts_val=_lock(ts_val),
+        sp_dof=_lock(np.array([layout.dof(b, "theta") for b, _, _ in loads.speed], dtype=np.int64)),
+        sp_k=_lock(np.array([k for _, k, _ in loads.speed], dtype=np.float64)),
+        sp_w=_lock(np.array([w for _, _, w in loads.speed], dtype=np.float64)),
+        ub_dof=_lock(ub_dof), ub_par=_lock(ub_par),
     )
     meshes = MeshArrays(mesh_names, _lock(W), kernel.mesh_k, kernel.mesh_c, kernel.mesh_freq, _lock(sig))
     return CompiledModel(list(layout.dof_names), _lock(M), _lock(K), _lock(C), _lock(G), kernel.f_const,
-                         meshes, supports, support_dofs, torques, kernel)
+                         meshes, supports, support_dofs, dict(loads.mean_torque), rolling, loads, kernel)
+
+
+def _planet_preload(spec, layout, K):
+    """Geometric stiffness of the steady centrifugal load m Omega^2 p that a bearing to its
+    carrier holds on a body at p in the carrier frame (a planet).
+
+    The preload P0 = -m Omega^2 p on the planet turns with the carrier's rotation theta_c:
+    planet += theta_c z x P0, carrier -= theta_c z x P0, carrier moment -= u_c x P0 (+ terms that
+    cancel). Without it the linearised -m Omega^2 softening makes a rigid rotation of the stage
+    look unstable (eigenvalue about -m Omega^2 / J-ish instead of 0).
+    """
+    for con in spec.connectors.values():
+        if not isinstance(con, (Bearing, RollingBearing)) or con.other == GROUND:
+            continue
+        planet, carrier = layout.bodies[con.body], layout.bodies[con.other]
+        w = layout.frame_speed(con.body)
+        if not w or planet.frame != con.other or not any(planet.position) or "x" not in planet.dofs:
+            continue
+        p = np.asarray(planet.position, float)
+        zxP0 = -planet.mass * w * w * np.array([-p[1], p[0]])  # z x P0
+        back = rot(-planet.axis_angle)
+        it_c = layout.dof(con.other, "theta")
+        if it_c is not None:
+            loc = back @ zxP0
+            K[layout.dof(con.body, "x"), it_c] -= loc[0]  # K carries -force
+            K[layout.dof(con.body, "y"), it_c] -= loc[1]
+            if "x" in carrier.dofs:
+                K[layout.dof(con.other, "x"), it_c] += zxP0[0]
+                K[layout.dof(con.other, "y"), it_c] += zxP0[1]
+        if it_c is not None and "x" in carrier.dofs:
+            P0 = -planet.mass * w * w * p
+            # moment -(u_c x P0)_z = -(u_cx P0_y - u_cy P0_x) on the carrier
+            K[it_c, layout.dof(con.other, "x")] += P0[1]
+            K[it_c, layout.dof(con.other, "y")] -= P0[0]
 
 
 def mesh_phase(mesh: Mesh, layout: Layout) -> float:

@@ -9,8 +9,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..components.bodies import BODY_TYPES, body_from_spec
-from ..components.loads import torque_from_spec
+from ..components.loads import load_from_spec
 from ..components.mesh import mesh_from_spec
+from ..components.rolling_bearing import rolling_bearing_from_spec
 from ..components.support import bearing_from_spec, shaft_from_spec
 from ..errors import SpecError, SpecErrors
 from ..params import Param, read_params
@@ -155,10 +156,7 @@ def load_spec(source, file: str | None = None) -> Spec:
         if not isinstance(raw, LocatedMap):
             errors.append(loads.error(name, "expected a mapping"))
             continue
-        if raw.get("type") != "Torque":
-            errors.append(raw.error("type" if "type" in raw else "body", f"unknown load type {raw.get('type')!r}; one of Torque"))
-            continue
-        add("load", spec.loads, name, torque_from_spec(name, raw, errors), raw)
+        add("load", spec.loads, name, load_from_spec(name, raw, errors), raw)
 
     if "speed" in doc:
         sp = read_params(_map(doc, "speed", errors), SPEED_PARAMS, errors)
@@ -170,13 +168,15 @@ def load_spec(source, file: str | None = None) -> Spec:
     return spec
 
 
-CONNECTOR_TYPES = ("Mesh", "Bearing", "Shaft")
+CONNECTOR_TYPES = ("Mesh", "Bearing", "RollingBearing", "Shaft")
 
 
 def connector_from_spec(name, spec, errors):
     type_name = spec.get("type")
     if type_name == "Bearing":
         return bearing_from_spec(name, spec, errors)
+    if type_name == "RollingBearing":
+        return rolling_bearing_from_spec(name, spec, errors)
     if type_name not in CONNECTOR_TYPES:
         errors.append(spec.error("type" if "type" in spec else "between",
                                  f"unknown connector type {type_name!r}; one of {', '.join(CONNECTOR_TYPES)}"))

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from .. import geometry as geo
 from ..components.bodies import body_from_spec
 from ..components.mesh import mesh_from_spec
+from ..components.rolling_bearing import rolling_bearing_from_spec
 from ..components.support import bearing_from_spec
 from ..params import Param, positive_int, read_params
 from ..yamlio import LocatedMap
@@ -127,17 +128,28 @@ def expand_planetary(stage, raw: LocatedMap, library, errors, default_dofs):
             mesh.phase += extra
             mesh.phasing = (gear, rel)
             connectors[mesh.name] = (mesh, subs[key])
-        bearing = bearing_from_spec(f"{stage}.planet{k + 1}_bearing", subs["planet_bearing"], errors,
-                                    body=planet.name, other=frame)
+        bearing = _support(f"{stage}.planet{k + 1}_bearing", subs["planet_bearing"], errors, planet.name, frame)
         if bearing is None:
             return None
         connectors[bearing.name] = (bearing, subs["planet_bearing"])
     for member in ("sun", "ring", "carrier"):
         key = f"{member}_support"
         if key in subs:
-            b = bearing_from_spec(f"{stage}.{key}", subs[key], errors, body=names[member], other=GROUND)
+            b = _support(f"{stage}.{key}", subs[key], errors, names[member], GROUND)
             if b is None:
                 return None
             connectors[b.name] = (b, subs[key])
     info = StageInfo(stage, names["sun"], names["ring"], frame, [b.name for b in planets], list(psi))
     return info, bodies, connectors
+
+
+def _support(name, spec, errors, body, other):
+    """A linear Bearing, or a RollingBearing (`type: RollingBearing`; a planet's inner race is on
+    the carrier pin, its outer race in the planet)."""
+    if spec.get("type") == "RollingBearing":
+        return rolling_bearing_from_spec(name, spec, errors, body=body, other=other,
+                                         inner_race="other" if other != GROUND else None)
+    if spec.get("type", "Bearing") != "Bearing":
+        errors.append(spec.error("type", "a stage support is a Bearing or a RollingBearing"))
+        return None
+    return bearing_from_spec(name, spec, errors, body=body, other=other)

@@ -26,8 +26,10 @@ class Body:
     axis_angle: float = 0.0
     position: tuple = (0.0, 0.0)  # nominal centre in its frame, m
     stage: str | None = None
-    eccentricity: float = 0.0  # mass eccentricity rho (issue: unbalance), m
-    eccentricity_phase: float = 0.0
+    eccentricity: float = 0.0  # mass eccentricity rho of the centroid (unbalance), m
+    eccentricity_phase: float = 0.0  # its angle at t = 0 from the body's x axis, rad
+    runout: float = 0.0  # geometric eccentricity of the pitch circle, m
+    runout_phase: float = 0.0
 
     kind = "Body"
 
@@ -44,6 +46,8 @@ class Body:
             problems.append(("inertia", "must be positive for a body with a theta DOF"))
         if ("x" in self.dofs) != ("y" in self.dofs):
             problems.append(("dofs", "x and y come together (planar translation)"))
+        if self.eccentricity and "x" not in self.dofs:
+            problems.append(("eccentricity", "an unbalanced body needs x and y DOFs"))
         return problems
 
 
@@ -52,8 +56,10 @@ MASS_PARAMS = {
     "inertia": Param("inertia", None, check=positive, doc="polar moment of inertia about z, kg m^2"),
     "density": Param("density", STEEL_DENSITY, check=positive),
     "dofs": Param(kind="dofs", default=None),
-    "eccentricity": Param("length", 0.0, check=nonnegative, doc="mass eccentricity rho, m"),
+    "eccentricity": Param("length", 0.0, check=nonnegative, doc="mass eccentricity rho (unbalance), m"),
     "eccentricity_phase": Param("angle", 0.0),
+    "runout": Param("length", 0.0, check=nonnegative, doc="geometric eccentricity of the pitch circle, m"),
+    "runout_phase": Param("angle", 0.0),
 }
 
 GEAR_PARAMS = {
@@ -178,7 +184,7 @@ def body_from_spec(type_name: str, name: str, spec, errors: list, default_dofs: 
     cls = BODY_TYPES[type_name]
     dofs = p["dofs"] or default_dofs
     mass, inertia = p.get("mass"), p.get("inertia")
-    common = dict(eccentricity=p.get("eccentricity", 0.0), eccentricity_phase=p.get("eccentricity_phase", 0.0))
+    common = {k: p.get(k, 0.0) for k in ("eccentricity", "eccentricity_phase", "runout", "runout_phase")}
     if issubclass(cls, Gear):
         body = cls(name=name, dofs=dofs, mass=mass or 0.0, inertia=inertia or 0.0, teeth=p["teeth"] or 0,
                    module=p["module"] or 0.0, pressure_angle=p["pressure_angle"], helix_angle=p["helix_angle"],

@@ -9,6 +9,8 @@ import math
 import numba as nb
 import numpy as np
 
+from .rolling import contact_force
+
 TWO_PI = 2.0 * math.pi
 
 
@@ -33,6 +35,13 @@ def mesh_state(d, m, t, q, v):
     fr = x - i0
     i1 = i0 + 1 if i0 + 1 < npts else 0
     k = d.mesh_k[m] * (d.mesh_table[m, i0] * (1.0 - fr) + d.mesh_table[m, i1] * fr)
+    for side in range(2):
+        a = d.mesh_ro_amp[m, side]
+        if a != 0.0:
+            w = d.mesh_ro_w[m, side]
+            arg = w * t + d.mesh_ro_phase[m, side]
+            delta += a * math.cos(arg)
+            ddelta -= a * w * math.sin(arg)
     er = d.mesh_er[m]
     if er != 0.0:
         arg = TWO_PI * tau + d.mesh_ephase[m]
@@ -56,9 +65,31 @@ def mesh_force(d, m, delta, ddelta, k):
     return 0.0
 
 
+@nb.njit(cache=True, inline="always")
+def row_value(dof, w, b, c, x):
+    s = 0.0
+    for k in range(dof.shape[2]):
+        s += w[b, c, k] * x[dof[b, c, k]]
+    return s
+
+
+@nb.njit(cache=True, inline="always")
+def series_value(d, k, t):
+    """Linear interpolation of torque series k at t, held at its ends."""
+    x = (t - d.ts_t0[k]) / d.ts_dt[k]
+    last = d.ts_len[k] - 1
+    if x <= 0.0:
+        return d.ts_val[k, 0]
+    if x >= last:
+        return d.ts_val[k, last]
+    i = int(x)
+    fr = x - i
+    return d.ts_val[k, i] * (1.0 - fr) + d.ts_val[k, i + 1] * fr
+
+
 @nb.njit(cache=True)
 def forces(t, q, v, d, f):
-    """Generalised force vector f(t, q, q') into f (length n)."""
+    """Generalised force vector f(t, q, q') into f (length n), unbalance inertia excluded."""
     n = d.n
     for i in range(n):
         s = d.f_const[i]
@@ -79,11 +110,59 @@ def forces(t, q, v, d, f):
         F = mesh_force(d, m, delta, ddelta, k)
         for s in range(d.mesh_dof.shape[1]):
             f[d.mesh_dof[m, s]] -= F * d.mesh_w[m, s]
+    for b in range(d.rb_int.shape[0]):
+        x = row_value(d.rb_row_dof, d.rb_row_w, b, 0, q)
+        y = row_value(d.rb_row_dof, d.rb_row_w, b, 1, q)
+        z = row_value(d.rb_row_dof, d.rb_row_w, b, 2, q)
+        Fx, Fy, Fz, nl = contact_force(t, x, y, z, d.rb_par, d.rb_int, b)
+        cr = d.rb_par[b, 7]
+        Fx -= cr * row_value(d.rb_row_dof, d.rb_row_w, b, 0, v)
+        Fy -= cr * row_value(d.rb_row_dof, d.rb_row_w, b, 1, v)
+        Fz -= d.rb_par[b, 8] * row_value(d.rb_row_dof, d.rb_row_w, b, 2, v)
+        for k in range(d.rb_row_dof.shape[2]):
+            f[d.rb_row_dof[b, 0, k]] += Fx * d.rb_row_w[b, 0, k]
+            f[d.rb_row_dof[b, 1, k]] += Fy * d.rb_row_w[b, 1, k]
+            f[d.rb_row_dof[b, 2, k]] += Fz * d.rb_row_w[b, 2, k]
+    for k in range(d.ts_dof.shape[0]):
+        f[d.ts_dof[k]] += series_value(d, k, t)
+    for k in range(d.sp_dof.shape[0]):
+        w = d.sp_w[k] + v[d.sp_dof[k]]
+        f[d.sp_dof[k]] -= d.sp_k[k] * w * abs(w)
 
 
 @nb.njit(cache=True)
 def acceleration(t, q, v, d, a):
+    """a = M^-1 f; an unbalanced body (centroid at rho from its axis, seed eqs. 14-17) couples its
+    x, y, theta through the 3x3 mass block [[m, 0, -m rho s], [0, m, m rho c], [., ., J + m rho^2]]
+    and feels m rho phi'^2 (c, s) and its weight's moment -m g rho c, phi = Omega t + theta + phase."""
     forces(t, q, v, d, a)
+    nu = d.ub_dof.shape[0]
+    for u in range(nu):
+        ix = d.ub_dof[u, 0]
+        iy = d.ub_dof[u, 1]
+        it = d.ub_dof[u, 2]
+        m = d.ub_par[u, 0]
+        J = d.ub_par[u, 1]
+        mr = d.ub_par[u, 2]
+        th = q[it] if it >= 0 else 0.0
+        dth = v[it] if it >= 0 else 0.0
+        phi = d.ub_par[u, 3] * t + th + d.ub_par[u, 4]
+        c = math.cos(phi)
+        s = math.sin(phi)
+        w = d.ub_par[u, 3] + dth
+        fx = a[ix] + mr * w * w * c
+        fy = a[iy] + mr * w * w * s
+        if it < 0:
+            a[ix] = fx
+            a[iy] = fy
+            continue
+        ft = a[it] - mr * d.ub_par[u, 5] * c
+        # Eliminate x'' and y'' from the 3x3 block: J theta'' = f_t + rho s f_x - rho c f_y.
+        # Written pre-multiplied by the diagonal mass, which the loop below divides out.
+        tdd = (ft + mr * (s * fx - c * fy) / m) / J
+        a[ix] = fx + mr * s * tdd
+        a[iy] = fy - mr * c * tdd
+        a[it] = J * tdd
     for i in range(d.n):
         a[i] *= d.inv_mass[i]
 

@@ -1,0 +1,163 @@
+"""RollingBearing: a nonlinear rolling-element bearing connector (MODEL.md section 3, seed
+eqs. 20-31): Z balls (exponent 3/2, contact angle alpha_0) or rollers (10/9), radial clearance,
+cage rotation from the speeds of both races, contact only in compression, axial force for
+angular contact. The force law itself is gearnet.rolling (reference) / gearnet.kernel.rolling.
+
+d = (inner race point) - (outer race point) in the common frame of the two bodies; the cage angle
+is measured in that frame, so a bearing in a rotating carrier frame uses the cage speed
+relative to the carrier.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from .. import rolling
+from ..assembly.layout import GROUND, Layout, combine
+from ..params import Param, nonnegative, positive, positive_int, read_params
+
+
+@dataclass
+class RollingBearing:
+    name: str
+    body: str
+    other: str = GROUND
+    kind: str = "ball"  # ball | roller
+    elements: int = 9
+    element_diameter: float = 0.01
+    pitch_diameter: float = 0.05
+    contact_angle: float = 0.0
+    clearance: float = 0.0  # radial clearance c_r, m
+    load_constant: float | None = None  # K_c, N/m^n; None: Hertz from geometry
+    inner_conformity: float = 0.52
+    outer_conformity: float = 0.52
+    roller_length: float | None = None
+    youngs_modulus: float = rolling.E_STEEL
+    poisson_ratio: float = rolling.NU_STEEL
+    damping_radial: float = 0.0
+    damping_axial: float = 0.0
+    inner_race: str = "body"  # which port carries the inner race: body | other
+    cage_phase: float = 0.0
+
+    type_name = "RollingBearing"
+
+    @property
+    def ports(self):
+        return (self.body, self.other)
+
+    @property
+    def exponent(self) -> float:
+        return rolling.N_BALL if self.kind == "ball" else rolling.N_ROLLER
+
+    @property
+    def dofs(self):
+        return ["x", "y", "z"]
+
+    def hertz_constant(self) -> float:
+        if self.load_constant is not None:
+            return self.load_constant
+        if self.kind == "ball":
+            return rolling.hertz_constant_ball(self.element_diameter, self.pitch_diameter, self.inner_conformity,
+                                               self.outer_conformity, self.contact_angle, self.youngs_modulus,
+                                               self.poisson_ratio)
+        return rolling.hertz_constant_roller(self.roller_length, E=self.youngs_modulus, nu=self.poisson_ratio)
+
+    def curvature_centre_distance(self) -> float:
+        if self.kind == "ball":
+            return rolling.curvature_centre_distance(self.element_diameter, self.inner_conformity,
+                                                     self.outer_conformity)
+        return self.element_diameter  # line contact, alpha_0 = 0: A only scales the geometry
+
+    def cage_speed(self, layout: Layout) -> float:
+        """Absolute cage speed, rad/s."""
+        w_body, w_other = layout.speed(self.body), layout.speed(self.other)
+        w_in, w_out = (w_body, w_other) if self.inner_race == "body" else (w_other, w_body)
+        return rolling.cage_speed(w_in, w_out, self.element_diameter, self.pitch_diameter, self.contact_angle)
+
+    def load_direction_speed(self, layout: Layout) -> float:
+        """Speed of the load direction: the carrier's for a bearing inside a rotating frame (a planet
+        bearing), 0 for a support to ground or in fixed axes (gravity, fixed meshes)."""
+        return layout.frame_speed(self.body) if self.other != GROUND else 0.0
+
+    def frequencies(self, layout: Layout) -> dict:
+        """{'cage': Hz, 'vc': Hz}: the cage speed and the varying-compliance frequency Z |f_cage - f_load|."""
+        f_cage = self.cage_speed(layout) / (2 * math.pi)
+        f_load = self.load_direction_speed(layout) / (2 * math.pi)
+        return {"cage": abs(f_cage), "vc": rolling.vc_frequency(self.elements, f_cage, f_load)}
+
+    def rows(self, layout: Layout) -> list:
+        """Rows of d = inner - outer (frame x, y and z) as {index: coefficient}."""
+        inner = layout.bodies[self.body]
+        offset = (0.0, 0.0)
+        if self.other != GROUND:
+            offset = (inner.position[0] - layout.bodies[self.other].position[0],
+                      inner.position[1] - layout.bodies[self.other].position[1])
+        bx, by = layout.point_rows(self.body, (0.0, 0.0))
+        ox, oy = layout.point_rows(self.other, offset)
+        iz, oz = layout.dof(self.body, "z"), layout.dof(self.other, "z")
+        rz = combine((1.0, {iz: 1.0} if iz is not None else {}), (-1.0, {oz: 1.0} if oz is not None else {}))
+        sign = 1.0 if self.inner_race == "body" else -1.0
+        return [combine((sign, bx), (-sign, ox)), combine((sign, by), (-sign, oy)), {k: sign * v for k, v in rz.items()}]
+
+
+ROLLING_PARAMS = {
+    "body": Param(kind="str", default=None),
+    "other": Param(kind="str", default=GROUND),
+    "kind": Param(kind="choice", default="ball", choices=("ball", "roller")),
+    "elements": Param(kind="int", check=positive_int),
+    "element_diameter": Param("length", check=positive),
+    "pitch_diameter": Param("length", check=positive),
+    "contact_angle": Param("angle", 0.0, check=lambda a: None if 0 <= a < math.radians(60) else "must be in 0..60 deg"),
+    "clearance": Param("length", 0.0, check=nonnegative, doc="radial clearance c_r"),
+    "load_constant": Param(kind="any", default=None, doc="K_c in N/m^1.5 (ball) or N/m^(10/9) (roller)"),
+    "inner_conformity": Param("dimensionless", 0.52, check=lambda f: None if f > 0.5 else "must exceed 0.5"),
+    "outer_conformity": Param("dimensionless", 0.52, check=lambda f: None if f > 0.5 else "must exceed 0.5"),
+    "roller_length": Param("length", None, check=positive),
+    "youngs_modulus": Param("pressure", rolling.E_STEEL, check=positive),
+    "poisson_ratio": Param("dimensionless", rolling.NU_STEEL),
+    "damping": Param("damping", None, kind="per_dof"),
+    "inner_race": Param(kind="choice", default="body", choices=("body", "other")),
+    "cage_phase": Param("angle", 0.0),
+}
+
+
+def rolling_bearing_from_spec(name, spec, errors, body=None, other=None, inner_race=None):
+    n_err = len(errors)
+    p = read_params(spec, ROLLING_PARAMS, errors, ignore=("type",))
+    if len(errors) > n_err:
+        return None
+    body = body or p["body"]
+    if body is None:
+        errors.append(spec.error_here("missing key 'body'"))
+        return None
+    kc = p["load_constant"]
+    if kc is not None:
+        try:
+            kc = float(kc)
+            if kc <= 0:
+                raise ValueError
+        except (TypeError, ValueError):
+            errors.append(spec.error("load_constant", "must be a positive number in SI (N/m^1.5 or N/m^(10/9))"))
+            return None
+    if p["kind"] == "roller" and kc is None and p["roller_length"] is None:
+        errors.append(spec.error_here("a roller bearing needs load_constant or roller_length"))
+        return None
+    if p["kind"] == "roller" and p["contact_angle"]:
+        errors.append(spec.error("contact_angle", "roller bearings are modelled radial (contact_angle 0)"))
+        return None
+    if p["element_diameter"] >= p["pitch_diameter"]:
+        errors.append(spec.error("element_diameter", "must be smaller than the pitch diameter"))
+        return None
+    damping = p["damping"] or {}
+    for d in damping:
+        if d not in ("x", "y", "z"):
+            errors.append(spec.error("damping", "rolling-bearing damping is radial (x = y) and axial (z)"))
+            return None
+    return RollingBearing(name=name, body=body, other=other or p["other"], kind=p["kind"], elements=p["elements"],
+                          element_diameter=p["element_diameter"], pitch_diameter=p["pitch_diameter"],
+                          contact_angle=p["contact_angle"], clearance=p["clearance"], load_constant=kc,
+                          inner_conformity=p["inner_conformity"], outer_conformity=p["outer_conformity"],
+                          roller_length=p["roller_length"], youngs_modulus=p["youngs_modulus"],
+                          poisson_ratio=p["poisson_ratio"], damping_radial=damping.get("x", damping.get("y", 0.0)),
+                          damping_axial=damping.get("z", 0.0), inner_race=inner_race or p["inner_race"],
+                          cage_phase=p["cage_phase"])

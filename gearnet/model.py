@@ -71,6 +71,9 @@ class Model:
             out[f"{name}.shaft"] = abs(w) / (2 * math.pi)
         for name, f in zip(self.compiled.meshes.names, self.compiled.meshes.freq):
             out[f"{name}.mesh"] = float(f)
+        for name, (_, rb) in self.compiled.rolling.items():
+            for key, f in rb.frequencies(self.layout).items():
+                out[f"{name}.{key}"] = float(f)
         return out
 
     # --- analyses ----------------------------------------------------------------------------

@@ -8,7 +8,7 @@ import time as wallclock
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from .kernel.rhs import mesh_channels_series, state_derivative
+from .kernel.rhs import mesh_channels_series, rolling_channels_series, state_derivative
 from .kernel.rk4 import NOT_FINITE, OK, rk4_chunk
 from .results import Results
 
@@ -77,11 +77,53 @@ def make_results(cm, times, Y, status, meta) -> Results:
     if nm:
         mesh_channels_series(np.ascontiguousarray(times), np.ascontiguousarray(Y), cm.kernel, force, dte)
     q, v = Y[:, :n], Y[:, n:]
-    support, support_dofs = {}, {}
+    support, support_dofs, channels = {}, {}, {}
     for name, (B, Kb, Cb) in cm.supports.items():
         support[name] = -(q @ B.T) @ Kb.T - (v @ B.T) @ Cb.T
         support_dofs[name] = list(cm.support_dofs[name])
-    channels = {f"loads.{name}": np.full(len(times), T) for name, T in cm.torques.items()}
-    return Results(time=np.asarray(times), dof_names=list(cm.dof_names), q=q.copy(), v=v.copy(), channels=channels,
-                   mesh_names=list(cm.meshes.names), mesh_force=force, mesh_dte=dte, support_force=support,
-                   support_dofs=support_dofs, status=status, meta=meta)
+    if cm.rolling:
+        rb = np.zeros((len(times), len(cm.rolling), 4))
+        rolling_channels_series(np.ascontiguousarray(times), np.ascontiguousarray(Y), cm.kernel, rb)
+        for b, name in enumerate(cm.rolling):
+            support[name] = rb[:, b, :3]
+            support_dofs[name] = ["x", "y", "z"]
+        channels.update({f"{name}.loaded_elements": rb[:, b, 3] for b, name in enumerate(cm.rolling)})
+    channels.update(load_channels(cm, times, v))
+    results = Results(time=np.asarray(times), dof_names=list(cm.dof_names), q=q.copy(), v=v.copy(),
+                      channels=channels, mesh_names=list(cm.meshes.names), mesh_force=force, mesh_dte=dte,
+                      support_force=support, support_dofs=support_dofs, status=status, meta=dict(meta))
+    results.meta["mesh_contact"] = contact_loss(results, cm.kernel.mesh_backlash)
+    return results
+
+
+def load_channels(cm, times, v) -> dict:
+    """Each load's torque at the output times ("loads.<name>", N m) and the wind speed ("wind.speed")."""
+    out = {}
+    index = {name: i for i, name in enumerate(cm.dof_names)}
+    for name, law in cm.loads.channels.items():
+        kind = law[0]
+        if kind == "constant":
+            out[f"loads.{name}"] = np.full(len(times), law[1])
+        elif kind == "series":
+            _, t0, dt, vals = law
+            out[f"loads.{name}"] = np.interp(times, t0 + dt * np.arange(len(vals)), vals)
+        else:
+            _, k, w0, body = law
+            w = w0 + v[:, index[f"{body}.theta"]]
+            out[f"loads.{name}"] = -k * w * np.abs(w)
+    if cm.loads.wind is not None:
+        t, speed = cm.loads.wind
+        out["wind.speed"] = np.interp(times, t, speed)
+    return out
+
+
+def contact_loss(results: Results, backlash) -> dict:
+    """Per mesh: fraction of the output samples with the teeth apart (|delta| <= b) and in
+    back-side contact (delta < -b)."""
+    out = {}
+    for m, name in enumerate(results.mesh_names):
+        b = backlash[m]
+        delta = results.mesh_dte[:, m]
+        out[name] = {"separated": float(np.mean(np.abs(delta) <= b)) if b > 0 else 0.0,
+                     "back_side": float(np.mean(delta < -b))}
+    return out

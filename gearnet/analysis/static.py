@@ -115,7 +115,10 @@ def solve_static(cm, max_iter=60, tol=1e-10) -> StaticResult:
     # A floor of stiffness where contacts are still open (clearance): 1e-3 of the typical stiffness.
     floor = 1e-3 * np.abs(np.diag(cm.K + cm.meshes.W.T @ (cm.meshes.k_mean[:, None] * cm.meshes.W))).max(initial=1.0)
     Kt = tangent_stiffness(cm, q)
-    phi, psi = rigid_body_modes(M, Kt + _open_floor(cm, floor), left=True)
+    # The rigid-body motions of the loaded drivetrain: every mesh in contact.
+    W = cm.meshes.W
+    phi, psi = rigid_body_modes(M, cm.K + W.T @ (cm.meshes.k_mean[:, None] * W) + _open_floor(cm, floor),
+                                left=True)
     Mphi = M @ phi
     has_rigid = phi.shape[1] > 0
     rigid_acc = np.linalg.solve(psi.T @ Mphi, psi.T @ f_ext) if has_rigid else np.zeros(0)
@@ -159,12 +162,18 @@ def solve_static(cm, max_iter=60, tol=1e-10) -> StaticResult:
 
 
 def _open_floor(cm, floor, q=None):
-    """A small stiffness on the relative coordinates of rolling bearings whose contacts are open,
-    so that Newton can start from the unloaded state inside the clearance."""
+    """A small stiffness on the relative coordinates of contacts that are open (rolling bearings
+    inside their clearance, meshes inside their backlash), so that Newton can start from the
+    unloaded state."""
     n = len(cm.dof_names)
     out = np.zeros((n, n))
     if q is None:
         q = np.zeros(n)
+    _, kt = mesh_mean_forces(cm, q)
+    W = cm.meshes.W
+    open_mesh = kt == 0.0
+    if open_mesh.any():
+        out += W[open_mesh].T @ (1e-3 * cm.meshes.k_mean[open_mesh][:, None] * W[open_mesh])
     for name, Kb in rolling_tangents(cm, q).items():
         B = cm.rolling[name][0]
         weak = np.diag(Kb) < floor

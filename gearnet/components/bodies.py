@@ -160,6 +160,8 @@ INERTIA_PARAMS = {
     "inertia": Param("inertia", REQUIRED, check=positive),
     "mass": Param("mass", 0.0, check=nonnegative),
     "dofs": Param(kind="dofs", default=("theta",)),
+    "eccentricity": MASS_PARAMS["eccentricity"],
+    "eccentricity_phase": MASS_PARAMS["eccentricity_phase"],
 }
 
 
@@ -205,7 +207,8 @@ def body_from_spec(type_name: str, name: str, spec, errors: list, default_dofs: 
             body.mass = mass if mass is not None else m
             body.inertia = inertia if inertia is not None else j
     else:
-        body = Inertia(name=name, dofs=dofs, mass=p["mass"], inertia=p["inertia"])
+        body = Inertia(name=name, dofs=dofs, mass=p["mass"], inertia=p["inertia"], eccentricity=p["eccentricity"],
+                       eccentricity_phase=p["eccentricity_phase"])
     for key, msg in body.check():
         errors.append(spec.error(key, msg) if key in spec else spec.error_here(f"{key}: {msg}"))
     return body

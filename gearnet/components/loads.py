@@ -270,7 +270,7 @@ def lower_loads(loads: list, speeds: dict) -> LoweredLoads:
         if isinstance(ld, GeneratorTorque):
             ld_k = -mean[ld.name] / (w * abs(w))
             speed.append((ld.body, ld_k, w))
-            channels[ld.name] = ("speed", ld_k, w)
+            channels[ld.name] = ("speed", ld_k, w, ld.body)
         elif varying:
             # follows the varying loads' power instantaneously (seed eq. 19)
             dt = min(v[3] for v in varying)
@@ -292,7 +292,7 @@ def lower_loads(loads: list, speeds: dict) -> LoweredLoads:
             channels[ld.name] = ("constant", mean[ld.name])
         elif isinstance(ld, GeneratorTorque) and ld.k is not None:
             speed.append((ld.body, ld.k, speeds.get(ld.body, 0.0)))
-            channels[ld.name] = ("speed", ld.k, speeds.get(ld.body, 0.0))
+            channels[ld.name] = ("speed", ld.k, speeds.get(ld.body, 0.0), ld.body)
     for name, body, t0, dt, vals in varying:
         series.append((body, t0, dt, np.asarray(vals, float)))
         channels[name] = ("series", t0, dt, np.asarray(vals, float))

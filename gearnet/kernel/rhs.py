@@ -193,3 +193,22 @@ def mesh_channels_series(times, Y, d, force, deflection):
     n = d.n
     for s in range(times.shape[0]):
         mesh_channels(times[s], Y[s, :n], Y[s, n:], d, force[s], deflection[s])
+
+
+@nb.njit(cache=True)
+def rolling_channels_series(times, Y, d, out):
+    """Per sample and rolling bearing: force on the inner race (Fx, Fy, Fz, contact + damping, in
+    the bodies' frame) and the number of loaded elements. out (samples, bearings, 4)."""
+    n = d.n
+    for s in range(times.shape[0]):
+        q = Y[s, :n]
+        v = Y[s, n:]
+        for b in range(d.rb_int.shape[0]):
+            x = row_value(d.rb_row_dof, d.rb_row_w, b, 0, q)
+            y = row_value(d.rb_row_dof, d.rb_row_w, b, 1, q)
+            z = row_value(d.rb_row_dof, d.rb_row_w, b, 2, q)
+            Fx, Fy, Fz, nl = contact_force(times[s], x, y, z, d.rb_par, d.rb_int, b)
+            out[s, b, 0] = Fx - d.rb_par[b, 7] * row_value(d.rb_row_dof, d.rb_row_w, b, 0, v)
+            out[s, b, 1] = Fy - d.rb_par[b, 7] * row_value(d.rb_row_dof, d.rb_row_w, b, 1, v)
+            out[s, b, 2] = Fz - d.rb_par[b, 8] * row_value(d.rb_row_dof, d.rb_row_w, b, 2, v)
+            out[s, b, 3] = nl

@@ -17,7 +17,7 @@ import gearnet
 from gearnet.kernel.rk4 import rhs_loop, rk4_chunk
 
 ROOT = Path(__file__).resolve().parents[1]
-MODELS = ["assemblies/lin_parker_1999.yaml", "assemblies/three_stage_linear.yaml"]
+MODELS = ["assemblies/lin_parker_1999.yaml", "assemblies/three_stage_linear.yaml", "assemblies/ren2015_wind_turbine.yaml"]
 
 
 def best_of(fn, repeats=5):

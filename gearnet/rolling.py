@@ -272,17 +272,21 @@ def bearing_stiffness(x, y, z, cage_angle, Z, Kc, n, clearance, alpha0, A):
     K = sum_j [n Kc delta^(n-1) (grad S)(grad S)^T + f_j hess S] over loaded elements.
     """
     phi, c, s, w_r, w_a, S, delta = _geometry(x, y, z, cage_angle, Z, clearance, alpha0, A)
-    K = np.zeros((3, 3))
-    for j in np.nonzero(delta > 0.0)[0]:
-        d = delta[j]
-        f = Kc * d ** n
-        df = n * Kc * d ** (n - 1.0)
-        u = np.array([w_r[j], w_a[j]]) / S[j]
-        J = np.array([[c[j], s[j], 0.0], [0.0, 0.0, 1.0]])
-        g = J.T @ u
-        H = J.T @ (np.eye(2) - np.outer(u, u)) @ J / S[j]
-        K += df * np.outer(g, g) + f * H
-    return K
+    m = delta > 0.0
+    d, c, s, S = delta[m], c[m], s[m], S[m]
+    ur, ua = w_r[m] / S, w_a[m] / S
+    f = Kc * d ** n
+    df = n * Kc * d ** (n - 1.0)
+    # the 2x2 tangent in the (w_r, w_a) plane: df u u^T + f (I - u u^T) / S
+    krr = df * ur * ur + f * (1.0 - ur * ur) / S
+    kra = (df - f / S) * ur * ua
+    kaa = df * ua * ua + f * (1.0 - ua * ua) / S
+    kxy = float(np.sum(krr * c * s))
+    kxz = float(np.sum(kra * c))
+    kyz = float(np.sum(kra * s))
+    return np.array([[float(np.sum(krr * c * c)), kxy, kxz],
+                     [kxy, float(np.sum(krr * s * s)), kyz],
+                     [kxz, kyz, float(np.sum(kaa))]])
 
 
 def loaded_count(x, y, z, cage_angle, Z, Kc, n, clearance, alpha0, A):
@@ -296,9 +300,8 @@ def static_deflection(Fr_x, Fr_y, cage_angle, Z, Kc, n, clearance, alpha0, A, Fa
     outer ring fixed: solves bearing_force(x, y, z) + F_ext = 0 by Newton with backtracking.
 
     The start is Stribeck's estimate along the load, delta_max = c_r + (5 F / (Z Kc))^(1/n).
-    Converged when |residual| <= tol |F_ext|. Raises RuntimeError if it does not converge (e.g. a
-    load the bearing cannot carry, such as an axial load on a bearing with alpha0 = 0 and no
-    clearance-free radial support).
+    Converged when |residual| <= tol |F_ext|. Raises RuntimeError if it does not converge (a load
+    the contact geometry cannot carry).
     """
     F_ext = np.array([Fr_x, Fr_y, Fa], dtype=float)
     Fn = float(np.linalg.norm(F_ext))

@@ -15,3 +15,71 @@ parts:
     outer_conformity: 0.52
     clearance: 10 um
     damping: {x: 1000 N*s/m, y: 1000 N*s/m}
+
+  # --- Bearings of the Ren et al. (2015) gearbox (assemblies/ren2015_wind_turbine.yaml) ---------
+  # The paper gives no bearing data. The planetary-stage bearings are cylindrical roller bearings
+  # (radial only; the spur stage has no axial load), the helical shafts sit on pairs of
+  # angular-contact ball bearings (+/-25 deg, taking axial load either way, as the paper's eqs.
+  # 25-31), K_c by Hertz from the geometry. Sizes are assumed to fit the gears (bores of
+  # the gear blanks) unless a VC frequency fixes them. Radial clearances: 20 um for the roller
+  # bearings (assumed, a normal-class clearance of large roller bearings is 20-60 um, ISO 5753-1),
+  # none for the angular-contact pairs (mounted without play). Damping: about 1e-5 s times the
+  # tangent stiffness at rated load (assumed, a few percent of critical at the shaft modes).
+  ren2015_carrier:
+    type: RollingBearing
+    kind: roller
+    elements: 40
+    element_diameter: 60 mm
+    pitch_diameter: 900 mm
+    roller_length: 90 mm
+    clearance: 20 um
+    damping: {x: 2.0e4 N*s/m, y: 2.0e4 N*s/m}
+  ren2015_planet:
+    type: RollingBearing
+    kind: roller
+    elements: 18
+    element_diameter: 40 mm
+    pitch_diameter: 260 mm
+    roller_length: 80 mm
+    clearance: 20 um
+    damping: {x: 1.0e4 N*s/m, y: 1.0e4 N*s/m}
+  ren2015_sun:
+    type: RollingBearing
+    kind: roller
+    elements: 16
+    element_diameter: 30 mm
+    pitch_diameter: 200 mm
+    roller_length: 50 mm
+    clearance: 20 um
+    damping: {x: 5.0e3 N*s/m, y: 5.0e3 N*s/m}
+  ren2015_gear1:
+    # The paper's f_b1 = 17.17 Hz on the intermediate stage's low-speed (gear 1) shaft:
+    # f_vc = Z f_cage = Z f_1 (1 - gamma) / 2 with f_1 = 1.574074 Hz (MODEL.md section 5) and
+    # Z = 24 gives gamma = D cos(alpha_0) / d_m = 1 - 2 * 17.17 / (24 * 1.574074) = 0.091000,
+    # so d_m = 40 mm * cos(25 deg) / 0.091000 = 398.377 mm.
+    type: RollingBearing
+    kind: ball
+    elements: 24
+    element_diameter: 40 mm
+    pitch_diameter: 398.377 mm
+    contact_angle: 25 deg
+    damping: {x: 1.0e4 N*s/m, y: 1.0e4 N*s/m, z: 5.0e3 N*s/m}
+  ren2015_gear2:
+    # The paper's f_b2 = 58.59 Hz on the intermediate shaft (gears 2 and 3, f_2 = 7.117552 Hz):
+    # Z = 18, gamma = 1 - 2 * 58.59 / (18 * 7.117552) = 0.0853597, d_m = 28 mm * cos(25 deg) / gamma
+    # = 297.288 mm.
+    type: RollingBearing
+    kind: ball
+    elements: 18
+    element_diameter: 28 mm
+    pitch_diameter: 297.288 mm
+    contact_angle: 25 deg
+    damping: {x: 8.0e3 N*s/m, y: 8.0e3 N*s/m, z: 4.0e3 N*s/m}
+  ren2015_gear4:
+    type: RollingBearing
+    kind: ball
+    elements: 14
+    element_diameter: 20 mm
+    pitch_diameter: 150 mm
+    contact_angle: 25 deg
+    damping: {x: 3.0e3 N*s/m, y: 3.0e3 N*s/m, z: 1.5e3 N*s/m}

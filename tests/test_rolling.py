@@ -448,24 +448,29 @@ def test_kernel_action_reaction_and_ground():
 
 
 def test_kernel_benchmark(capsys):
-    # Micro-benchmark (printed, not asserted): per-bearing cost of rolling_forces with Z = 20.
-    rng = np.random.default_rng(1)
-    nb_bear = 64
-    ndof, rb_dof, rb_par, rb_int, q, v = _random_system(rng, nb_bear, Z_choices=(20,))
-    rb_par[:, kr.RB_N] = 1.5
-    f = np.zeros(ndof)
-    kr.rolling_forces(0.0, q, v, rb_dof, rb_par, rb_int, f)  # compile / load cache
+    # Micro-benchmark (printed, not asserted): per-bearing cost of rolling_forces, Z = 20 balls,
+    # every bearing loaded like a gravity-loaded shaft bearing (about 9 of 20 elements in contact).
+    nb_bear, Z = 64, 20
+    rb_dof = np.full((nb_bear, 6), -1, dtype=np.int64)
+    rb_dof[:, 0:3] = 3 * np.arange(nb_bear)[:, None] + np.arange(3)   # outer ring = ground
+    rb_par = np.array([kr.pack_rb_par(9.3e9, 1.5, 2e-6, 0.0, A6205, 80.0 + b, 0.1 * b, 1e3, 1e3)
+                       for b in range(nb_bear)])
+    rb_int = np.full((nb_bear, 1), Z, dtype=np.int64)
+    q = np.zeros(3 * nb_bear)
+    q[0::3], q[1::3] = 3e-6, -1e-5
+    v = np.zeros(3 * nb_bear)
+    f = np.zeros(3 * nb_bear)
     ch = np.zeros((nb_bear, 4))
-    kr.rolling_channels(0.0, q, v, rb_dof, rb_par, rb_int, ch)
-    reps = 2000
-    best = math.inf
-    for _ in range(5):
+    kr.rolling_channels(0.0, q, v, rb_dof, rb_par, rb_int, ch)  # compile / load cache
+    kr.rolling_forces(0.0, q, v, rb_dof, rb_par, rb_int, f)
+    reps, best = 300, math.inf
+    for _ in range(20):  # best of 20: the machine is shared
         t0 = time.perf_counter()
         for k in range(reps):
             kr.rolling_forces(k * 1e-5, q, v, rb_dof, rb_par, rb_int, f)
         best = min(best, (time.perf_counter() - t0) / reps)
-    # Python -> numba dispatch overhead for the whole call (about 0.3 us) is included once per call
+    # includes one Python -> numba dispatch per call (a few hundred ns, spread over 64 bearings)
     with capsys.disabled():
-        print(f"\n[rolling kernel] Z = 20 ball bearings, {nb_bear} per call: "
-              f"{best / nb_bear * 1e9:.0f} ns per bearing ({best * 1e6:.2f} us per call, "
-              f"{ch[:, 3].mean():.1f} of 20 elements loaded on average)")
+        print(f"\n[rolling kernel] Z = {Z} ball bearings, {nb_bear} per call: "
+              f"{best / nb_bear * 1e9:.0f} ns per bearing, {best / (nb_bear * Z) * 1e9:.1f} ns per element "
+              f"({ch[:, 3].mean():.1f} of {Z} loaded)")

@@ -20,7 +20,14 @@ from .layout import GROUND
 from .planetary import expand_planetary
 
 LIBRARY_DIR = Path(__file__).resolve().parents[2] / "library"
-TOP_KEYS = {"name", "description", "library", "options", "speed", "bodies", "stages", "connectors", "loads"}
+TOP_KEYS = {"name", "description", "library", "options", "speed", "bodies", "stages", "connectors", "loads", "run",
+            "reference"}
+RUN_PARAMS = {
+    "t_end": Param("time", 1.0, check=lambda t: None if t > 0 else "must be positive"),
+    "dt": Param("time", 1e-5, check=lambda t: None if t > 0 else "must be positive"),
+    "output_dt": Param("time", 1e-4, check=lambda t: None if t > 0 else "must be positive"),
+    "spectrum_skip": Param("time", None, doc="start-up time left out of spectra"),
+}
 OPTION_PARAMS = {
     "gravity": Param(kind="bool", default=True),
     "dofs": Param(kind="dofs", default=("x", "y", "z", "theta")),
@@ -43,6 +50,8 @@ class Spec:
     gravity: float = 9.81  # 0 when off
     where: dict = field(default_factory=dict)  # component name -> LocatedMap it came from
     description: str = ""
+    run: dict = field(default_factory=dict)  # default run settings (t_end, dt, output_dt, spectrum_skip), SI
+    reference: dict = field(default_factory=dict)  # published values to compare with (see gearnet.report)
 
 
 class Library:
@@ -163,9 +172,20 @@ def load_spec(source, file: str | None = None) -> Spec:
         if "body" in sp and "value" in sp:
             spec.input_speed = (sp["body"], sp["value"])
             spec.where["<speed>"] = doc["speed"]
+    spec.run = read_params(_map(doc, "run", errors), RUN_PARAMS, errors)
+    spec.reference = _plain(_map(doc, "reference", errors))
     if errors:
         raise SpecErrors(errors)
     return spec
+
+
+def _plain(obj):
+    """A located YAML tree as plain dicts and lists (for pass-through sections)."""
+    if isinstance(obj, dict):
+        return {k: _plain(v) for k, v in obj.items()}
+    if isinstance(obj, list):
+        return [_plain(v) for v in obj]
+    return obj
 
 
 CONNECTOR_TYPES = ("Mesh", "Bearing", "RollingBearing", "Shaft")

@@ -107,7 +107,8 @@ ROLLING_PARAMS = {
     "elements": Param(kind="int", check=positive_int),
     "element_diameter": Param("length", check=positive),
     "pitch_diameter": Param("length", check=positive),
-    "contact_angle": Param("angle", 0.0, check=lambda a: None if 0 <= a < math.radians(60) else "must be in 0..60 deg"),
+    "contact_angle": Param("angle", 0.0, check=lambda a: None if abs(a) < math.radians(60) else
+                           "must be within +/-60 deg (negative: the axial load taken the other way)"),
     "clearance": Param("length", 0.0, check=nonnegative, doc="radial clearance c_r"),
     "load_constant": Param(kind="any", default=None, doc="K_c in N/m^1.5 (ball) or N/m^(10/9) (roller)"),
     "inner_conformity": Param("dimensionless", 0.52, check=lambda f: None if f > 0.5 else "must exceed 0.5"),

@@ -1,0 +1,111 @@
+# The wind turbine gearbox of Ren, Zhou & Wen (2015), "Dynamic coupled vibration analysis of a
+# large wind turbine gearbox transmission system", J. Vibroengineering 17(4):1715-1728
+# (shared/seed_ren2015_wind_turbine_gearbox.md): one planetary stage (three planets, fixed ring,
+# carrier driven by the rotor at 17 rpm, sun driving gear 1) and two helical stages (gears 2 and 3
+# on one intermediate shaft, gear 4 driving the generator), with AR wind load, time-varying mesh
+# stiffness, transmission error, gravity, unbalance and Hertzian rolling bearings.
+#
+# Provenance. The paper gives only the tooth geometry (Table 1, library/ren2015.yaml) and the
+# rated carrier speed. Everything else is derived (formula named) or assumed (reason given):
+# - rated power 2 MW, rotor radius 40 m, hub height 80 m: assumed, a 2 MW turbine whose rated
+#   rotor speed is the paper's 17 rpm (the Vestas V80-2.0 MW: 80 m rotor, 16.7 rpm, 80 m hub).
+# - C_p = 0.376: derived, P = 1/2 rho pi R^2 V^3 C_p = 2 MW at the mean wind V = 12 m/s.
+# - wind: IEC 61400-1 class B turbulence (I_ref 0.14) at 12 m/s: assumed (a normal turbulence
+#   model near rated wind, MODEL.md section 4).
+# - generator torque T_in / i (seed eq. 19): the balance of the rotor torque's power.
+# - mesh stiffness ISO 6336-1 from the face widths (MODEL.md section 2), damping ratio 0.05
+#   (MODEL.md: typically 0.03 - 0.1), rectangular stiffness wave from the contact ratio,
+#   transmission error e_r = 10 um at the mesh frequency (assumed: ISO 1328 grade 6-7 gears).
+# - bearings: library/bearings.yaml (ren2015_*), K_c by Hertz from their geometry; the
+#   intermediate stage's bearings are sized so that their VC frequencies are the paper's
+#   f_b1 = 17.17 Hz (gear 1 shaft) and f_b2 = 58.59 Hz (gear 2/3 shaft).
+# - unbalance: mass eccentricity 20 um on gears 1-4 (assumed: balance grade G 6.3, ISO 21940-11,
+#   e = G / Omega is 20-600 um over these speeds; 20 um keeps the fast gears within the grade).
+# - masses and inertias of gears from their blanks (disc of the pitch diameter, steel); carrier,
+#   hub and generator assumed (noted beside them).
+name: ren2015_wind_turbine
+description: Ren et al. (2015) 2 MW-class wind turbine gearbox, planetary + two helical stages
+options:
+  gravity: on
+speed: {body: hub, value: 17 rpm}          # the paper's rated carrier speed
+run:
+  t_end: 10 s
+  dt: 1e-5 s                               # 143 steps per high-speed mesh period
+  output_dt: 2e-4 s                        # 2.5 kHz Nyquist: the 3rd harmonic of the 697.5 Hz mesh
+  spectrum_skip: 1 s
+bodies:
+  hub:       {type: Inertia, inertia: 3.5e6 kg*m^2}          # assumed: three 6.5 t blades, radius of gyration ~13 m
+  generator: {type: Inertia, inertia: 75 kg*m^2}             # assumed: 2 MW 4-pole generator rotor
+  gear1: {part: ren2015.gear1, eccentricity: 20 um}
+  gear2: {part: ren2015.gear2, eccentricity: 20 um}
+  gear3: {part: ren2015.gear3, eccentricity: 20 um}
+  gear4: {part: ren2015.gear4, eccentricity: 20 um}
+stages:
+  stage1:
+    planets: 3
+    sun:     {part: ren2015.sun,    dofs: [x, y, theta]}     # spur stage: no axial excitation
+    ring:    {part: ren2015.ring,   dofs: [x, y, theta]}
+    planet:  {part: ren2015.planet, dofs: [x, y, theta]}
+    carrier: {mass: 2500 kg, inertia: 600 kg*m^2, dofs: [x, y, theta]}   # assumed: cast carrier of a 2 MW stage
+    sun_mesh:  {varying_stiffness: rectangular, transmission_error: {amplitude: 10 um}}
+    ring_mesh: {varying_stiffness: rectangular, transmission_error: {amplitude: 10 um}}
+    planet_bearing:  {part: bearings.ren2015_planet}
+    sun_support:     {part: bearings.ren2015_sun}
+    carrier_support: {part: bearings.ren2015_carrier}
+    ring_support:                                             # ring bolted in the housing (assumed stiff)
+      stiffness: {x: 2.0e9 N/m, y: 2.0e9 N/m, theta: 1.0e10 N*m/rad}
+      damping:   {x: 2.0e4 N*s/m, y: 2.0e4 N*s/m, theta: 1.0e5 N*m*s/rad}
+connectors:
+  main_shaft:         {type: Shaft, between: [hub, stage1.carrier], stiffness: 1.5e8 N*m/rad, damping_ratio: 0.02}  # assumed: ~0.6 m steel main shaft
+  sun_shaft:          {type: Shaft, between: [stage1.sun, gear1], stiffness: 5.0e8 N*m/rad, damping_ratio: 0.02}      # assumed
+  intermediate_shaft: {type: Shaft, between: [gear2, gear3], stiffness: 5.0e7 N*m/rad, damping_ratio: 0.02}         # assumed
+  generator_shaft:    {type: Shaft, between: [gear4, generator], stiffness: 5.0e6 N*m/rad, damping_ratio: 0.02}     # assumed: coupling + shaft
+  mesh12:
+    type: Mesh
+    between: [gear1, gear2]
+    center_line_angle: 0 deg          # the paper's alpha_1 is not given: gear 2 beside gear 1
+    varying_stiffness: rectangular
+    transmission_error: {amplitude: 10 um}
+  mesh34:
+    type: Mesh
+    between: [gear3, gear4]
+    center_line_angle: 90 deg         # the high-speed pinion above the intermediate shaft (assumed)
+    varying_stiffness: rectangular
+    transmission_error: {amplitude: 10 um}
+  gear1_bearing_a: {part: bearings.ren2015_gear1, body: gear1}
+  gear1_bearing_b: {part: bearings.ren2015_gear1, body: gear1, contact_angle: -25 deg}
+  gear2_bearing_a: {part: bearings.ren2015_gear2, body: gear2}
+  gear2_bearing_b: {part: bearings.ren2015_gear2, body: gear2, contact_angle: -25 deg}
+  gear3_bearing_a: {part: bearings.ren2015_gear2, body: gear3}
+  gear3_bearing_b: {part: bearings.ren2015_gear2, body: gear3, contact_angle: -25 deg}
+  gear4_bearing_a: {part: bearings.ren2015_gear4, body: gear4}
+  gear4_bearing_b: {part: bearings.ren2015_gear4, body: gear4, contact_angle: -25 deg}
+loads:
+  rotor_torque:
+    type: WindTorque
+    body: hub
+    rotor_radius: 40 m
+    power_coefficient: 0.376
+    wind: {mean: 12 m/s, class: B, hub_height: 80 m, duration: 120 s, dt: 0.05 s, seed: 2015}
+  generator_torque: {type: Torque, body: generator, value: balance}   # seed eq. 19: T_out = T_in / i
+reference:
+  source: Ren, Zhou & Wen (2015), J. Vibroengineering 17(4), sections 4.1-4.2 and Table 1
+  frequencies:                       # the paper's values, Hz (MODEL.md section 5)
+    hub.shaft: 0.2833                # rated 17 rpm
+    stage1.sun_planet1.mesh: 29.45   # printed f_m = f_c z_r = 29.45 Hz: inconsistent with 17 rpm (MODEL.md)
+    gear1.shaft: 1.57
+    mesh12.mesh: 163.6
+    gear2.shaft: 7.13
+    mesh34.mesh: 707
+    gear4.shaft: 28.71
+    gear1_bearing_a.vc: 17.17
+    gear2_bearing_a.vc: 58.59
+  findings:
+    planet: stage1.planet1
+    stages:
+      low_speed: [stage1.sun, stage1.planet1, stage1.planet2, stage1.planet3]
+      intermediate: [gear1, gear2]
+      high_speed: [gear3, gear4]
+    low_speed_band_hz: 200
+    vc_bodies: [gear1, gear2]
+    vc_frequencies: [gear1_bearing_a.vc, gear2_bearing_a.vc]

@@ -363,13 +363,13 @@ def _random_system(rng, nb_bear, Z_choices=(9, 12, 16, 20)):
             rb_dof[b, 5] = -1
         roller = rng.random() < 0.3
         n = 10 / 9 if roller else 1.5
-        rb_par[b] = kr.pack_rb_par(
+        rb_int[b, 0] = rng.choice(Z_choices)
+        rb_par[b] = kr.pack_rb_par(Z=int(rb_int[b, 0]),
             Kc=6e8 if roller else 9.3e9, n=n, clearance=rng.uniform(-3e-6, 6e-6),
             alpha0=0.0 if rng.random() < 0.4 else rng.uniform(0.1, 0.7),
             A=2e-2 if roller else rng.uniform(2e-4, 6e-4),
             cage_speed=rng.uniform(-300, 300), cage_phase=rng.uniform(0, 2 * math.pi),
             c_radial=rng.uniform(0, 2e3), c_axial=rng.uniform(0, 1e3))
-        rb_int[b, 0] = rng.choice(Z_choices)
     q = rng.uniform(-1.5e-5, 1.5e-5, ndof)
     v = rng.uniform(-1e-2, 1e-2, ndof)
     return ndof, rb_dof, rb_par, rb_int, q, v
@@ -385,7 +385,7 @@ def _reference(t, q, v, rb_dof, rb_par, rb_int):
             x[rb_dof[b, k + 3]] if rb_dof[b, k + 3] >= 0 else 0.0)
         d = [get(q, k) for k in range(3)]
         dv = [get(v, k) for k in range(3)]
-        Kc, n, cr, a0, A, w, ph, c_r, c_a = rb_par[b]
+        Kc, n, cr, a0, A, w, ph, c_r, c_a = rb_par[b, :9]
         args = (ph + w * t, int(rb_int[b, 0]), Kc, n, cr, a0, A)
         F = np.array(rb.bearing_force(*d, *args)) - np.array([c_r, c_r, c_a]) * dv
         for k in range(3):
@@ -428,7 +428,7 @@ def test_kernel_equals_reference_on_random_states():
 
 def test_kernel_action_reaction_and_ground():
     # Two bodies, one bearing: forces on inner and outer are equal and opposite; to ground, only inner.
-    rb_par = kr.pack_rb_par(9.3e9, 1.5, 1e-6, deg(20), 5e-4, 100.0, 0.1, 500.0, 200.0)[None, :]
+    rb_par = kr.pack_rb_par(9.3e9, 1.5, 1e-6, deg(20), 5e-4, 100.0, 0.1, 500.0, 200.0, Z=12)[None, :]
     rb_int = np.array([[12]], dtype=np.int64)
     q = np.array([1e-5, -2e-5, 3e-6, -1e-6, 2e-6, -1e-6])
     v = np.array([1e-3, 2e-3, -1e-3, 0.0, 0.0, 0.0])
@@ -453,7 +453,7 @@ def test_kernel_benchmark(capsys):
     nb_bear, Z = 64, 20
     rb_dof = np.full((nb_bear, 6), -1, dtype=np.int64)
     rb_dof[:, 0:3] = 3 * np.arange(nb_bear)[:, None] + np.arange(3)   # outer ring = ground
-    rb_par = np.array([kr.pack_rb_par(9.3e9, 1.5, 2e-6, 0.0, A6205, 80.0 + b, 0.1 * b, 1e3, 1e3)
+    rb_par = np.array([kr.pack_rb_par(9.3e9, 1.5, 2e-6, 0.0, A6205, 80.0 + b, 0.1 * b, 1e3, 1e3, Z=Z)
                        for b in range(nb_bear)])
     rb_int = np.full((nb_bear, 1), Z, dtype=np.int64)
     q = np.zeros(3 * nb_bear)

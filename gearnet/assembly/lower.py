@@ -17,7 +17,7 @@ from ..components.loads import lower_loads
 from ..components.mesh import Mesh
 from ..components.rolling_bearing import RollingBearing
 from ..components.support import Bearing, Shaft
-from ..kernel.rolling import pack_rb_par
+from ..kernel.rolling import RB_NPAR, pack_rb_par
 from .layout import GROUND, Layout, rot
 
 TABLE_POINTS = 2048
@@ -131,7 +131,7 @@ def lower(spec, layout: Layout, sigmas: dict) -> CompiledModel:
     rb_names = [nm for nm, c in spec.connectors.items() if isinstance(c, RollingBearing)]
     rb_row_dof = np.zeros((len(rb_names), 3, ROW_SLOTS), dtype=np.int64)
     rb_row_w = np.zeros((len(rb_names), 3, ROW_SLOTS))
-    rb_par = np.zeros((len(rb_names), 9))
+    rb_par = np.zeros((len(rb_names), RB_NPAR))
     rb_int = np.zeros((len(rb_names), 1), dtype=np.int64)
     rolling = {}
     for b, name in enumerate(rb_names):
@@ -146,7 +146,7 @@ def lower(spec, layout: Layout, sigmas: dict) -> CompiledModel:
         cage_rel = rb.cage_speed(layout) - layout.frame_speed(rb.body)
         rb_par[b] = pack_rb_par(rb.hertz_constant(), rb.exponent, rb.clearance, rb.contact_angle,
                                 rb.curvature_centre_distance(), cage_rel, rb.cage_phase, rb.damping_radial,
-                                rb.damping_axial)
+                                rb.damping_axial, Z=rb.elements)
         rb_int[b, 0] = rb.elements
     unbalanced = [b for b in layout.bodies.values() if b.eccentricity]
     ub_dof = np.full((len(unbalanced), 3), -1, dtype=np.int64)

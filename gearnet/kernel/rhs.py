@@ -9,7 +9,7 @@ import math
 import numba as nb
 import numpy as np
 
-from .rolling import contact_force
+from .rolling import contact_force, contact_force_cs
 
 TWO_PI = 2.0 * math.pi
 
@@ -97,10 +97,13 @@ def forces(t, q, v, d, f):
             j = d.kc_idx[p]
             s -= d.kc_val[p] * (q[j] if j < n else v[j - n])
         f[i] = s
+    c = 1.0
+    sn = 0.0
     for r in range(d.rot_rate.shape[0]):
-        a = d.rot_rate[r] * t
-        c = math.cos(a)
-        sn = math.sin(a)
+        if r == 0 or d.rot_rate[r] != d.rot_rate[r - 1]:
+            a = d.rot_rate[r] * t
+            c = math.cos(a)
+            sn = math.sin(a)
         fx = d.rot_f0[r, 0]
         fy = d.rot_f0[r, 1]
         f[d.rot_dof[r, 0]] += c * fx + sn * fy
@@ -110,11 +113,17 @@ def forces(t, q, v, d, f):
         F = mesh_force(d, m, delta, ddelta, k)
         for s in range(d.mesh_dof.shape[1]):
             f[d.mesh_dof[m, s]] -= F * d.mesh_w[m, s]
+    c0 = 1.0
+    s0 = 0.0
     for b in range(d.rb_int.shape[0]):
         x = row_value(d.rb_row_dof, d.rb_row_w, b, 0, q)
         y = row_value(d.rb_row_dof, d.rb_row_w, b, 1, q)
         z = row_value(d.rb_row_dof, d.rb_row_w, b, 2, q)
-        Fx, Fy, Fz, nl = contact_force(t, x, y, z, d.rb_par, d.rb_int, b)
+        if b == 0 or d.rb_par[b, 5] != d.rb_par[b - 1, 5] or d.rb_par[b, 6] != d.rb_par[b - 1, 6]:
+            ang = d.rb_par[b, 6] + d.rb_par[b, 5] * t  # a new cage: bearings of one cage share it
+            c0 = math.cos(ang)
+            s0 = math.sin(ang)
+        Fx, Fy, Fz, nl = contact_force_cs(x, y, z, c0, s0, d.rb_par, d.rb_int, b)
         cr = d.rb_par[b, 7]
         Fx -= cr * row_value(d.rb_row_dof, d.rb_row_w, b, 0, v)
         Fy -= cr * row_value(d.rb_row_dof, d.rb_row_w, b, 1, v)

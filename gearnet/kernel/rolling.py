@@ -50,7 +50,11 @@ RB_CAGE_SPEED = 5
 RB_CAGE_PHASE = 6
 RB_CR = 7
 RB_CA = 8
-RB_NPAR = 9
+RB_ACA = 9     # A cos(alpha0), precomputed
+RB_ASA = 10    # A sin(alpha0)
+RB_CD = 11     # cos and sin of the pitch 2 pi / Z
+RB_SD = 12
+RB_NPAR = 13
 
 # rolling_channels columns
 CH_FX = 0
@@ -59,9 +63,12 @@ CH_FZ = 2
 CH_NLOADED = 3
 
 
-def pack_rb_par(Kc, n, clearance, alpha0, A, cage_speed, cage_phase=0.0, c_radial=0.0, c_axial=0.0):
-    """One rb_par row (Python helper for the assembler; not for the hot loop)."""
-    return np.array([Kc, n, clearance, alpha0, A, cage_speed, cage_phase, c_radial, c_axial], dtype=np.float64)
+def pack_rb_par(Kc, n, clearance, alpha0, A, cage_speed, cage_phase=0.0, c_radial=0.0, c_axial=0.0, *, Z):
+    """One rb_par row (Python helper for the assembler; not for the hot loop). The trailing
+    columns are constants precomputed so that the kernel spends no trig on them."""
+    return np.array([Kc, n, clearance, alpha0, A, cage_speed, cage_phase, c_radial, c_axial,
+                     A * math.cos(alpha0), A * math.sin(alpha0), math.cos(2 * math.pi / Z), math.sin(2 * math.pi / Z)],
+                    dtype=np.float64)
 
 
 @nb.njit(cache=True, inline="always")
@@ -132,13 +139,22 @@ def _all_clear(x, y, Aca, pz, q0):
 def contact_force(t, x, y, z, rb_par, rb_int, b):
     """Contact force (Fx, Fy, Fz) on the inner ring of bearing b at relative displacement
     (x, y, z), and the number of loaded elements. No damping."""
+    ang = rb_par[b, RB_CAGE_PHASE] + rb_par[b, RB_CAGE_SPEED] * t
+    return contact_force_cs(x, y, z, math.cos(ang), math.sin(ang), rb_par, rb_int, b)
+
+
+@nb.njit(cache=True, inline="always")
+def contact_force_cs(x, y, z, c, s, rb_par, rb_int, b):
+    """contact_force with the first element's angle given as (cos, sin): bearings that share a
+    cage (the two rows of a pair, the planets' bearings) share these two trig calls."""
     Kc = rb_par[b, RB_KC]
     n = rb_par[b, RB_N]
     cl = rb_par[b, RB_CLEARANCE]
     a0 = rb_par[b, RB_ALPHA0]
     A = rb_par[b, RB_A]
     Z = rb_int[b, 0]
-    Aca, Asa = _alpha_terms(A, a0)
+    Aca = rb_par[b, RB_ACA]
+    Asa = rb_par[b, RB_ASA]
     B = A + cl
     q0 = 2.0 * A * cl + cl * cl           # (A + c)^2 - A^2
     wa = Asa + z                          # axial component of the centre line, same for all j
@@ -146,12 +162,32 @@ def contact_force(t, x, y, z, rb_par, rb_int, b):
     if _all_clear(x, y, Aca, pz, q0):
         return 0.0, 0.0, 0.0, 0
     wa2 = wa * wa
-    c, s, cd, sd = _angles(rb_par, b, t, Z)
+    cd = rb_par[b, RB_CD]
+    sd = rb_par[b, RB_SD]
     is15 = n == 1.5
     sx = 0.0                              # sum f_j cos a'_j cos phi_j
     sy = 0.0
     sz = 0.0
     nl = 0
+    if a0 == 0.0 and z == 0.0:
+        # Radial bearing without axial offset: S = A + r exactly, delta = r - c_r, a'_j = 0.
+        inv_n = 1.0 / 9.0 if n == 10.0 / 9.0 else n - 1.0
+        for j in range(Z):
+            d = x * c + y * s - cl
+            if d > 0.0:
+                if is15:
+                    fj = Kc * d * math.sqrt(d)
+                elif n == 10.0 / 9.0:
+                    fj = Kc * d * math.exp(math.log(d) * inv_n)  # d^(10/9), cheaper than pow
+                else:
+                    fj = Kc * d ** n
+                sx += fj * c
+                sy += fj * s
+                nl += 1
+            cn = c * cd - s * sd
+            s = s * cd + c * sd
+            c = cn
+        return -sx, -sy, 0.0, nl
     for j in range(Z):
         r = x * c + y * s
         p = 2.0 * Aca * r + r * r + pz   # S^2 - A^2

@@ -1,4 +1,4 @@
-"""Command line: `gearnet info|modes|run|wind`.
+"""Command line: `gearnet info|modes|run|report|wind`.
 
 Imports stay light at module level (argparse, json, math, sys): the model, numpy and the unit
 registry are imported inside the commands so that `gearnet --help` does not pay for them.
@@ -16,7 +16,7 @@ import time
 from pathlib import Path
 
 METHODS = ("rk4", "DOP853", "Radau", "RK45", "LSODA")
-RESULT_SUFFIXES = (".npz",)  # `.rrd` will follow
+RESULT_SUFFIXES = (".rrd", ".npz")
 
 
 class UsageError(Exception):
@@ -212,9 +212,17 @@ def cmd_modes(args):
 # --- run -----------------------------------------------------------------------------------------
 
 def cmd_run(args):
-    t_end = _positive(args.t_end, "time", "--t-end")
-    dt = _positive(args.dt, "time", "--dt")
-    output_dt = _positive(args.output_dt, "time", "--output-dt")
+    out = Path(args.output) if args.output else Path.cwd() / (Path(args.file).stem + ".rrd")
+    if out.suffix.lower() not in RESULT_SUFFIXES:
+        raise UsageError(f"-o {out}: unsupported results format {out.suffix or '(no suffix)'!r}; "
+                         f"use {' or '.join(RESULT_SUFFIXES)}")
+    if not out.parent.is_dir():
+        raise UsageError(f"-o {out}: folder {out.parent} does not exist")
+    m = _load(args.file)
+    defaults = m.spec.run  # the assembly's `run:` section, SI
+    t_end = _positive(args.t_end, "time", "--t-end") if args.t_end else defaults["t_end"]
+    dt = _positive(args.dt, "time", "--dt") if args.dt else defaults["dt"]
+    output_dt = _positive(args.output_dt, "time", "--output-dt") if args.output_dt else defaults["output_dt"]
     if args.method == "rk4":
         if output_dt < dt * (1 - 1e-9):
             raise UsageError(f"--output-dt ({output_dt:g} s) must not be smaller than --dt ({dt:g} s)")
@@ -225,12 +233,6 @@ def cmd_run(args):
             raise UsageError(f"--t-end ({t_end:g} s) must be at least one step --dt ({dt:g} s)")
     elif t_end < output_dt:
         raise UsageError(f"--t-end ({t_end:g} s) must be at least one --output-dt ({output_dt:g} s)")
-    out = Path(args.output) if args.output else Path.cwd() / (Path(args.file).stem + ".npz")
-    if out.suffix.lower() not in RESULT_SUFFIXES:
-        raise UsageError(f"-o {out}: unsupported results format {out.suffix or '(no suffix)'!r}; "
-                         f"use {', '.join(RESULT_SUFFIXES)}")
-    if not out.parent.is_dir():
-        raise UsageError(f"-o {out}: folder {out.parent} does not exist")
 
     m = _load(args.file)
     progress = _progress_bar(sys.stderr) if (args.method == "rk4" and sys.stderr.isatty()) else None
@@ -242,7 +244,11 @@ def cmd_run(args):
             sys.stderr.write("\n")
             sys.stderr.flush()
     wall = time.perf_counter() - start
-    res.save(out)
+    if out.suffix.lower() == ".rrd":
+        from .sinks.rerun_sink import write_recording
+        write_recording(m, res, out)
+    else:
+        res.save(out)
     simulated = float(res.time[-1] - res.time[0]) if len(res.time) else 0.0
     rtf = simulated / wall if wall > 0 else float("inf")
     print(f"model:            {m.name} ({m.n_dofs} DOFs)")
@@ -253,7 +259,16 @@ def cmd_run(args):
     print(f"output samples:   {len(res.time)} (every {output_dt:g} s)")
     print(f"status:           {res.status}")
     print(f"saved:            {out}")
+    if res.status != "ok":
+        print(f"gearnet run: {res.status}; the results up to then are saved in {out}", file=sys.stderr)
     return 0 if res.status == "ok" else 1
+
+
+def cmd_report(args):
+    from .report import main_report
+    t_end = _positive(args.t_end, "time", "--t-end") if args.t_end else None
+    print(main_report(args.file, results_path=args.results, t_end=t_end))
+    return 0
 
 
 # --- wind ----------------------------------------------------------------------------------------
@@ -306,15 +321,22 @@ def build_parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("run", help="simulate from the static equilibrium and save the results")
     s.add_argument("file", help="drivetrain YAML")
-    s.add_argument("--t-end", default="1.0", metavar="T", help="end time (default 1.0 s; units allowed: '50 ms')")
-    s.add_argument("--dt", default="1e-5", metavar="DT", help="rk4 step (default 1e-5 s)")
-    s.add_argument("--output-dt", default="1e-4", metavar="DT",
-                   help="output interval (default 1e-4 s; a multiple of --dt for rk4)")
+    s.add_argument("--t-end", default=None, metavar="T",
+                   help="end time (default: the assembly's run.t_end, else 1 s; units allowed: '50 ms')")
+    s.add_argument("--dt", default=None, metavar="DT", help="rk4 step (default: run.dt, else 1e-5 s)")
+    s.add_argument("--output-dt", default=None, metavar="DT",
+                   help="output interval (default: run.output_dt, else 1e-4 s; a multiple of --dt for rk4)")
     s.add_argument("--method", choices=METHODS, default="rk4",
                    help="rk4 (compiled fixed step) or a scipy solve_ivp method")
     s.add_argument("-o", "--output", default=None, metavar="PATH",
-                   help="results file (default <yaml stem>.npz in the current folder)")
+                   help="results file: .rrd (Rerun recording, the default <yaml stem>.rrd in the current folder) or .npz")
     s.set_defaults(func=cmd_run)
+
+    s = sub.add_parser("report", help="compare a model's run with its published reference values and findings")
+    s.add_argument("file", help="drivetrain YAML with a `reference:` section")
+    s.add_argument("--results", default=None, metavar="NPZ", help="use saved results instead of simulating")
+    s.add_argument("--t-end", default=None, metavar="T", help="simulated time (default: the assembly's run.t_end)")
+    s.set_defaults(func=cmd_report)
 
     s = sub.add_parser("wind", help="turbulent wind speed time series to CSV")
     s.add_argument("--mean", required=True, metavar="V", help="mean wind speed at hub height ('11 m/s')")

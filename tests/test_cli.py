@@ -111,11 +111,10 @@ def test_modes_json(capsys):
 
 # --- run -----------------------------------------------------------------------------------------
 
-def test_run_writes_npz(capsys, tmp_path, monkeypatch):
-    monkeypatch.chdir(tmp_path)
-    code, out, err = run_cli(capsys, "run", LIN_PARKER, "--t-end", "2 ms", "--dt", 1e-5)
+def test_run_writes_npz(capsys, tmp_path):
+    path = tmp_path / "lin_parker_1999.npz"
+    code, out, err = run_cli(capsys, "run", LIN_PARKER, "--t-end", "2 ms", "--dt", 1e-5, "-o", path)
     assert code == 0, err
-    path = tmp_path / "lin_parker_1999.npz"  # default: <yaml stem>.npz in the current folder
     assert path.exists()
     with np.load(path) as z:
         assert {"time", "dof_names", "q", "v"} <= set(z.files)
@@ -138,11 +137,19 @@ def test_run_output_path_and_adaptive(capsys, tmp_path):
 
 
 def test_run_rejects_other_suffix(capsys, tmp_path):
-    target = tmp_path / "r.rrd"
+    target = tmp_path / "r.csv"
     code, out, err = run_cli(capsys, "run", LIN_PARKER, "--t-end", 2e-3, "-o", target)
     assert code == 2
-    assert ".rrd" in err and len(err.strip().splitlines()) == 1
+    assert ".csv" in err and ".rrd" in err and len(err.strip().splitlines()) == 1
     assert not target.exists()
+
+
+def test_run_default_is_a_recording_with_the_assembly_run_defaults(capsys, tmp_path, monkeypatch):
+    pytest.importorskip("gearnet.sinks.rerun_sink")
+    monkeypatch.chdir(tmp_path)
+    code, out, err = run_cli(capsys, "run", LIN_PARKER, "--t-end", "2 ms")
+    assert code == 0, err
+    assert (tmp_path / "lin_parker_1999.rrd").stat().st_size > 0
 
 
 @pytest.mark.parametrize("args, word", [

@@ -24,9 +24,9 @@ FLANK_TOL = 1e-9  # N: a mesh force below minus this is carried by the other fla
 class Model:
     """One drivetrain, assembled and compiled. Immutable; runs keep their own state."""
 
-    def __init__(self, spec: Spec):
+    def __init__(self, spec: Spec, errors: list | None = None):
         self.spec = spec
-        self.graph = validate(spec)
+        self.graph = validate(spec, errors)
         self.speeds = nominal_speeds(spec)
         self.layout = Layout(spec.bodies, self.speeds)
         self.compiled = self._compile_with_loaded_flanks()
@@ -117,5 +117,10 @@ class Model:
 
 
 def load(source) -> Model:
-    """Assemble a drivetrain from a YAML file (or a dict with the same layout)."""
-    return Model(load_spec(source))
+    """Assemble a drivetrain from a YAML file (or a dict with the same layout).
+
+    Every problem in the file is reported at once (SpecErrors), parse and graph problems alike.
+    """
+    errors: list = []
+    spec = load_spec(source, errors=errors)
+    return Model(spec, errors)

@@ -14,19 +14,22 @@ from ..errors import SpecError, SpecErrors
 from .layout import GROUND
 
 
-def build_graph(spec) -> nx.MultiGraph:
+def build_graph(spec, connectors=None) -> nx.MultiGraph:
     g = nx.MultiGraph(name=spec.name)
     g.add_node(GROUND, kind="Ground")
     for name, body in spec.bodies.items():
         g.add_node(name, kind=body.kind, dofs=body.dofs)
-    for name, con in spec.connectors.items():
+    for name, con in (spec.connectors if connectors is None else connectors).items():
         a, b = con.ports
         g.add_edge(a, b, key=name, kind=con.type_name)
     return g
 
 
 def _err(spec, name, key, message):
+    """A SpecError at `key` of the component's mapping, or at its name when key is None."""
     where = spec.where.get(name)
+    if key is None and name in spec.name_where:
+        return SpecError(message, *spec.name_where[name])
     if where is None:
         return SpecError(message, spec.file, None, f"{name}.{key}" if key else name)
     if key and key in where:
@@ -34,35 +37,42 @@ def _err(spec, name, key, message):
     return where.error_here(f"{key}: {message}" if key else message)
 
 
-def validate(spec) -> nx.MultiGraph:
-    errors = []
+def validate(spec, errors: list | None = None) -> nx.MultiGraph:
+    """The component graph; every problem found (and those in `errors`) raised together."""
+    errors = [] if errors is None else errors
     bodies = spec.bodies
+    valid = {}
     for name, con in spec.connectors.items():
         port_keys = ("body", "other") if isinstance(con, (Bearing, RollingBearing)) else ("between", "between")
+        bad = False
         for port, key in zip(con.ports, port_keys):
             if port != GROUND and port not in bodies:
+                bad = True
+                if port in spec.failed:
+                    continue  # its own error is reported already
                 import difflib
                 near = difflib.get_close_matches(port, list(bodies), n=1)
                 hint = f" (did you mean {near[0]!r}?)" if near else ""
                 errors.append(_err(spec, name, key, f"unknown body {port!r}{hint}"))
-        if any(p != GROUND and p not in bodies for p in con.ports):
+        if bad:
             continue
+        valid[name] = con
         errors += _check_connector(spec, name, con)
     for name, ld in spec.loads.items():
         if ld.body not in bodies:
-            errors.append(_err(spec, name, "body", f"unknown body {ld.body!r}"))
+            if ld.body not in spec.failed:
+                errors.append(_err(spec, name, "body", f"unknown body {ld.body!r}"))
         elif "theta" not in bodies[ld.body].dofs:
             errors.append(_err(spec, name, "body", f"body {ld.body!r} has no theta DOF for a torque"))
     for name, body in bodies.items():
         if body.eccentricity and body.frame is not None:
             errors.append(_err(spec, name, "eccentricity", "unbalance is modelled for bodies in fixed axes only"))
-    if spec.input_speed is not None and spec.input_speed[0] not in bodies:
+    if spec.input_speed is not None and spec.input_speed[0] not in bodies and spec.input_speed[0] not in spec.failed:
         errors.append(spec.where["<speed>"].error("body", f"unknown body {spec.input_speed[0]!r}"))
-    if errors:
-        raise SpecErrors(errors)
-    g = build_graph(spec)
+    g = build_graph(spec, valid)
+    connected = {p for con in spec.connectors.values() for p in con.ports}  # incl. connectors that failed checks
     for name in bodies:
-        if g.degree(name) == 0:
+        if g.degree(name) == 0 and name not in connected:
             errors.append(_err(spec, name, None, "body is connected to nothing"))
     if errors:
         raise SpecErrors(errors)

@@ -62,4 +62,8 @@ def nominal_speeds(spec) -> dict:
             raise SpecErrors([where.error("body", f"the input speed does not determine the speed of "
                                                   f"{', '.join(loose[:5])}{' ...' if len(loose) > 5 else ''}: "
                                                   "fix a member (torsional support to ground) or connect it")])
+    # Least squares leaves held members at ~1e-14 rad/s: snap them to exactly 0 (a spurious speed
+    # would switch on gyroscopic terms and flip phasing signs).
+    scale = np.abs(omega).max(initial=0.0)
+    omega[np.abs(omega) <= 1e-12 * scale] = 0.0
     return {n: float(omega[col[n]]) for n in names}

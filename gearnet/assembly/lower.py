@@ -143,6 +143,11 @@ def lower(spec, layout: Layout, sigmas: dict) -> CompiledModel:
                 rb_row_dof[b, c, slot], rb_row_w[b, c, slot] = i, v
                 B[c, i] = v
         rolling[name] = (B, rb)
+        w = layout.frame_speed(rb.body)
+        if w and rb.other == GROUND and rb.damping_radial:
+            # the damper acts on the inertial relative velocity R (d' + w J d): -c w J d in the frame
+            J = np.array([[0.0, -1.0], [1.0, 0.0]])
+            K += B[:2].T @ (rb.damping_radial * w * J) @ B[:2]
         cage_rel = rb.cage_speed(layout) - layout.frame_speed(rb.body)
         rb_par[b] = pack_rb_par(rb.hertz_constant(), rb.exponent, rb.clearance, rb.contact_angle,
                                 rb.curvature_centre_distance(), cage_rel, rb.cage_phase, rb.damping_radial,
@@ -223,37 +228,29 @@ def lower(spec, layout: Layout, sigmas: dict) -> CompiledModel:
 
 
 def _planet_preload(spec, layout, K):
-    """Geometric stiffness of the steady centrifugal load m Omega^2 p that a bearing to its
-    carrier holds on a body at p in the carrier frame (a planet).
+    """Geometric stiffness of the steady centrifugal preload of a planet's bearing.
 
-    The preload P0 = -m Omega^2 p on the planet turns with the carrier's rotation theta_c:
-    planet += theta_c z x P0, carrier -= theta_c z x P0, carrier moment -= u_c x P0 (+ terms that
-    cancel). Without it the linearised -m Omega^2 softening makes a rigid rotation of the stage
-    look unstable (eigenvalue about -m Omega^2 / J-ish instead of 0).
+    In the carrier frame the bearing of a planet at p carries P = m Omega^2 p k / (k - m Omega^2)
+    (the planet sits out by P / k). The pin's position R(theta_c) p turns with the carrier, so the
+    bearing's potential 1/2 k |r - s|^2 has the second derivative k |p|^2 + P . p in theta_c: the
+    second term, K[theta_c, theta_c] += P . p, is what keeps a rigid rotation of a spinning stage
+    neutral against the -m Omega^2 softening (the Hessian of the potential; no cross terms).
     """
     for con in spec.connectors.values():
         if not isinstance(con, (Bearing, RollingBearing)) or con.other == GROUND:
             continue
-        planet, carrier = layout.bodies[con.body], layout.bodies[con.other]
+        planet = layout.bodies[con.body]
         w = layout.frame_speed(con.body)
-        if not w or planet.frame != con.other or not any(planet.position) or "x" not in planet.dofs:
+        it_c = layout.dof(con.other, "theta")
+        if not w or it_c is None or planet.frame != con.other or not any(planet.position):
             continue
         p = np.asarray(planet.position, float)
-        zxP0 = -planet.mass * w * w * np.array([-p[1], p[0]])  # z x P0
-        back = rot(-planet.axis_angle)
-        it_c = layout.dof(con.other, "theta")
-        if it_c is not None:
-            loc = back @ zxP0
-            K[layout.dof(con.body, "x"), it_c] -= loc[0]  # K carries -force
-            K[layout.dof(con.body, "y"), it_c] -= loc[1]
-            if "x" in carrier.dofs:
-                K[layout.dof(con.other, "x"), it_c] += zxP0[0]
-                K[layout.dof(con.other, "y"), it_c] += zxP0[1]
-        if it_c is not None and "x" in carrier.dofs:
-            P0 = -planet.mass * w * w * p
-            # moment -(u_c x P0)_z = -(u_cx P0_y - u_cy P0_x) on the carrier
-            K[it_c, layout.dof(con.other, "x")] += P0[1]
-            K[it_c, layout.dof(con.other, "y")] -= P0[0]
+        m_w2 = planet.mass * w * w
+        k = con.stiffness.get("x", 0.0) if isinstance(con, Bearing) else math.inf
+        if isinstance(con, Bearing) and not k > m_w2:
+            continue  # no radial stiffness to hold the planet: no preload to speak of
+        factor = 1.0 if math.isinf(k) else k / (k - m_w2)
+        K[it_c, it_c] += m_w2 * factor * float(p @ p)
 
 
 def mesh_phase(mesh: Mesh, layout: Layout) -> float:

@@ -49,6 +49,8 @@ class Spec:
     input_speed: tuple | None = None  # (body, rad/s)
     gravity: float = 9.81  # 0 when off
     where: dict = field(default_factory=dict)  # component name -> LocatedMap it came from
+    name_where: dict = field(default_factory=dict)  # component name -> (file, line, key) of the name itself
+    failed: set = field(default_factory=set)  # names written but not built (their errors are reported)
     description: str = ""
     run: dict = field(default_factory=dict)  # default run settings (t_end, dt, output_dt, spectrum_skip), SI
     reference: dict = field(default_factory=dict)  # published values to compare with (see gearnet.report)
@@ -87,8 +89,13 @@ class Library:
         return merged
 
 
-def load_spec(source, file: str | None = None) -> Spec:
-    """Parse a drivetrain from a YAML path or a Python dict into component objects."""
+def load_spec(source, file: str | None = None, errors: list | None = None) -> Spec:
+    """Parse a drivetrain from a YAML path or a Python dict into component objects.
+
+    With `errors` given, problems are appended to it and the spec of what did parse is returned
+    (so that graph validation can report its own problems too); otherwise they are raised.
+    """
+    collect = errors is not None
     if isinstance(source, (str, os.PathLike)):
         file = str(source)
         doc = load_yaml(file)
@@ -97,7 +104,7 @@ def load_spec(source, file: str | None = None) -> Spec:
         doc = located_from_python(source, file)
     if not isinstance(doc, LocatedMap):
         raise SpecErrors([SpecError("expected a mapping at the top of the file", file, 1)])
-    errors: list = []
+    errors = errors if collect else []
     for key in doc:
         if key not in TOP_KEYS:
             errors.append(doc.error(key, f"unknown top-level key; expected one of {', '.join(sorted(TOP_KEYS))}"))
@@ -110,13 +117,17 @@ def load_spec(source, file: str | None = None) -> Spec:
                 gravity=opts.get("gravity_acceleration", 9.81) if opts.get("gravity", True) else 0.0)
     default_dofs = opts.get("dofs", ("x", "y", "z", "theta"))
 
-    def add(kind, table, name, obj, where):
+    def add(kind, table, name, obj, where, name_at):
+        """name_at: (file, line, key) where the name is written."""
         if name in spec.bodies or name in spec.connectors or name in spec.loads or name == GROUND:
-            errors.append(where.error_here(f"duplicate name {name!r}"))
+            errors.append(SpecError(f"duplicate name {name!r}", *name_at))
             return
-        if obj is not None:
-            table[name] = obj
-            spec.where[name] = where
+        if obj is None:
+            spec.failed.add(name)
+            return
+        table[name] = obj
+        spec.where[name] = where
+        spec.name_where[name] = name_at
 
     bodies = _map(doc, "bodies", errors)
     for name, raw in bodies.items():
@@ -125,13 +136,16 @@ def load_spec(source, file: str | None = None) -> Spec:
             errors.append(bodies.error(name, "expected a mapping"))
             continue
         if body_spec is None:
+            spec.failed.add(name)
             continue
         type_name = body_spec.get("type")
         if type_name not in BODY_TYPES:
             errors.append(body_spec.error("type" if "type" in body_spec else "part",
                                           f"unknown body type {type_name!r}; one of {', '.join(BODY_TYPES)}"))
+            spec.failed.add(name)
             continue
-        add("body", spec.bodies, name, body_from_spec(type_name, name, body_spec, errors, default_dofs), body_spec)
+        add("body", spec.bodies, name, body_from_spec(type_name, name, body_spec, errors, default_dofs), body_spec,
+            bodies.where(name))
 
     stages = _map(doc, "stages", errors)
     for stage_name, raw in stages.items():
@@ -143,13 +157,15 @@ def load_spec(source, file: str | None = None) -> Spec:
             continue
         made = expand_planetary(stage_name, raw, library, errors, default_dofs)
         if made is None:
+            spec.failed.update(f"{stage_name}.{m}" for m in ("sun", "ring", "carrier"))
+            spec.failed.update(f"{stage_name}.planet{k + 1}" for k in range(64))
             continue
         info, new_bodies, new_connectors = made
         spec.stages[stage_name] = info
         for name, (obj, where) in new_bodies.items():
-            add("body", spec.bodies, name, obj, where)
+            add("body", spec.bodies, name, obj, where, stages.where(stage_name))
         for name, (obj, where) in new_connectors.items():
-            add("connector", spec.connectors, name, obj, where)
+            add("connector", spec.connectors, name, obj, where, stages.where(stage_name))
 
     connectors = _map(doc, "connectors", errors)
     for name, raw in connectors.items():
@@ -157,15 +173,17 @@ def load_spec(source, file: str | None = None) -> Spec:
         if con_spec is None:
             if raw is not None and not isinstance(raw, LocatedMap):
                 errors.append(connectors.error(name, "expected a mapping"))
+            spec.failed.add(name)
             continue
-        add("connector", spec.connectors, name, connector_from_spec(name, con_spec, errors), con_spec)
+        add("connector", spec.connectors, name, connector_from_spec(name, con_spec, errors), con_spec,
+            connectors.where(name))
 
     loads = _map(doc, "loads", errors)
     for name, raw in loads.items():
         if not isinstance(raw, LocatedMap):
             errors.append(loads.error(name, "expected a mapping"))
             continue
-        add("load", spec.loads, name, load_from_spec(name, raw, errors), raw)
+        add("load", spec.loads, name, load_from_spec(name, raw, errors), raw, loads.where(name))
 
     if "speed" in doc:
         sp = read_params(_map(doc, "speed", errors), SPEED_PARAMS, errors)
@@ -174,7 +192,7 @@ def load_spec(source, file: str | None = None) -> Spec:
             spec.where["<speed>"] = doc["speed"]
     spec.run = read_params(_map(doc, "run", errors), RUN_PARAMS, errors)
     spec.reference = _plain(_map(doc, "reference", errors))
-    if errors:
+    if errors and not collect:
         raise SpecErrors(errors)
     return spec
 

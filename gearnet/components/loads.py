@@ -279,7 +279,8 @@ def lower_loads(loads: list, speeds: dict) -> LoweredLoads:
             grid = np.arange(t0, t1 + 0.5 * dt, dt)
             p = np.zeros_like(grid)
             const_power = sum(mean[o.name] * speeds.get(o.body, 0.0) for o in loads
-                              if isinstance(o, Torque) and o.value is not None)
+                              if (isinstance(o, Torque) and o.value is not None)
+                              or (isinstance(o, GeneratorTorque) and o.k is not None))
             for name, body, s0, sdt, vals in varying:
                 p += np.interp(grid, s0 + sdt * np.arange(len(vals)), vals) * speeds.get(body, 0.0)
             varying.append((ld.name, ld.body, t0, dt, -(p + const_power) / w))

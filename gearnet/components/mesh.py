@@ -29,7 +29,7 @@ class Mesh:
     damping: float | None = None  # N s/m; None: from damping_ratio
     damping_ratio: float = 0.05
     center_line_angle: float = 0.0  # direction of the line from gear i to gear j (ring to planet if internal)
-    flank: int = 0  # +1/-1; 0: from the transmitted torque (static solution), +1 if unloaded
+    flank: int = 0  # +1/-1; 0: from the transmitted torque (static solution); unloaded +1 external, -1 internal
     varying: str = "constant"  # constant | rectangular | fourier
     fourier: list | None = None
     double_to_single: float = 2.0
@@ -120,64 +120,6 @@ class Mesh:
             return geo.stiffness_table("fourier", n_points, fourier=self.fourier)
         return geo.stiffness_table("rectangular", n_points, eps_alpha=self.contact_ratio(layout),
                                    double_to_single=self.double_to_single, edge_width=self.edge_width)
-
-    # --- the force law, evaluated directly (reference path and unit tests) ----------------
-    def transmission_error(self, layout: Layout, t: float):
-        """(e, e') at time t."""
-        f = self.mesh_frequency(layout)
-        arg = 2 * math.pi * (f * t - self.phase) + self.te_phase
-        return (self.te_mean + self.te_amplitude * math.sin(arg),
-                self.te_amplitude * 2 * math.pi * f * math.cos(arg))
-
-    def stiffness_at(self, layout: Layout, t: float, table: np.ndarray) -> float:
-        tau = self.mesh_frequency(layout) * t - self.phase
-        tau -= math.floor(tau)
-        x = tau * len(table)
-        i0 = int(x)
-        fr = x - i0
-        return self.mean_stiffness(layout) * (table[i0 % len(table)] * (1 - fr) + table[(i0 + 1) % len(table)] * fr)
-
-    def force(self, delta: float, ddelta: float, k: float, c: float) -> float:
-        """F = k g(delta) + c delta'; no damping while the teeth are apart."""
-        b = self.backlash
-        if b == 0.0:
-            return k * delta + c * ddelta
-        if delta > b:
-            return k * (delta - b) + c * ddelta
-        if delta < -b:
-            return k * (delta + b) + c * ddelta
-        return 0.0
-
-    def port_forces(self, layout: Layout, q, v, t, table) -> dict:
-        """Generalised forces {dof index: force} from the geometric law (vectors, not the row)."""
-        n, rho_i, rho_j, axial = self.vectors(layout)
-        def point(body, x, rho):
-            rx, ry = layout.point_rows(body, (0.0, 0.0))
-            u = np.array([sum(c * x[k] for k, c in rx.items()), sum(c * x[k] for k, c in ry.items())])
-            it, iz = layout.dof(body, "theta"), layout.dof(body, "z")
-            th = x[it] if it is not None else 0.0
-            zz = x[iz] if iz is not None else 0.0
-            return u + th * np.array([-rho[1], rho[0]]), zz
-        (pi_q, zi_q), (pj_q, zj_q) = point(self.gear_i, q, rho_i), point(self.gear_j, q, rho_j)
-        (pi_v, zi_v), (pj_v, zj_v) = point(self.gear_i, v, rho_i), point(self.gear_j, v, rho_j)
-        e, de = self.transmission_error(layout, t)
-        delta = n @ (pi_q - pj_q) + axial * (zi_q - zj_q) - e
-        ddelta = n @ (pi_v - pj_v) + axial * (zi_v - zj_v) - de
-        F = self.force(delta, ddelta, self.stiffness_at(layout, t, table), self.damping_coefficient(layout))
-        out = {}
-        for sign, body, rho in ((-1.0, self.gear_i, rho_i), (1.0, self.gear_j, rho_j)):
-            fvec = sign * F * n  # force on this gear in the frame
-            rx, ry = layout.point_rows(body, (0.0, 0.0))
-            for k, c in rx.items():
-                out[k] = out.get(k, 0.0) + c * fvec[0]
-            for k, c in ry.items():
-                out[k] = out.get(k, 0.0) + c * fvec[1]
-            it, iz = layout.dof(body, "theta"), layout.dof(body, "z")
-            if it is not None:
-                out[it] = out.get(it, 0.0) + rho[0] * fvec[1] - rho[1] * fvec[0]
-            if iz is not None:
-                out[iz] = out.get(iz, 0.0) + sign * F * axial
-        return out
 
 
 MESH_PARAMS = {

@@ -3,7 +3,7 @@
 folded into the stiffness and damping matrices once (DESIGN.md lesson 4).
 
 Bearing (MODEL.md section 3): d = inner minus outer displacement at the inner body's centre, in
-the inner body's axes; the force on the inner body is F = -K d - C d', and +F on the outer body.
+the inner body's axes; the force on the inner body is F = -K d - C d', the reaction -F on the outer.
 """
 from __future__ import annotations
 

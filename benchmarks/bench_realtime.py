@@ -1,0 +1,51 @@
+"""Real-time factor of the wind turbine gearbox (simulated seconds per wall-clock second, one
+core) at the default step, with the compiled RK4 and with scipy's solve_ivp over the same
+compiled right-hand side. Prints figures; asserts nothing. Target: >= 1 at dt = 1e-5 s.
+
+    python benchmarks/bench_realtime.py [--t-end 2]
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from pathlib import Path
+
+os.environ.setdefault("NUMBA_NUM_THREADS", "1")
+
+import gearnet  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--model", default=str(ROOT / "assemblies/ren2015_wind_turbine.yaml"))
+    ap.add_argument("--t-end", type=float, default=2.0, help="simulated seconds for the RK4 run")
+    ap.add_argument("--ivp-t-end", type=float, default=0.05, help="simulated seconds for solve_ivp")
+    args = ap.parse_args(argv)
+    model = gearnet.load(args.model)
+    dt = model.spec.run.get("dt", 1e-5)
+    output_dt = model.spec.run.get("output_dt", 1e-4)
+    model.simulate(10 * dt, dt=dt, output_dt=dt)  # compile / load the kernels from the cache
+    rows = []
+    t = time.perf_counter()
+    model.simulate(args.t_end, dt=dt, output_dt=output_dt)
+    wall = time.perf_counter() - t
+    rows.append((f"compiled RK4, dt = {dt:g} s", args.t_end, wall))
+    for method in ("DOP853", "Radau"):
+        t = time.perf_counter()
+        model.simulate(args.ivp_t_end, output_dt=output_dt, method=method, rtol=1e-6, atol=1e-9)
+        wall = time.perf_counter() - t
+        rows.append((f"solve_ivp {method} (rtol 1e-6)", args.ivp_t_end, wall))
+    print(f"{model.name}: {model.n_dofs} DOF, {len(model.compiled.meshes.names)} meshes, "
+          f"{len(model.compiled.rolling)} rolling bearings ({int(model.compiled.kernel.rb_int.sum())} elements)")
+    print(f"{'integrator':34s} {'simulated (s)':>13s} {'wall (s)':>9s} {'real-time factor':>17s}")
+    for name, sim, wall in rows:
+        print(f"{name:34s} {sim:13.3f} {wall:9.2f} {sim / wall:17.3f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

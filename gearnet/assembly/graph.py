@@ -72,7 +72,7 @@ def validate(spec, errors: list | None = None) -> nx.MultiGraph:
     g = build_graph(spec, valid)
     connected = {p for con in spec.connectors.values() for p in con.ports}  # incl. connectors that failed checks
     for name in bodies:
-        if g.degree(name) == 0 and name not in connected:
+        if g.degree(name) == 0 and name not in connected and name not in spec.failed_ports:
             errors.append(_err(spec, name, None, "body is connected to nothing"))
     if errors:
         raise SpecErrors(errors)

@@ -51,6 +51,7 @@ class Spec:
     where: dict = field(default_factory=dict)  # component name -> LocatedMap it came from
     name_where: dict = field(default_factory=dict)  # component name -> (file, line, key) of the name itself
     failed: set = field(default_factory=set)  # names written but not built (their errors are reported)
+    failed_ports: set = field(default_factory=set)  # bodies named by connectors that were not built
     description: str = ""
     run: dict = field(default_factory=dict)  # default run settings (t_end, dt, output_dt, spectrum_skip), SI
     reference: dict = field(default_factory=dict)  # published values to compare with (see gearnet.report)
@@ -173,10 +174,16 @@ def load_spec(source, file: str | None = None, errors: list | None = None) -> Sp
         if con_spec is None:
             if raw is not None and not isinstance(raw, LocatedMap):
                 errors.append(connectors.error(name, "expected a mapping"))
+            else:
+                spec.failed_ports.update(raw[k] for k in ("body", "other") if isinstance(raw.get(k), str))
             spec.failed.add(name)
             continue
-        add("connector", spec.connectors, name, connector_from_spec(name, con_spec, errors), con_spec,
-            connectors.where(name))
+        con = connector_from_spec(name, con_spec, errors)
+        if con is None:
+            pair = con_spec.get("between")
+            spec.failed_ports.update(p for p in (pair if isinstance(pair, list) else []) if isinstance(p, str))
+            spec.failed_ports.update(con_spec[k] for k in ("body", "other") if isinstance(con_spec.get(k), str))
+        add("connector", spec.connectors, name, con, con_spec, connectors.where(name))
 
     loads = _map(doc, "loads", errors)
     for name, raw in loads.items():

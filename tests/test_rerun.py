@@ -1,0 +1,317 @@
+"""Rerun recording of a run (gearnet.sinks.rerun_sink): written atomically, read back with
+rerun.chunk.RrdReader, and (when a software Vulkan driver is installed) opened in the real viewer.
+
+The DOF series must come back bit for bit equal to results.q times the display factor of the
+unit in the series name (the same float64 multiplication); times as integer nanoseconds.
+"""
+from __future__ import annotations
+
+import importlib.util
+import os
+import shutil
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+rr = pytest.importorskip("rerun")
+from rerun.chunk import RrdReader  # noqa: E402
+
+import gearnet  # noqa: E402
+from gearnet.sinks import rerun_sink  # noqa: E402
+from gearnet.sinks.rerun_sink import unit_factor, write_recording  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+MODEL_YAML = ROOT / "assemblies" / "three_stage_linear.yaml"
+LVP_ICD = "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
+T_END, DT, OUTPUT_DT = 0.2, 1e-5, 1e-4
+
+
+@pytest.fixture(scope="module")
+def run():
+    m = gearnet.load(MODEL_YAML)
+    return m, m.simulate(T_END, dt=DT, output_dt=OUTPUT_DT)
+
+
+@pytest.fixture(scope="module")
+def recording(run, tmp_path_factory):
+    m, r = run
+    folder = tmp_path_factory.mktemp("rrd")
+    path = folder / "three_stage.rrd"
+    t0 = time.perf_counter()
+    out = write_recording(m, r, path)
+    seconds = time.perf_counter() - t0
+    print(f"\nwrite_recording: {seconds:.3f} s, {path.stat().st_size / 1e6:.2f} MB")
+    return path, out, seconds
+
+
+@pytest.fixture(scope="module")
+def reader(recording):
+    return RrdReader(recording[0])
+
+
+@pytest.fixture(scope="module")
+def store(reader):
+    return reader.store()
+
+
+# --- reading helpers -------------------------------------------------------------------------
+
+def _batches(store, entity, component):
+    out = []
+    for chunk in store.stream().filter(content=entity, components=component).to_chunks():
+        rb = chunk.to_record_batch()
+        if component in rb.schema.names:
+            out.append(rb)
+    return out
+
+
+def _static_value(store, entity, component):
+    """The instances of the component's last row."""
+    rbs = _batches(store, entity, component)
+    assert rbs, f"no {component} on {entity}"
+    return rbs[-1].column(component).to_pylist()[-1]
+
+
+def _scalars(store, entity):
+    """(time ns int64 (n,), values (n, k)) sorted by time."""
+    times, values = [], []
+    for rb in _batches(store, entity, "Scalars:scalars"):
+        times.append(rb.column("time").cast("int64").to_numpy())
+        values += rb.column("Scalars:scalars").to_pylist()
+    t = np.concatenate(times)
+    v = np.array(values, dtype=np.float64)
+    order = np.argsort(t, kind="stable")
+    return t[order], v[order]
+
+
+def _short(name, stage):
+    return name[len(stage) + 1:] if stage and name.startswith(stage + ".") else name
+
+
+def _body_entity(m, body):
+    stage = m.spec.bodies[body].stage
+    return f"/dofs/{stage or 'shafts'}/{_short(body, stage)}"
+
+
+def _spectrum_bodies(m):
+    return [n for n, b in m.spec.bodies.items()
+            if b.kind in ("Sun", "Planet", "Gear")]
+
+
+# --- file ------------------------------------------------------------------------------------
+
+def test_written_atomically(recording):
+    path, out, seconds = recording
+    assert out == path and path.is_file() and path.stat().st_size > 0
+    assert sorted(p.name for p in path.parent.iterdir()) == [path.name]  # no temporary left over
+
+
+def test_interrupted_write_leaves_nothing(run, tmp_path, monkeypatch):
+    m, r = run
+    path = tmp_path / "keep.rrd"
+    path.write_bytes(b"previous")
+
+    def interrupt(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(rerun_sink, "_log_orbits", interrupt)
+    with pytest.raises(KeyboardInterrupt):
+        write_recording(m, r, path)
+    assert path.read_bytes() == b"previous"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["keep.rrd"]
+
+
+def test_one_recording_and_a_blueprint(reader):
+    recs = reader.recordings()
+    assert len(recs) == 1 and recs[0].application_id == "gearnet"
+    assert len(reader.blueprints()) == 1
+
+
+# --- entities --------------------------------------------------------------------------------
+
+def test_entity_paths(run, store):
+    m, r = run
+    paths = set(store.schema().entity_paths())
+    expected = {"/info", "/graph"}
+    bodies = {name.rsplit(".", 1)[0] for name in r.dof_names}
+    expected |= {_body_entity(m, b) for b in bodies}
+    assert len({_body_entity(m, b) for b in bodies}) == len(bodies)  # one entity per body
+    for name in r.mesh_names:
+        stage = m.spec.bodies[m.spec.connectors[name].gear_i].stage
+        expected |= {f"/meshes/{kind}/{stage or 'parallel'}/{_short(name, stage)}" for kind in ("force", "dte")}
+    for name in r.channels:
+        expected.add(f"/channels/{name}")
+    for body in _spectrum_bodies(m):
+        stage = m.spec.bodies[body].stage
+        base = f"/{stage or 'shafts'}/{_short(body, stage)}"
+        expected |= {f"/spectra{base}/{d}" for d in ("x", "y", "theta", "peaks")}
+        expected |= {f"/orbits{base}/path", f"/orbits{base}/now", f"/schematic{base}", f"/schematic{base}/mark"}
+    for name, con in m.spec.connectors.items():
+        if type(con).__name__ == "Shaft":
+            expected |= {f"/spectra/shaft_torques/{name}/torque", f"/spectra/shaft_torques/{name}/peaks"}
+    for st in m.spec.stages.values():
+        expected |= {f"/schematic/{st.name}/{_short(st.ring, st.name)}",
+                     f"/schematic/{st.name}/{_short(st.carrier, st.name)}/mark"}
+    missing = expected - paths
+    assert not missing, sorted(missing)
+    supports = [p for p in paths if p.startswith("/supports/")]
+    assert len(supports) == len(r.support_force)
+
+
+def test_dof_values_bit_equal(run, store):
+    m, r = run
+    t_ns = np.rint(r.time * 1e9).astype(np.int64)
+    seen = set()
+    for body in {name.rsplit(".", 1)[0] for name in r.dof_names}:
+        entity = _body_entity(m, body)
+        names = _static_value(store, entity, "SeriesLines:names")
+        t, v = _scalars(store, entity)
+        assert np.array_equal(t, t_ns)
+        assert v.shape == (len(r.time), len(names))
+        for k, label in enumerate(names):
+            dof, unit = label[:-1].split(" [")
+            j = r.dof_names.index(dof)
+            assert unit == "um" if not dof.endswith(".theta") else unit in ("urad", "mrad")
+            assert np.array_equal(v[:, k], r.q[:, j] * unit_factor(label)), label
+            seen.add(dof)
+        assert _static_value(store, entity, "SeriesLines:aggregation_policy") is not None
+    assert seen == set(r.dof_names)
+
+
+def test_mesh_channels_and_supports(run, store):
+    m, r = run
+    t, v = _scalars(store, "/meshes/force/parallel/mesh12")
+    assert np.array_equal(v[:, 0], r.mesh(("mesh12")) * 1e-3)
+    t, v = _scalars(store, "/meshes/dte/stage1/sun_planet2")
+    assert np.array_equal(v[:, 0], r.mesh_dte[:, r.mesh_names.index("stage1.sun_planet2")] * 1e6)
+    for name, values in r.channels.items():
+        t, v = _scalars(store, f"/channels/{name}")
+        assert np.array_equal(v[:, 0], values)
+    t, v = _scalars(store, "/supports/stage1/ring_support")
+    assert v.shape == r.support_force["stage1.ring_support"].shape
+    assert np.array_equal(v, r.support_force["stage1.ring_support"] * 1e-3)
+
+
+def test_spectra_on_a_hz_axis_with_peak_tables(run, store):
+    spectrum = pytest.importorskip("gearnet.analysis.spectrum")
+    m, r = run
+    j = r.dof_names.index("stage1.sun.x")
+    i0 = int(round(0.1 * T_END / OUTPUT_DT))  # default skip: the first 10 % of the run
+    f, a = spectrum.amplitude_spectrum(r.q[i0:, j] * 1e6, OUTPUT_DT, detrend="linear")
+    got_a = np.asarray(_static_value(store, "/spectra/stage1/sun/x", "BarChart:values")[0]["buffer"])
+    got_f = np.asarray(_static_value(store, "/spectra/stage1/sun/x", "BarChart:abscissa")[0]["buffer"])
+    assert got_f.shape == f.shape and np.allclose(got_f, f, rtol=0, atol=1e-9)
+    assert np.allclose(got_a, a, rtol=1e-12, atol=0)
+    text = _static_value(store, "/spectra/stage1/sun/peaks", "TextDocument:text")[0]
+    assert "| frequency (Hz) | amplitude | label |" in text and "f_" in text
+    assert "### stage1.sun.theta [urad]" in text
+    torque = _static_value(store, "/spectra/shaft_torques/intermediate_shaft/peaks", "TextDocument:text")[0]
+    assert "intermediate_shaft torque [kN m]" in torque
+
+
+def test_orbits_and_schematic(run, store):
+    m, r = run
+    # orbit: moving point on the time timeline, um, y flipped for the y-down 2D view
+    rbs = _batches(store, "/orbits/stage1/planet1/now", "Points2D:positions")
+    pts = np.array([p[0] for rb in rbs for p in rb.column("Points2D:positions").to_pylist()])
+    x, y = r.dof("stage1.planet1.x"), r.dof("stage1.planet1.y")
+    assert pts.shape == (len(r.time), 2)
+    assert np.allclose(pts[:, 0], x * 1e6, rtol=1e-6) and np.allclose(pts[:, 1], -y * 1e6, rtol=1e-6)
+    # schematic: a modest number of frames, planets carried round by the carrier
+    rbs = _batches(store, "/schematic/stage1/planet2", "Transform3D:translation")
+    tr = np.array([row[0] if isinstance(row[0], list) else row for rb in rbs
+                   for row in rb.column("Transform3D:translation").to_pylist()], dtype=float).reshape(-1, 3)
+    assert 100 <= len(tr) <= 200
+    pos = m.body_positions()["stage1.planet2"]
+    radius = np.hypot(*pos)
+    assert np.allclose(np.hypot(tr[:, 0], tr[:, 1]), radius, rtol=0.05)
+    angle0 = np.arctan2(-tr[0, 1], tr[0, 0])
+    assert abs(angle0 - np.arctan2(pos[1], pos[0])) < 0.05
+
+
+def test_component_graph(run, store):
+    m, r = run
+    ids = _static_value(store, "/graph", "GraphNodes:node_ids")
+    labels = _static_value(store, "/graph", "GraphNodes:labels")
+    edges = _static_value(store, "/graph", "GraphEdges:edges")
+    for body in m.spec.bodies:
+        assert body in ids
+    connectors = [(k, d["kind"]) for *_, k, d in m.graph.edges(keys=True, data=True)]
+    for key, kind in connectors:
+        assert f"{key} ({kind})" in labels
+    assert len(edges) == 2 * len(connectors)
+
+
+# --- blueprint -------------------------------------------------------------------------------
+
+def blueprint_views(reader):
+    """{view uuid (hex): (class, name, origin)} and the container names, from the file."""
+    bp = reader.store(store=reader.blueprints()[0])
+    views, containers = {}, []
+    for chunk in bp.stream().to_chunks():
+        rb = chunk.to_record_batch()
+        path = rb.schema.metadata[b"rerun:entity_path"].decode()
+        cols = rb.schema.names
+        if path.startswith("/view/") and "ViewBlueprint:class_identifier" in cols:
+            get = lambda c: rb.column(c).to_pylist()[-1][0] if c in cols else None  # noqa: E731
+            views[path.removeprefix("/view/").replace("-", "")] = (
+                get("ViewBlueprint:class_identifier"), get("ViewBlueprint:display_name"),
+                get("ViewBlueprint:space_origin"))
+        if path.startswith("/container/") and "ContainerBlueprint:display_name" in cols:
+            containers.append(rb.column("ContainerBlueprint:display_name").to_pylist()[-1][0])
+    return views, containers
+
+
+def test_blueprint_layout(run, reader):
+    m, r = run
+    views, containers = blueprint_views(reader)
+    for tab in ("Overview", "Time series", "Meshes & bearings", "Spectra", "Orbits"):
+        assert tab in containers
+    by_origin = {}
+    for cls, name, origin in views.values():
+        by_origin.setdefault(origin.lstrip("/"), set()).add(cls)
+    assert "2D" in by_origin["schematic"] and "Graph" in by_origin["graph"]
+    for body in {name.rsplit(".", 1)[0] for name in r.dof_names}:
+        assert "TimeSeries" in by_origin[_body_entity(m, body).lstrip("/")]
+    for body in _spectrum_bodies(m):
+        stage = m.spec.bodies[body].stage
+        base = f"{stage or 'shafts'}/{_short(body, stage)}"
+        assert "BarChart" in by_origin[f"spectra/{base}/x"]
+        assert "TextDocument" in by_origin[f"spectra/{base}/peaks"]
+        assert "2D" in by_origin[f"orbits/{base}"]
+    schematic_name = next(n for c, n, o in views.values() if o.lstrip("/") == "schematic")
+    assert "x" in schematic_name and "vibration" in schematic_name
+
+
+# --- the real viewer ---------------------------------------------------------------------------
+
+def _viewer_available():
+    if not os.path.exists(LVP_ICD):
+        return False, f"no software Vulkan driver ({LVP_ICD}; apt-get install mesa-vulkan-drivers)"
+    if shutil.which("rerun") is None:
+        return False, "no rerun executable on PATH"
+    return True, ""
+
+
+@pytest.mark.skipif(not _viewer_available()[0], reason=_viewer_available()[1])
+def test_real_viewer_shows_every_view(reader, recording, monkeypatch):
+    monkeypatch.setenv("VK_ICD_FILENAMES", LVP_ICD)
+    spec = importlib.util.spec_from_file_location("rerun_viewer_check",
+                                                  Path(__file__).with_name("rerun_viewer_check.py"))
+    check = importlib.util.module_from_spec(spec)
+    monkeypatch.setitem(sys.modules, "rerun_viewer_check", check)  # its dataclasses look it up
+    spec.loader.exec_module(check)
+    shot = os.environ.get("GEARNET_SCREENSHOT")
+    rep = check.check_file(recording[0], screenshot=shot, time_s=0.5 * T_END)
+    views, _ = blueprint_views(reader)
+    got = {check._uuid(vid): v for vid, v in rep.views.items()}
+    assert set(got) == set(views), "the viewer's views differ from the file's blueprint"
+    for key, (cls, name, origin) in views.items():
+        assert got[key][0] == cls and got[key][1] == name
+    assert len(rep.shown) == len(rep.views), "some views were never on screen"
+    assert not rep.reports, rep.reports
+    if shot:
+        assert Path(shot).stat().st_size > 10_000

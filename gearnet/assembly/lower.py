@@ -21,8 +21,8 @@ from ..kernel.rolling import RB_NPAR, pack_rb_par
 from .layout import GROUND, Layout, rot
 
 TABLE_POINTS = 2048
-MESH_SLOTS = 8  # x, y, z, theta of two gears
-ROW_SLOTS = 8  # entries of one rolling-bearing displacement row (x, y, theta of two bodies)
+# Rows (mesh deflection, rolling-bearing displacement) are stored padded to the longest row of
+# the model (at most x, y, z, theta of two bodies): the kernel's loops are that long.
 
 KernelData = namedtuple("KernelData", [
     "n", "inv_mass", "f_const",
@@ -129,14 +129,16 @@ def lower(spec, layout: Layout, sigmas: dict) -> CompiledModel:
     for k, (_, _, _, vals) in enumerate(loads.series):
         ts_val[k, :len(vals)] = vals
     rb_names = [nm for nm, c in spec.connectors.items() if isinstance(c, RollingBearing)]
-    rb_row_dof = np.zeros((len(rb_names), 3, ROW_SLOTS), dtype=np.int64)
-    rb_row_w = np.zeros((len(rb_names), 3, ROW_SLOTS))
+    rb_rows = {name: spec.connectors[name].rows(layout) for name in rb_names}
+    slots = max((len(r) for rows in rb_rows.values() for r in rows), default=1) or 1
+    rb_row_dof = np.zeros((len(rb_names), 3, slots), dtype=np.int64)
+    rb_row_w = np.zeros((len(rb_names), 3, slots))
     rb_par = np.zeros((len(rb_names), RB_NPAR))
     rb_int = np.zeros((len(rb_names), 1), dtype=np.int64)
     rolling = {}
     for b, name in enumerate(rb_names):
         rb = spec.connectors[name]
-        rows = rb.rows(layout)
+        rows = rb_rows[name]
         B = np.zeros((3, n))
         for c, row in enumerate(rows):
             for slot, (i, v) in enumerate(sorted(row.items())):
@@ -163,8 +165,10 @@ def lower(spec, layout: Layout, sigmas: dict) -> CompiledModel:
     mesh_names = [nm for nm, c in spec.connectors.items() if isinstance(c, Mesh)]
     nm = len(mesh_names)
     W = np.zeros((nm, n))
-    dof = np.zeros((nm, MESH_SLOTS), dtype=np.int64)
-    wts = np.zeros((nm, MESH_SLOTS))
+    mesh_rows = {name: spec.connectors[name].row(layout, int(sigmas[name])) for name in mesh_names}
+    slots = max((len(r) for r in mesh_rows.values()), default=1) or 1
+    dof = np.zeros((nm, slots), dtype=np.int64)
+    wts = np.zeros((nm, slots))
     k_mean, c_mesh, freq, phase = np.zeros(nm), np.zeros(nm), np.zeros(nm), np.zeros(nm)
     table = np.ones((nm, TABLE_POINTS))
     e0, er, ephase, backlash, sig = np.zeros(nm), np.zeros(nm), np.zeros(nm), np.zeros(nm), np.zeros(nm)
@@ -172,7 +176,7 @@ def lower(spec, layout: Layout, sigmas: dict) -> CompiledModel:
     for m, name in enumerate(mesh_names):
         mesh = spec.connectors[name]
         sig[m] = sigmas[name]
-        row = mesh.row(layout, int(sig[m]))
+        row = mesh_rows[name]
         for slot, (i, v) in enumerate(sorted(row.items())):
             dof[m, slot], wts[m, slot] = i, v
             W[m, i] = v

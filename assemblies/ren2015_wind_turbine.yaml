@@ -29,9 +29,10 @@ options:
   gravity: on
 speed: {body: hub, value: 17 rpm}          # the paper's rated carrier speed
 run:
-  t_end: 10 s
+  t_end: 4 s                               # 3 s analysed: 0.33 Hz bins, the VC lines resolved
   dt: 1e-5 s                               # 143 steps per high-speed mesh period
-  output_dt: 2e-4 s                        # 2.5 kHz Nyquist: the 3rd harmonic of the 697.5 Hz mesh
+  output_dt: 5e-5 s                        # instantaneous samples, 10 kHz Nyquist: the high-speed mesh's
+                                           # rectangular-wave harmonics up to the 14th do not alias
   spectrum_skip: 1 s
 bodies:
   hub:       {type: Inertia, inertia: 3.5e6 kg*m^2}          # assumed: three 6.5 t blades, radius of gyration ~13 m

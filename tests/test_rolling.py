@@ -347,130 +347,30 @@ def test_static_deflection_with_clearance_and_angle():
 # ----------------------------------------------------------------------------- numba kernel
 
 
-def _random_system(rng, nb_bear, Z_choices=(9, 12, 16, 20)):
-    """A random set of bearings on 5 bodies with x, y, z DOFs (15 DOFs); some ground, some no z."""
-    ndof = 15
-    rb_dof = np.full((nb_bear, 6), -1, dtype=np.int64)
-    rb_par = np.zeros((nb_bear, kr.RB_NPAR))
-    rb_int = np.zeros((nb_bear, 1), dtype=np.int64)
-    for b in range(nb_bear):
-        i, o = rng.choice(5, 2, replace=False)
-        rb_dof[b, 0:3] = 3 * i + np.arange(3)
-        if rng.random() < 0.7:
-            rb_dof[b, 3:6] = 3 * o + np.arange(3)   # else outer = ground
-        if rng.random() < 0.25:
-            rb_dof[b, 2] = -1                       # no axial DOF on the inner body
-            rb_dof[b, 5] = -1
-        roller = rng.random() < 0.3
-        n = 10 / 9 if roller else 1.5
-        rb_int[b, 0] = rng.choice(Z_choices)
-        rb_par[b] = kr.pack_rb_par(Z=int(rb_int[b, 0]),
-            Kc=6e8 if roller else 9.3e9, n=n, clearance=rng.uniform(-3e-6, 6e-6),
-            alpha0=0.0 if rng.random() < 0.4 else rng.uniform(0.1, 0.7),
-            A=2e-2 if roller else rng.uniform(2e-4, 6e-4),
-            cage_speed=rng.uniform(-300, 300), cage_phase=rng.uniform(0, 2 * math.pi),
-            c_radial=rng.uniform(0, 2e3), c_axial=rng.uniform(0, 1e3))
-    q = rng.uniform(-1.5e-5, 1.5e-5, ndof)
-    v = rng.uniform(-1e-2, 1e-2, ndof)
-    return ndof, rb_dof, rb_par, rb_int, q, v
-
-
-def _reference(t, q, v, rb_dof, rb_par, rb_int):
-    """numpy assembly of the same model from gearnet.rolling."""
-    f = np.zeros(q.shape[0])
-    K = np.zeros((rb_int.shape[0], 3, 3))
-    ch = np.zeros((rb_int.shape[0], 4))
-    for b in range(rb_int.shape[0]):
-        get = lambda x, k: (x[rb_dof[b, k]] if rb_dof[b, k] >= 0 else 0.0) - (
-            x[rb_dof[b, k + 3]] if rb_dof[b, k + 3] >= 0 else 0.0)
-        d = [get(q, k) for k in range(3)]
-        dv = [get(v, k) for k in range(3)]
-        Kc, n, cr, a0, A, w, ph, c_r, c_a = rb_par[b, :9]
-        args = (ph + w * t, int(rb_int[b, 0]), Kc, n, cr, a0, A)
-        F = np.array(rb.bearing_force(*d, *args)) - np.array([c_r, c_r, c_a]) * dv
-        for k in range(3):
-            if rb_dof[b, k] >= 0:
-                f[rb_dof[b, k]] += F[k]
-            if rb_dof[b, k + 3] >= 0:
-                f[rb_dof[b, k + 3]] -= F[k]
-        K[b] = rb.bearing_stiffness(*d, *args)
-        ch[b, :3] = F
-        ch[b, 3] = rb.loaded_count(*d, *args)
-    return f, K, ch
-
-
-def test_kernel_equals_reference_on_random_states():
+def test_kernel_contact_force_equals_reference_on_random_states():
+    """gearnet.kernel.rolling.contact_force (the compiled law the right-hand side calls) against
+    gearnet.rolling.bearing_force and loaded_count: balls and rollers, clearance and preload,
+    contact angles of both signs, random cage angles. Tolerance 1e-12 of the force scale: round-off
+    (the two evaluate delta the same way, the kernel with a rotation recurrence for the angles)."""
     rng = np.random.default_rng(20150101)
     n_loaded_total = 0
-    for trial in range(30):
-        ndof, rb_dof, rb_par, rb_int, q, v = _random_system(rng, 8)
+    for trial in range(200):
+        roller = rng.random() < 0.3
+        Z = int(rng.choice((9, 12, 16, 20)))
+        a0 = 0.0 if (roller or rng.random() < 0.4) else rng.uniform(-0.7, 0.7)
+        par = dict(Kc=6e8 if roller else 9.3e9, n=10 / 9 if roller else 1.5, clearance=rng.uniform(-3e-6, 6e-6),
+                   alpha0=a0, A=2e-2 if roller else rng.uniform(2e-4, 6e-4),
+                   cage_speed=rng.uniform(-300, 300), cage_phase=rng.uniform(0, 2 * math.pi))
+        rb_par = kr.pack_rb_par(**par, Z=Z)[None, :]
+        rb_int = np.array([[Z]], dtype=np.int64)
+        x, y = rng.uniform(-1.5e-5, 1.5e-5, 2)
+        z = 0.0 if rng.random() < 0.3 else rng.uniform(-1.5e-5, 1.5e-5)
         t = rng.uniform(0, 2.0)
-        f_ref, K_ref, ch_ref = _reference(t, q, v, rb_dof, rb_par, rb_int)
-        f = np.zeros(ndof)
-        kr.rolling_forces(t, q, v, rb_dof, rb_par, rb_int, f)
-        K = np.zeros((8, 3, 3))
-        kr.rolling_tangent(t, q, rb_dof, rb_par, rb_int, K)
-        ch = np.zeros((8, 4))
-        kr.rolling_channels(t, q, v, rb_dof, rb_par, rb_int, ch)
-        np.testing.assert_allclose(f, f_ref, rtol=0, atol=1e-12 * np.max(np.abs(f_ref)))
-        for b in range(8):
-            np.testing.assert_allclose(K[b], K_ref[b], rtol=0, atol=1e-12 * max(np.max(np.abs(K_ref[b])), 1.0))
-            np.testing.assert_allclose(ch[b, :3], ch_ref[b, :3], rtol=0,
-                                       atol=1e-12 * max(np.max(np.abs(ch_ref[b, :3])), 1e-300))
-        np.testing.assert_array_equal(ch[:, 3], ch_ref[:, 3])
-        n_loaded_total += ch[:, 3].sum()
-        # f accumulates (does not overwrite)
-        f2 = np.ones(ndof)
-        kr.rolling_forces(t, q, v, rb_dof, rb_par, rb_int, f2)
-        np.testing.assert_allclose(f2 - 1.0, f, rtol=0, atol=1e-12 * np.max(np.abs(f_ref)))
-    assert n_loaded_total > 100  # the random states do load elements
-
-
-def test_kernel_action_reaction_and_ground():
-    # Two bodies, one bearing: forces on inner and outer are equal and opposite; to ground, only inner.
-    rb_par = kr.pack_rb_par(9.3e9, 1.5, 1e-6, deg(20), 5e-4, 100.0, 0.1, 500.0, 200.0, Z=12)[None, :]
-    rb_int = np.array([[12]], dtype=np.int64)
-    q = np.array([1e-5, -2e-5, 3e-6, -1e-6, 2e-6, -1e-6])
-    v = np.array([1e-3, 2e-3, -1e-3, 0.0, 0.0, 0.0])
-    f = np.zeros(6)
-    kr.rolling_forces(0.01, q, v, np.array([[0, 1, 2, 3, 4, 5]], dtype=np.int64), rb_par, rb_int, f)
-    np.testing.assert_allclose(f[:3], -f[3:], rtol=1e-15)
-    # ground outer with the same relative displacement
-    q2 = np.array([q[0] - q[3], q[1] - q[4], q[2] - q[5]])
-    f2 = np.zeros(3)
-    kr.rolling_forces(0.01, q2, v[:3], np.array([[0, 1, 2, -1, -1, -1]], dtype=np.int64), rb_par, rb_int, f2)
-    np.testing.assert_allclose(f2, f[:3], rtol=1e-12)
-    # no z DOF: z = 0, nothing written on z
-    f3 = np.zeros(3)
-    kr.rolling_forces(0.01, q2, v[:3], np.array([[0, 1, -1, -1, -1, -1]], dtype=np.int64), rb_par, rb_int, f3)
-    Fx, Fy, Fz = rb.bearing_force(q2[0], q2[1], 0.0, 0.1 + 100.0 * 0.01, 12, 9.3e9, 1.5, 1e-6, deg(20), 5e-4)
-    np.testing.assert_allclose(f3, [Fx - 500.0 * v[0], Fy - 500.0 * v[1], 0.0], rtol=1e-12)
-
-
-def test_kernel_benchmark(capsys):
-    # Micro-benchmark (printed, not asserted): per-bearing cost of rolling_forces, Z = 20 balls,
-    # every bearing loaded like a gravity-loaded shaft bearing (about 9 of 20 elements in contact).
-    nb_bear, Z = 64, 20
-    rb_dof = np.full((nb_bear, 6), -1, dtype=np.int64)
-    rb_dof[:, 0:3] = 3 * np.arange(nb_bear)[:, None] + np.arange(3)   # outer ring = ground
-    rb_par = np.array([kr.pack_rb_par(9.3e9, 1.5, 2e-6, 0.0, A6205, 80.0 + b, 0.1 * b, 1e3, 1e3, Z=Z)
-                       for b in range(nb_bear)])
-    rb_int = np.full((nb_bear, 1), Z, dtype=np.int64)
-    q = np.zeros(3 * nb_bear)
-    q[0::3], q[1::3] = 3e-6, -1e-5
-    v = np.zeros(3 * nb_bear)
-    f = np.zeros(3 * nb_bear)
-    ch = np.zeros((nb_bear, 4))
-    kr.rolling_channels(0.0, q, v, rb_dof, rb_par, rb_int, ch)  # compile / load cache
-    kr.rolling_forces(0.0, q, v, rb_dof, rb_par, rb_int, f)
-    reps, best = 300, math.inf
-    for _ in range(20):  # best of 20: the machine is shared
-        t0 = time.perf_counter()
-        for k in range(reps):
-            kr.rolling_forces(k * 1e-5, q, v, rb_dof, rb_par, rb_int, f)
-        best = min(best, (time.perf_counter() - t0) / reps)
-    # includes one Python -> numba dispatch per call (a few hundred ns, spread over 64 bearings)
-    with capsys.disabled():
-        print(f"\n[rolling kernel] Z = {Z} ball bearings, {nb_bear} per call: "
-              f"{best / nb_bear * 1e9:.0f} ns per bearing, {best / (nb_bear * Z) * 1e9:.1f} ns per element "
-              f"({ch[:, 3].mean():.1f} of {Z} loaded)")
+        args = (par["cage_phase"] + par["cage_speed"] * t, Z, par["Kc"], par["n"], par["clearance"], a0, par["A"])
+        ref = np.array(rb.bearing_force(x, y, z, *args))
+        Fx, Fy, Fz, nl = kr.contact_force(t, x, y, z, rb_par, rb_int, 0)
+        scale = max(np.abs(ref).max(), 1e-300)
+        np.testing.assert_allclose([Fx, Fy, Fz], ref, rtol=0, atol=1e-12 * scale)
+        assert nl == rb.loaded_count(x, y, z, *args)
+        n_loaded_total += nl
+    assert n_loaded_total > 300  # the random states do load elements

@@ -14,7 +14,7 @@ from .rolling import contact_force, contact_force_cs
 TWO_PI = 2.0 * math.pi
 
 
-@nb.njit(cache=True, inline="always")
+@nb.njit(cache=True, inline="always", _nrt=False)
 def mesh_state(d, m, t, q, v):
     """(delta, delta', k(t)) of mesh m."""
     delta = 0.0
@@ -52,7 +52,7 @@ def mesh_state(d, m, t, q, v):
     return delta, ddelta, k
 
 
-@nb.njit(cache=True, inline="always")
+@nb.njit(cache=True, inline="always", _nrt=False)
 def mesh_force(d, m, delta, ddelta, k):
     """F = k g(delta) + c delta'; no force (and no damping) while the teeth are apart."""
     b = d.mesh_backlash[m]
@@ -65,7 +65,7 @@ def mesh_force(d, m, delta, ddelta, k):
     return 0.0
 
 
-@nb.njit(cache=True, inline="always")
+@nb.njit(cache=True, inline="always", _nrt=False)
 def row_value(dof, w, b, c, x):
     s = 0.0
     for k in range(dof.shape[2]):
@@ -73,7 +73,7 @@ def row_value(dof, w, b, c, x):
     return s
 
 
-@nb.njit(cache=True, inline="always")
+@nb.njit(cache=True, inline="always", _nrt=False)
 def series_value(d, k, t):
     """Linear interpolation of torque series k at t, held at its ends."""
     x = (t - d.ts_t0[k]) / d.ts_dt[k]
@@ -87,7 +87,7 @@ def series_value(d, k, t):
     return d.ts_val[k, i] * (1.0 - fr) + d.ts_val[k, i + 1] * fr
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, _nrt=False)
 def forces(t, q, v, d, f):
     """Generalised force vector f(t, q, q') into f (length n), unbalance inertia excluded."""
     n = d.n
@@ -139,7 +139,7 @@ def forces(t, q, v, d, f):
         f[d.sp_dof[k]] -= d.sp_k[k] * w * abs(w)
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, _nrt=False)
 def acceleration(t, q, v, d, a):
     """a = M^-1 f; an unbalanced body (centroid at rho from its axis, seed eqs. 14-17) couples its
     x, y, theta through the 3x3 mass block [[m, 0, -m rho s], [0, m, m rho c], [., ., J + m rho^2]]
@@ -176,7 +176,7 @@ def acceleration(t, q, v, d, a):
         a[i] *= d.inv_mass[i]
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, _nrt=False)
 def state_derivative(t, y, d, dy):
     """First-order form y = [q, v], dy = [v, a] (the integrator contract)."""
     n = d.n
@@ -187,7 +187,7 @@ def state_derivative(t, y, d, dy):
     acceleration(t, q, v, d, dy[n:])
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, _nrt=False)
 def mesh_channels(t, q, v, d, force, deflection):
     """Per mesh: force F and dynamic transmission error delta (post-pass, same law as the RHS)."""
     for m in range(d.mesh_k.shape[0]):
@@ -196,7 +196,7 @@ def mesh_channels(t, q, v, d, force, deflection):
         deflection[m] = delta
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, _nrt=False)
 def mesh_channels_series(times, Y, d, force, deflection):
     """mesh_channels at every output sample: Y (samples, 2n) -> force, deflection (samples, meshes)."""
     n = d.n
@@ -204,7 +204,7 @@ def mesh_channels_series(times, Y, d, force, deflection):
         mesh_channels(times[s], Y[s, :n], Y[s, n:], d, force[s], deflection[s])
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, _nrt=False)
 def rolling_channels_series(times, Y, d, out):
     """Per sample and rolling bearing: force on the inner race (Fx, Fy, Fz, contact + damping, in
     the bodies' frame) and the number of loaded elements. out (samples, bearings, 4)."""

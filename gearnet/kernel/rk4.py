@@ -15,7 +15,7 @@ NOT_FINITE = 1
 RUNAWAY = 2
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, _nrt=False)
 def _check(y, limit):
     """-1 if y is finite and within `limit`, else the index of the first offending entry."""
     for i in range(limit.shape[0]):
@@ -24,7 +24,7 @@ def _check(y, limit):
     return -1
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, _nrt=False)
 def rk4_chunk(d, y, t0, dt, n_steps, decimation, step0, out_y, out_count, limit, work):
     """Advance y from t0 by n_steps steps of dt; store y every `decimation` steps (counted from
     the run's start, step0 steps done before this chunk) into out_y[out_count:].
@@ -66,7 +66,7 @@ def rk4_chunk(d, y, t0, dt, n_steps, decimation, step0, out_y, out_count, limit,
     return out_count, OK, -1
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, _nrt=False)
 def rhs_loop(d, y, t, n, dy):
     """n right-hand-side evaluations (benchmark: the cost without Python call overhead)."""
     for _ in range(n):

@@ -15,6 +15,7 @@ from pathlib import Path
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
 import gearnet  # noqa: E402
+from gearnet.simulate import run_rk4  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -30,10 +31,15 @@ def main(argv=None):
     output_dt = model.spec.run.get("output_dt", 1e-4)
     model.simulate(10 * dt, dt=dt, output_dt=dt)  # compile / load the kernels from the cache
     rows = []
+    y0 = model.initial_state()
+    t = time.perf_counter()
+    run_rk4(model.compiled, y0, args.t_end, dt, output_dt)
+    wall = time.perf_counter() - t
+    rows.append((f"compiled RK4, dt = {dt:g} s (integration)", args.t_end, wall))
     t = time.perf_counter()
     model.simulate(args.t_end, dt=dt, output_dt=output_dt)
     wall = time.perf_counter() - t
-    rows.append((f"compiled RK4, dt = {dt:g} s", args.t_end, wall))
+    rows.append(("  + post-pass channels (simulate())", args.t_end, wall))
     for method in ("DOP853", "Radau"):
         t = time.perf_counter()
         model.simulate(args.ivp_t_end, output_dt=output_dt, method=method, rtol=1e-6, atol=1e-9)
@@ -41,9 +47,9 @@ def main(argv=None):
         rows.append((f"solve_ivp {method} (rtol 1e-6)", args.ivp_t_end, wall))
     print(f"{model.name}: {model.n_dofs} DOF, {len(model.compiled.meshes.names)} meshes, "
           f"{len(model.compiled.rolling)} rolling bearings ({int(model.compiled.kernel.rb_int.sum())} elements)")
-    print(f"{'integrator':34s} {'simulated (s)':>13s} {'wall (s)':>9s} {'real-time factor':>17s}")
+    print(f"{'integrator':44s} {'simulated (s)':>13s} {'wall (s)':>9s} {'real-time factor':>17s}")
     for name, sim, wall in rows:
-        print(f"{name:34s} {sim:13.3f} {wall:9.2f} {sim / wall:17.3f}")
+        print(f"{name:44s} {sim:13.3f} {wall:9.2f} {sim / wall:17.3f}")
     return 0
 
 

@@ -237,6 +237,9 @@ def cmd_run(args):
     m = _load(args.file)
     progress = _progress_bar(sys.stderr) if (args.method == "rk4" and sys.stderr.isatty()) else None
     start = time.perf_counter()
+    m.simulate(10 * dt, dt=dt, output_dt=dt, method="rk4")  # compile (or load) the kernels first
+    compile_time = time.perf_counter() - start
+    start = time.perf_counter()
     try:
         res = m.simulate(t_end, dt=dt, output_dt=output_dt, method=args.method, progress=progress)
     finally:
@@ -254,7 +257,7 @@ def cmd_run(args):
     print(f"model:            {m.name} ({m.n_dofs} DOFs)")
     print(f"method:           {args.method}" + (f", dt {dt:g} s" if args.method == "rk4" else ""))
     print(f"simulated time:   {simulated:.6g} s of {t_end:.6g} s")
-    print(f"wall time:        {wall:.3f} s")
+    print(f"wall time:        {wall:.3f} s (and {compile_time:.2f} s to compile or load the kernels)")
     print(f"real-time factor: {rtf:.3g} (simulated s per wall s)")
     print(f"output samples:   {len(res.time)} (every {output_dt:g} s)")
     print(f"status:           {res.status}")

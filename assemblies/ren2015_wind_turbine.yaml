@@ -73,14 +73,10 @@ connectors:
     center_line_angle: 90 deg         # the high-speed pinion above the intermediate shaft (assumed)
     varying_stiffness: rectangular
     transmission_error: {amplitude: 10 um}
-  gear1_bearing_a: {part: bearings.ren2015_gear1, body: gear1}
-  gear1_bearing_b: {part: bearings.ren2015_gear1, body: gear1, contact_angle: -25 deg}
-  gear2_bearing_a: {part: bearings.ren2015_gear2, body: gear2}
-  gear2_bearing_b: {part: bearings.ren2015_gear2, body: gear2, contact_angle: -25 deg}
-  gear3_bearing_a: {part: bearings.ren2015_gear2, body: gear3}
-  gear3_bearing_b: {part: bearings.ren2015_gear2, body: gear3, contact_angle: -25 deg}
-  gear4_bearing_a: {part: bearings.ren2015_gear4, body: gear4}
-  gear4_bearing_b: {part: bearings.ren2015_gear4, body: gear4, contact_angle: -25 deg}
+  gear1_bearing: {part: bearings.ren2015_gear1, body: gear1}   # paired angular-contact rows, +/-25 deg
+  gear2_bearing: {part: bearings.ren2015_gear2, body: gear2}
+  gear3_bearing: {part: bearings.ren2015_gear2, body: gear3}   # the intermediate shaft's other seat
+  gear4_bearing: {part: bearings.ren2015_gear4, body: gear4}
 loads:
   rotor_torque:
     type: WindTorque
@@ -99,8 +95,8 @@ reference:
     gear2.shaft: 7.13
     mesh34.mesh: 707
     gear4.shaft: 28.71
-    gear1_bearing_a.vc: 17.17
-    gear2_bearing_a.vc: 58.59
+    gear1_bearing.vc: 17.17
+    gear2_bearing.vc: 58.59
   findings:
     planet: stage1.planet1
     stages:
@@ -109,4 +105,4 @@ reference:
       high_speed: [gear3, gear4]
     low_speed_band_hz: 200
     vc_bodies: [gear1, gear2]
-    vc_frequencies: [gear1_bearing_a.vc, gear2_bearing_a.vc]
+    vc_frequencies: [gear1_bearing.vc, gear2_bearing.vc]

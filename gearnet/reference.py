@@ -229,8 +229,11 @@ def _rolling_forces(model, io: _Bodies, rb: RollingBearing, t, q, v, f):
     dvz = io.axial(v, rb.body) - io.axial(v, rb.other)
     sign = 1.0 if rb.inner_race == "body" else -1.0  # d of the races, inner minus outer
     cage = rb.cage_phase + (rb.cage_speed(layout) - layout.frame_speed(rb.body)) * t
-    Fx, Fy, Fz = rolling.bearing_force(sign * d[0], sign * d[1], sign * dz, cage, rb.elements, rb.hertz_constant(),
-                                       rb.exponent, rb.clearance, rb.contact_angle, rb.curvature_centre_distance())
+    Fx, Fy, Fz = 0.0, 0.0, 0.0
+    for a0 in rb.row_angles():  # two rows at +/- alpha_0 for rows: 2
+        fx, fy, fz = rolling.bearing_force(sign * d[0], sign * d[1], sign * dz, cage, rb.elements, rb.hertz_constant(),
+                                           rb.exponent, rb.clearance, a0, rb.curvature_centre_distance())
+        Fx, Fy, Fz = Fx + fx, Fy + fy, Fz + fz
     on_inner = np.array([Fx, Fy]) - rb.damping_radial * sign * dv
     on_inner_z = Fz - rb.damping_axial * sign * dvz
     # on the body: sign * (force on the inner race); on the other port: the opposite

@@ -18,8 +18,8 @@ parts:
 
   # --- Bearings of the Ren et al. (2015) gearbox (assemblies/ren2015_wind_turbine.yaml) ---------
   # The paper gives no bearing data. The planetary-stage bearings are cylindrical roller bearings
-  # (radial only; the spur stage has no axial load), the helical shafts sit on pairs of
-  # angular-contact ball bearings (+/-25 deg, taking axial load either way, as the paper's eqs.
+  # (radial only; the spur stage has no axial load), the helical shafts sit on paired rows of
+  # angular-contact balls (rows: 2 at +/-25 deg, taking axial load either way, as the paper's eqs.
   # 25-31), K_c by Hertz from the geometry. Sizes are assumed to fit the gears (bores of
   # the gear blanks) unless a VC frequency fixes them. Radial clearances: 20 um for the roller
   # bearings (assumed, a normal-class clearance of large roller bearings is 20-60 um, ISO 5753-1),
@@ -63,6 +63,7 @@ parts:
     element_diameter: 40 mm
     pitch_diameter: 398.377 mm
     contact_angle: 25 deg
+    rows: 2
     damping: {x: 1.0e4 N*s/m, y: 1.0e4 N*s/m, z: 5.0e3 N*s/m}
   ren2015_gear2:
     # The paper's f_b2 = 58.59 Hz on the intermediate shaft (gears 2 and 3, f_2 = 7.117552 Hz):
@@ -74,6 +75,7 @@ parts:
     element_diameter: 28 mm
     pitch_diameter: 297.288 mm
     contact_angle: 25 deg
+    rows: 2
     damping: {x: 8.0e3 N*s/m, y: 8.0e3 N*s/m, z: 4.0e3 N*s/m}
   ren2015_gear4:
     type: RollingBearing
@@ -82,4 +84,5 @@ parts:
     element_diameter: 20 mm
     pitch_diameter: 150 mm
     contact_angle: 25 deg
+    rows: 2
     damping: {x: 3.0e3 N*s/m, y: 3.0e3 N*s/m, z: 1.5e3 N*s/m}

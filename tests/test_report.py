@@ -31,7 +31,7 @@ KINEMATICS = {
     "mesh34.mesh": (697.5, 1),
     "gear4.shaft": (27.90, 2),
 }
-VC = {"gear1_bearing_a.vc": 17.17, "gear2_bearing_a.vc": 58.59}
+VC = {"gear1_bearing.vc": 17.17, "gear2_bearing.vc": 58.59}
 
 
 @pytest.fixture(scope="module")
@@ -167,7 +167,7 @@ def test_label_set_one_name_per_frequency(ren):
     assert "stage1.sun_planet1.mesh" in names and not any("ring_planet" in n for n in names)
     assert "gear2.shaft" in names and "gear3.shaft" not in names  # one shaft
     assert "gear4.shaft" in names and "generator.shaft" not in names
-    assert "gear1_bearing_a.vc" in names and "gear1_bearing_b.vc" not in names  # one pair
+    assert "gear1_bearing.vc" in names and "gear3_bearing.vc" not in names  # gear 3 shares gear 2's bearing frequencies
     assert "stage1.ring.shaft" not in names  # fixed ring, 0 Hz
     mesh = dict((n, also) for n, _, also in labels)["stage1.sun_planet1.mesh"]
     assert len(mesh) == 5

@@ -362,15 +362,17 @@ def test_kernel_contact_force_equals_reference_on_random_states():
                    alpha0=a0, A=2e-2 if roller else rng.uniform(2e-4, 6e-4),
                    cage_speed=rng.uniform(-300, 300), cage_phase=rng.uniform(0, 2 * math.pi))
         rb_par = kr.pack_rb_par(**par, Z=Z)[None, :]
-        rb_int = np.array([[Z]], dtype=np.int64)
+        rows = 2 if (a0 and rng.random() < 0.5) else 1
+        rb_int = np.array([[Z, rows]], dtype=np.int64)
         x, y = rng.uniform(-1.5e-5, 1.5e-5, 2)
         z = 0.0 if rng.random() < 0.3 else rng.uniform(-1.5e-5, 1.5e-5)
         t = rng.uniform(0, 2.0)
         args = (par["cage_phase"] + par["cage_speed"] * t, Z, par["Kc"], par["n"], par["clearance"], a0, par["A"])
-        ref = np.array(rb.bearing_force(x, y, z, *args))
+        row_args = [args] if rows == 1 else [args, args[:5] + (-a0,) + args[6:]]  # the pair's second row at -a0
+        ref = sum(np.array(rb.bearing_force(x, y, z, *a)) for a in row_args)
         Fx, Fy, Fz, nl = kr.contact_force(t, x, y, z, rb_par, rb_int, 0)
         scale = max(np.abs(ref).max(), 1e-300)
         np.testing.assert_allclose([Fx, Fy, Fz], ref, rtol=0, atol=1e-12 * scale)
-        assert nl == rb.loaded_count(x, y, z, *args)
+        assert nl == sum(rb.loaded_count(x, y, z, *a) for a in row_args)
         n_loaded_total += nl
     assert n_loaded_total > 300  # the random states do load elements

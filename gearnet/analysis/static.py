@@ -65,16 +65,18 @@ def mesh_mean_forces(cm, q):
     return d.mesh_k * g, d.mesh_k * dg
 
 
-def rolling_tangents(cm, q, t=0.0) -> dict:
-    """{bearing: 3x3 tangent -dF/dd} of each rolling bearing at q (analytic, gearnet.rolling)."""
+def rolling_contacts(cm, q, t=0.0) -> dict:
+    """{bearing: (force on the inner race, 3x3 tangent -dF/dd)} of each rolling bearing at q, the
+    cage as at time t (analytic, gearnet.rolling)."""
     d = cm.kernel
     out = {}
     for b, (name, (B, rb)) in enumerate(cm.rolling.items()):
-        x, y, z = B @ q
-        par = d.rb_par[b]
-        cage = par[6] + par[5] * t
-        out[name] = rolling.bearing_stiffness(x, y, z, cage, int(d.rb_int[b, 0]), par[0], par[1], par[2], par[3], par[4])
+        out[name] = rb.contact(*(B @ q), d.rb_par[b, 6] + d.rb_par[b, 5] * t)
     return out
+
+
+def rolling_tangents(cm, q, t=0.0) -> dict:
+    return {name: tangent for name, (_, tangent) in rolling_contacts(cm, q, t).items()}
 
 
 def tangent_stiffness(cm, q, t=0.0) -> np.ndarray:
@@ -153,9 +155,8 @@ def solve_static(cm, max_iter=60, tol=1e-10) -> StaticResult:
             break
     F, _ = mesh_mean_forces(cm, q)
     support = {name: -(Kb @ (B @ q)) for name, (B, Kb, Cb) in cm.supports.items()}
-    for name, (B, rb) in cm.rolling.items():
-        support[name] = np.array(rolling.bearing_force(*(B @ q), d.rb_par[list(cm.rolling).index(name)][6],
-                                                       rb.elements, *d.rb_par[list(cm.rolling).index(name)][:5]))
+    for name, (force, _) in rolling_contacts(cm, q).items():
+        support[name] = force
     return StaticResult(q=q, dof_names=cm.dof_names, mesh_force=dict(zip(cm.meshes.names, F)),
                         support_force=support, rigid_acceleration=rigid_acc,
                         load_imbalance=imbalance, iterations=it)

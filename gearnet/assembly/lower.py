@@ -134,7 +134,7 @@ def lower(spec, layout: Layout, sigmas: dict) -> CompiledModel:
     rb_row_dof = np.zeros((len(rb_names), 3, slots), dtype=np.int64)
     rb_row_w = np.zeros((len(rb_names), 3, slots))
     rb_par = np.zeros((len(rb_names), RB_NPAR))
-    rb_int = np.zeros((len(rb_names), 1), dtype=np.int64)
+    rb_int = np.zeros((len(rb_names), 2), dtype=np.int64)  # elements per row, rows
     rolling = {}
     for b, name in enumerate(rb_names):
         rb = spec.connectors[name]
@@ -154,7 +154,7 @@ def lower(spec, layout: Layout, sigmas: dict) -> CompiledModel:
         rb_par[b] = pack_rb_par(rb.hertz_constant(), rb.exponent, rb.clearance, rb.contact_angle,
                                 rb.curvature_centre_distance(), cage_rel, rb.cage_phase, rb.damping_radial,
                                 rb.damping_axial, Z=rb.elements)
-        rb_int[b, 0] = rb.elements
+        rb_int[b] = rb.elements, rb.n_rows
     unbalanced = [b for b in layout.bodies.values() if b.eccentricity]
     ub_dof = np.full((len(unbalanced), 3), -1, dtype=np.int64)
     ub_par = np.zeros((len(unbalanced), 6))

@@ -12,6 +12,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from .. import rolling
 from ..assembly.layout import GROUND, Layout, combine
 from ..params import Param, nonnegative, positive, positive_int, read_params
@@ -38,6 +40,7 @@ class RollingBearing:
     damping_axial: float = 0.0
     inner_race: str = "body"  # which port carries the inner race: body | other
     cage_phase: float = 0.0
+    n_rows: int = 1  # YAML `rows`; 2: two rows at +/- contact_angle (double-row angular contact, a paired mounting)
 
     type_name = "RollingBearing"
 
@@ -61,6 +64,19 @@ class RollingBearing:
                                                self.outer_conformity, self.contact_angle, self.youngs_modulus,
                                                self.poisson_ratio)
         return rolling.hertz_constant_roller(self.roller_length, E=self.youngs_modulus, nu=self.poisson_ratio)
+
+    def row_angles(self) -> tuple:
+        return (self.contact_angle, -self.contact_angle) if self.n_rows == 2 else (self.contact_angle,)
+
+    def contact(self, x, y, z, cage_angle):
+        """(force on the inner race (Fx, Fy, Fz), tangent -dF/dd 3x3) at d = (x, y, z), summed over
+        the rows (the reference law gearnet.rolling; the kernel evaluates the same)."""
+        force, tangent = np.zeros(3), np.zeros((3, 3))
+        args = (self.elements, self.hertz_constant(), self.exponent, self.clearance)
+        for a0 in self.row_angles():
+            force += rolling.bearing_force(x, y, z, cage_angle, *args, a0, self.curvature_centre_distance())
+            tangent += rolling.bearing_stiffness(x, y, z, cage_angle, *args, a0, self.curvature_centre_distance())
+        return force, tangent
 
     def curvature_centre_distance(self) -> float:
         if self.kind == "ball":
@@ -119,6 +135,7 @@ ROLLING_PARAMS = {
     "damping": Param("damping", None, kind="per_dof"),
     "inner_race": Param(kind="choice", default="body", choices=("body", "other")),
     "cage_phase": Param("angle", 0.0),
+    "rows": Param(kind="int", default=1, check=lambda r: None if r in (1, 2) else "must be 1 or 2"),
 }
 
 
@@ -146,6 +163,9 @@ def rolling_bearing_from_spec(name, spec, errors, body=None, other=None, inner_r
     if p["kind"] == "roller" and p["contact_angle"]:
         errors.append(spec.error("contact_angle", "roller bearings are modelled radial (contact_angle 0)"))
         return None
+    if p["rows"] == 2 and not p["contact_angle"]:
+        errors.append(spec.error("rows", "two rows take the axial load both ways: they need a contact_angle"))
+        return None
     if p["element_diameter"] >= p["pitch_diameter"]:
         errors.append(spec.error("element_diameter", "must be smaller than the pitch diameter"))
         return None
@@ -161,4 +181,4 @@ def rolling_bearing_from_spec(name, spec, errors, body=None, other=None, inner_r
                           roller_length=p["roller_length"], youngs_modulus=p["youngs_modulus"],
                           poisson_ratio=p["poisson_ratio"], damping_radial=damping.get("x", damping.get("y", 0.0)),
                           damping_axial=damping.get("z", 0.0), inner_race=inner_race or p["inner_race"],
-                          cage_phase=p["cage_phase"])
+                          cage_phase=p["cage_phase"], n_rows=p["rows"])

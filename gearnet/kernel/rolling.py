@@ -4,7 +4,8 @@ Same law as the reference gearnet.rolling (checked against it in tests/test_roll
 allocation and no Python objects inside, for the compiled right-hand side (gearnet.kernel.rhs),
 which computes the relative displacement d = inner - outer of each bearing from its lowered rows.
 
-Bearing b: rb_int[b, 0] = Z rolling elements; rb_par[b] = [Kc, n, clearance, alpha0, A,
+Bearing b: rb_int[b] = (Z rolling elements per row, rows: 1, or 2 for a pair of rows at
++/- alpha0 sharing the element angles); rb_par[b] = [Kc, n, clearance, alpha0, A,
 cage_speed, cage_phase, c_radial, c_axial, A cos alpha0, A sin alpha0, cos 2pi/Z, sin 2pi/Z]
 (columns RB_* below; `pack_rb_par` builds a row): Kc N/m^n, n = 1.5 (ball) or 10/9 (roller),
 clearance c_r m, alpha0 rad (negative: the axial load taken the other way), A m, the cage speed
@@ -63,6 +64,25 @@ def _all_clear(x, y, Aca, pz, q0):
 
 
 @nb.njit(cache=True, inline="always", _nrt=False)
+def _element(r, Aca, wa, pz, q0, B, Kc, n, is15):
+    """One element at radial projection r: (f cos a' / 1, f sin a', loaded 0/1), with
+    S^2 - A^2 = 2 A cos(a0) r + r^2 + pz and w_a = A sin(a0) + z of its row."""
+    p = 2.0 * Aca * r + r * r + pz        # S^2 - A^2
+    if p <= q0:                           # S <= A + c_r: not loaded
+        return 0.0, 0.0, 0
+    wr = Aca + r
+    S = math.sqrt(wr * wr + wa * wa)
+    inv = 1.0 / (S * (S + B))
+    d = (p - q0) * S * inv                # = (S^2 - (A + c_r)^2) / (S + A + c_r)
+    if is15:
+        fj = Kc * d * math.sqrt(d)
+    else:
+        fj = Kc * d ** n
+    g = fj * (S + B) * inv                # = f_j / S
+    return g * wr, g * wa, 1
+
+
+@nb.njit(cache=True, inline="always", _nrt=False)
 def contact_force(t, x, y, z, rb_par, rb_int, b):
     """Contact force (Fx, Fy, Fz) on the inner ring of bearing b at relative displacement
     (x, y, z), and the number of loaded elements. No damping."""
@@ -86,9 +106,8 @@ def contact_force_cs(x, y, z, c, s, rb_par, rb_int, b):
     q0 = 2.0 * A * cl + cl * cl           # (A + c)^2 - A^2
     wa = Asa + z                          # axial component of the centre line, same for all j
     pz = 2.0 * Asa * z + z * z            # its share of S^2 - A^2
-    if _all_clear(x, y, Aca, pz, q0):
+    if _all_clear(x, y, Aca, pz, q0) and (rb_int[b, 1] == 1 or _all_clear(x, y, Aca, -2.0 * Asa * z + z * z, q0)):
         return 0.0, 0.0, 0.0, 0
-    wa2 = wa * wa
     cd = rb_par[b, RB_CD]
     sd = rb_par[b, RB_SD]
     is15 = n == 1.5
@@ -115,24 +134,21 @@ def contact_force_cs(x, y, z, c, s, rb_par, rb_int, b):
             s = s * cd + c * sd
             c = cn
         return -sx, -sy, 0.0, nl
+    two_rows = rb_int[b, 1] == 2
+    wb = -Asa + z                         # the second row of a pair, at -alpha0
+    pzb = -2.0 * Asa * z + z * z
     for j in range(Z):
         r = x * c + y * s
-        p = 2.0 * Aca * r + r * r + pz   # S^2 - A^2
-        if p > q0:                        # S > A + c_r: loaded
-            wr = Aca + r
-            S = math.sqrt(wr * wr + wa2)
-            inv = 1.0 / (S * (S + B))
-            d = (p - q0) * S * inv        # = (S^2 - (A + c_r)^2) / (S + A + c_r)
-            if is15:
-                fj = Kc * d * math.sqrt(d)
-            else:
-                fj = Kc * d ** n
-            g = fj * (S + B) * inv        # = f_j / S
-            sz += g * wa
-            g *= wr
-            sx += g * c
-            sy += g * s
-            nl += 1
+        gx, gz, k = _element(r, Aca, wa, pz, q0, B, Kc, n, is15)
+        if two_rows:
+            gx2, gz2, k2 = _element(r, Aca, wb, pzb, q0, B, Kc, n, is15)
+            gx += gx2
+            gz += gz2
+            k += k2
+        sx += gx * c
+        sy += gx * s
+        sz += gz
+        nl += k
         cn = c * cd - s * sd
         s = s * cd + c * sd
         c = cn

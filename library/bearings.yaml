@@ -64,7 +64,7 @@ parts:
     pitch_diameter: 398.377 mm
     contact_angle: 25 deg
     rows: 2
-    damping: {x: 1.0e4 N*s/m, y: 1.0e4 N*s/m, z: 5.0e3 N*s/m}
+    damping: {x: 2.0e4 N*s/m, y: 2.0e4 N*s/m, z: 1.0e4 N*s/m}     # both rows
   ren2015_gear2:
     # The paper's f_b2 = 58.59 Hz on the intermediate shaft (gears 2 and 3, f_2 = 7.117552 Hz):
     # Z = 18, gamma = 1 - 2 * 58.59 / (18 * 7.117552) = 0.0853597, d_m = 28 mm * cos(25 deg) / gamma
@@ -76,7 +76,7 @@ parts:
     pitch_diameter: 297.288 mm
     contact_angle: 25 deg
     rows: 2
-    damping: {x: 8.0e3 N*s/m, y: 8.0e3 N*s/m, z: 4.0e3 N*s/m}
+    damping: {x: 1.6e4 N*s/m, y: 1.6e4 N*s/m, z: 8.0e3 N*s/m}     # both rows
   ren2015_gear4:
     type: RollingBearing
     kind: ball
@@ -85,4 +85,4 @@ parts:
     pitch_diameter: 150 mm
     contact_angle: 25 deg
     rows: 2
-    damping: {x: 3.0e3 N*s/m, y: 3.0e3 N*s/m, z: 1.5e3 N*s/m}
+    damping: {x: 6.0e3 N*s/m, y: 6.0e3 N*s/m, z: 3.0e3 N*s/m}     # both rows

@@ -13,7 +13,6 @@ import numpy as np
 import pytest
 
 import gearnet
-from gearnet.reference import mesh_state
 
 from conftest import LIN_PARKER_YAML, SEED_YAML, write_yaml
 

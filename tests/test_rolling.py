@@ -16,7 +16,6 @@ Sources and tolerances, per test:
 """
 
 import math
-import time
 
 import numpy as np
 import pytest

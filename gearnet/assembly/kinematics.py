@@ -12,7 +12,7 @@ import scipy.linalg
 
 from ..components.mesh import Mesh
 from ..components.support import Bearing, Shaft
-from ..errors import SpecError, SpecErrors
+from ..errors import SpecErrors
 from .layout import GROUND
 
 

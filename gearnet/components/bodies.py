@@ -7,7 +7,7 @@ theta is the small deviation from the nominal rotation Omega t (MODEL.md section
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from .. import geometry as geo
 from ..params import REQUIRED, Param, angle_between, nonnegative, positive, positive_int, read_params

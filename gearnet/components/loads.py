@@ -16,13 +16,12 @@ from __future__ import annotations
 
 import csv
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from ..errors import SpecError
-from ..params import Param, nonnegative, positive, read_params
+from ..params import Param, positive, read_params
 from ..units import UnitError, to_si
 
 

@@ -11,7 +11,7 @@ a right-hand gear i): a right-hand driver turning counter-clockwise is pushed to
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 

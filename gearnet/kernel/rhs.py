@@ -7,7 +7,6 @@ from __future__ import annotations
 import math
 
 import numba as nb
-import numpy as np
 
 from .rolling import contact_force, contact_force_cs
 

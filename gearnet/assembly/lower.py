@@ -74,14 +74,34 @@ def _lock(a):
 
 
 def lower(spec, layout: Layout, sigmas: dict) -> CompiledModel:
+    """The compiled model of `spec` placed in `layout`, meshes on the flanks `sigmas` (+/-1)."""
     n = layout.n
-    M = np.zeros((n, n))
-    K = np.zeros((n, n))
+    M, K, G, f, rotating = _bodies(layout, spec.gravity)
     C = np.zeros((n, n))
-    G = np.zeros((n, n))
-    f = np.zeros(n)
+    supports, support_dofs = _supports(spec, layout, K, C)
+    _planet_preload(spec, layout, K)
+    loads = lower_loads(list(spec.loads.values()), layout.speeds)
+    for body, T in loads.constant.items():
+        f[layout.dof(body, "theta")] += T
+    rolling, rb_arrays = _rolling(spec, layout, K)
+    mesh_names, W, sig, mesh_arrays = _meshes(spec, layout, sigmas)
+    inv_mass = np.zeros(n)
+    diag = np.diag(M)
+    inv_mass[diag > 0] = 1.0 / diag[diag > 0]
+    arrays = dict(n=n, inv_mass=inv_mass, f_const=f, **_csr(np.hstack([K, C + G])), **rotating, **mesh_arrays,
+                  **rb_arrays, **_series(loads, layout), **_unbalance(layout, spec.gravity))
+    kernel = KernelData(**{k: (v if k == "n" else _lock(v)) for k, v in arrays.items()})
+    meshes = MeshArrays(mesh_names, _lock(W), kernel.mesh_k, kernel.mesh_c, kernel.mesh_freq, _lock(sig))
+    return CompiledModel(list(layout.dof_names), _lock(M), _lock(K), _lock(C), _lock(G), kernel.f_const,
+                         meshes, supports, support_dofs, dict(loads.mean_torque), rolling, loads, kernel)
+
+
+def _bodies(layout, g):
+    """Mass, the rotating frames' centripetal stiffness and gyroscopic matrix, constant forces
+    (centrifugal load, gravity in fixed frames) and gravity seen from turning frames."""
+    n = layout.n
+    M, K, G, f = np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n)), np.zeros(n)
     rot_dof, rot_f0, rot_rate = [], [], []
-    g = spec.gravity
     for name, b in layout.bodies.items():
         for d in b.dofs:
             i = layout.dof(name, d)
@@ -106,7 +126,14 @@ def lower(spec, layout: Layout, sigmas: dict) -> CompiledModel:
                 rot_rate.append(w)
             else:
                 f[[ix, iy]] += weight
+    rotating = dict(rot_dof=np.array(rot_dof, dtype=np.int64).reshape(-1, 2),
+                    rot_f0=np.array(rot_f0, dtype=np.float64).reshape(-1, 2),
+                    rot_rate=np.array(rot_rate, dtype=np.float64))
+    return M, K, G, f, rotating
 
+
+def _supports(spec, layout, K, C):
+    """Linear bearings and shafts folded into K and C; their (B, Kb, Cb) kept for the post-pass."""
     supports, support_dofs = {}, {}
     for name, con in spec.connectors.items():
         if isinstance(con, (Bearing, Shaft)):
@@ -118,75 +145,56 @@ def lower(spec, layout: Layout, sigmas: dict) -> CompiledModel:
             if isinstance(con, Bearing):
                 for i, j, v in con.ground_frame_damping(layout) or ():
                     K[i, j] += v
+    return supports, support_dofs
 
-    _planet_preload(spec, layout, K)
 
-    loads = lower_loads(list(spec.loads.values()), layout.speeds)
-    for body, T in loads.constant.items():
-        f[layout.dof(body, "theta")] += T
-    ts_len = np.array([len(v) for _, _, _, v in loads.series], dtype=np.int64)
-    ts_val = np.zeros((len(loads.series), max(ts_len, default=1)))
-    for k, (_, _, _, vals) in enumerate(loads.series):
-        ts_val[k, :len(vals)] = vals
-    rb_names = [nm for nm, c in spec.connectors.items() if isinstance(c, RollingBearing)]
-    rb_rows = {name: spec.connectors[name].rows(layout) for name in rb_names}
-    slots = max((len(r) for rows in rb_rows.values() for r in rows), default=1) or 1
-    rb_row_dof = np.zeros((len(rb_names), 3, slots), dtype=np.int64)
-    rb_row_w = np.zeros((len(rb_names), 3, slots))
-    rb_par = np.zeros((len(rb_names), RB_NPAR))
-    rb_int = np.zeros((len(rb_names), 2), dtype=np.int64)  # elements per row, rows
+def _pack_rows(rows: list, n: int):
+    """Rows {index: coefficient} -> (indices, weights) padded to the longest row, and the dense rows."""
+    slots = max((len(r) for r in rows), default=1) or 1
+    dof = np.zeros((len(rows), slots), dtype=np.int64)
+    w = np.zeros((len(rows), slots))
+    dense = np.zeros((len(rows), n))
+    for r, row in enumerate(rows):
+        for slot, (i, v) in enumerate(sorted(row.items())):
+            dof[r, slot], w[r, slot] = i, v
+            dense[r, i] = v
+    return dof, w, dense
+
+
+def _rolling(spec, layout, K):
+    """Rolling bearings: rows of d = inner - outer (3 per bearing) and their parameters."""
+    names = [nm for nm, c in spec.connectors.items() if isinstance(c, RollingBearing)]
+    dof, w, dense = _pack_rows([row for nm in names for row in spec.connectors[nm].rows(layout)], layout.n)
+    rb_par = np.zeros((len(names), RB_NPAR))
+    rb_int = np.zeros((len(names), 2), dtype=np.int64)  # elements per row, rows
     rolling = {}
-    for b, name in enumerate(rb_names):
+    for b, name in enumerate(names):
         rb = spec.connectors[name]
-        rows = rb_rows[name]
-        B = np.zeros((3, n))
-        for c, row in enumerate(rows):
-            for slot, (i, v) in enumerate(sorted(row.items())):
-                rb_row_dof[b, c, slot], rb_row_w[b, c, slot] = i, v
-                B[c, i] = v
+        B = dense[3 * b:3 * b + 3]
         rolling[name] = (B, rb)
-        w = layout.frame_speed(rb.body)
-        if w and rb.other == GROUND and rb.damping_radial:
+        w_frame = layout.frame_speed(rb.body)
+        if w_frame and rb.other == GROUND and rb.damping_radial:
             # the damper acts on the inertial relative velocity R (d' + w J d): -c w J d in the frame
             J = np.array([[0.0, -1.0], [1.0, 0.0]])
-            K += B[:2].T @ (rb.damping_radial * w * J) @ B[:2]
-        cage_rel = rb.cage_speed(layout) - layout.frame_speed(rb.body)
+            K += B[:2].T @ (rb.damping_radial * w_frame * J) @ B[:2]
         rb_par[b] = pack_rb_par(rb.hertz_constant(), rb.exponent, rb.clearance, rb.contact_angle,
-                                rb.curvature_centre_distance(), cage_rel, rb.cage_phase, rb.damping_radial,
-                                rb.damping_axial, Z=rb.elements)
+                                rb.curvature_centre_distance(), rb.cage_speed(layout) - w_frame, rb.cage_phase,
+                                rb.damping_radial, rb.damping_axial, Z=rb.elements)
         rb_int[b] = rb.elements, rb.n_rows
-    unbalanced = [b for b in layout.bodies.values() if b.eccentricity]
-    ub_dof = np.full((len(unbalanced), 3), -1, dtype=np.int64)
-    ub_par = np.zeros((len(unbalanced), 6))
-    for k, b in enumerate(unbalanced):
-        ub_dof[k] = [layout.dof(b.name, "x"), layout.dof(b.name, "y"), layout.dof(b.name, "theta") or -1]
-        ub_par[k] = [b.mass, b.inertia, b.mass * b.eccentricity, layout.speed(b.name), b.eccentricity_phase, g]
+    slots = dof.shape[1]
+    return rolling, dict(rb_row_dof=dof.reshape(len(names), 3, slots), rb_row_w=w.reshape(len(names), 3, slots),
+                         rb_par=rb_par, rb_int=rb_int)
 
-    mesh_names = [nm for nm, c in spec.connectors.items() if isinstance(c, Mesh)]
-    nm = len(mesh_names)
-    W = np.zeros((nm, n))
-    mesh_rows = {name: spec.connectors[name].row(layout, int(sigmas[name])) for name in mesh_names}
-    slots = max((len(r) for r in mesh_rows.values()), default=1) or 1
-    dof = np.zeros((nm, slots), dtype=np.int64)
-    wts = np.zeros((nm, slots))
-    k_mean, c_mesh, freq, phase = np.zeros(nm), np.zeros(nm), np.zeros(nm), np.zeros(nm)
-    table = np.ones((nm, TABLE_POINTS))
-    e0, er, ephase, backlash, sig = np.zeros(nm), np.zeros(nm), np.zeros(nm), np.zeros(nm), np.zeros(nm)
+
+def _meshes(spec, layout, sigmas):
+    """Meshes: deflection rows, stiffness tables, transmission error, runout, backlash."""
+    names = [nm for nm, c in spec.connectors.items() if isinstance(c, Mesh)]
+    meshes = [spec.connectors[nm] for nm in names]
+    nm = len(names)
+    dof, wts, W = _pack_rows([m.row(layout, int(sigmas[m.name])) for m in meshes], layout.n)
     ro_amp, ro_w, ro_phase = np.zeros((nm, 2)), np.zeros((nm, 2)), np.zeros((nm, 2))
-    for m, name in enumerate(mesh_names):
-        mesh = spec.connectors[name]
-        sig[m] = sigmas[name]
-        row = mesh_rows[name]
-        for slot, (i, v) in enumerate(sorted(row.items())):
-            dof[m, slot], wts[m, slot] = i, v
-            W[m, i] = v
-        k_mean[m] = mesh.mean_stiffness(layout)
-        c_mesh[m] = mesh.damping_coefficient(layout)
-        freq[m] = mesh.mesh_frequency(layout)
-        phase[m] = mesh_phase(mesh, layout)
-        table[m] = mesh.stiffness_table(layout, TABLE_POINTS)
-        e0[m], er[m], ephase[m], backlash[m] = mesh.te_mean, mesh.te_amplitude, mesh.te_phase, mesh.backlash
-        n_vec = mesh.vectors(layout, int(sig[m]))[0]
+    for m, mesh in enumerate(meshes):
+        n_vec = mesh.vectors(layout, int(sigmas[mesh.name]))[0]
         for side, (gear, sign) in enumerate(((mesh.gear_i, 1.0), (mesh.gear_j, -1.0))):
             body = layout.bodies[gear]
             if body.runout:
@@ -194,41 +202,60 @@ def lower(spec, layout: Layout, sigmas: dict) -> CompiledModel:
                 ro_amp[m, side] = sign * body.runout
                 ro_w[m, side] = layout.speed(gear) - layout.frame_speed(gear)
                 ro_phase[m, side] = body.runout_phase + body.axis_angle - math.atan2(n_vec[1], n_vec[0])
+    arrays = dict(
+        mesh_dof=dof, mesh_w=wts,
+        mesh_k=np.array([m.mean_stiffness(layout) for m in meshes], dtype=float),
+        mesh_c=np.array([m.damping_coefficient(layout) for m in meshes], dtype=float),
+        mesh_freq=np.array([m.mesh_frequency(layout) for m in meshes], dtype=float),
+        mesh_phase=np.array([mesh_phase(m, layout) for m in meshes], dtype=float),
+        mesh_table=np.array([m.stiffness_table(layout, TABLE_POINTS) for m in meshes], dtype=float).reshape(
+            nm, TABLE_POINTS),
+        mesh_e0=np.array([m.te_mean for m in meshes], dtype=float),
+        mesh_er=np.array([m.te_amplitude for m in meshes], dtype=float),
+        mesh_ephase=np.array([m.te_phase for m in meshes], dtype=float),
+        mesh_backlash=np.array([m.backlash for m in meshes], dtype=float),
+        mesh_ro_amp=ro_amp, mesh_ro_w=ro_w, mesh_ro_phase=ro_phase)
+    return names, W, np.array([sigmas[nm_] for nm_ in names], dtype=float), arrays
 
-    inv_mass = np.zeros(n)
-    diag = np.diag(M)
-    inv_mass[diag > 0] = 1.0 / diag[diag > 0]
-    kc = np.hstack([K, C + G])
+
+def _series(loads, layout):
+    """Torque series (uniform grids, padded to the longest) and speed laws."""
+    ts_len = np.array([len(v) for _, _, _, v in loads.series], dtype=np.int64)
+    ts_val = np.zeros((len(loads.series), max(ts_len, default=1)))
+    for k, (_, _, _, vals) in enumerate(loads.series):
+        ts_val[k, :len(vals)] = vals
+    return dict(
+        ts_dof=np.array([layout.dof(b, "theta") for b, _, _, _ in loads.series], dtype=np.int64),
+        ts_t0=np.array([t0 for _, t0, _, _ in loads.series], dtype=np.float64),
+        ts_dt=np.array([dt for _, _, dt, _ in loads.series], dtype=np.float64),
+        ts_len=ts_len, ts_val=ts_val,
+        sp_dof=np.array([layout.dof(b, "theta") for b, _, _ in loads.speed], dtype=np.int64),
+        sp_k=np.array([k for _, k, _ in loads.speed], dtype=np.float64),
+        sp_w=np.array([w for _, _, w in loads.speed], dtype=np.float64))
+
+
+def _unbalance(layout, g):
+    """Unbalanced bodies: (x, y, theta or -1) and (m, J, m rho, Omega, phase, g)."""
+    bodies = [b for b in layout.bodies.values() if b.eccentricity]
+    ub_dof = np.full((len(bodies), 3), -1, dtype=np.int64)
+    ub_par = np.zeros((len(bodies), 6))
+    for k, b in enumerate(bodies):
+        it = layout.dof(b.name, "theta")
+        ub_dof[k] = [layout.dof(b.name, "x"), layout.dof(b.name, "y"), -1 if it is None else it]
+        ub_par[k] = [b.mass, b.inertia, b.mass * b.eccentricity, layout.speed(b.name), b.eccentricity_phase, g]
+    return dict(ub_dof=ub_dof, ub_par=ub_par)
+
+
+def _csr(KC):
+    """CSR of [K, C] acting on [q; v]."""
     ptr, idx, val = [0], [], []
-    for i in range(n):
-        nz = np.nonzero(kc[i])[0]
+    for i in range(KC.shape[0]):
+        nz = np.nonzero(KC[i])[0]
         idx.extend(nz)
-        val.extend(kc[i, nz])
+        val.extend(KC[i, nz])
         ptr.append(len(idx))
-    kernel = KernelData(
-        n=n, inv_mass=_lock(inv_mass), f_const=_lock(f),
-        kc_ptr=_lock(np.array(ptr, dtype=np.int64)), kc_idx=_lock(np.array(idx, dtype=np.int64)),
-        kc_val=_lock(np.array(val, dtype=np.float64)),
-        rot_dof=_lock(np.array(rot_dof, dtype=np.int64).reshape(-1, 2)),
-        rot_f0=_lock(np.array(rot_f0, dtype=np.float64).reshape(-1, 2)),
-        rot_rate=_lock(np.array(rot_rate, dtype=np.float64)),
-        mesh_dof=_lock(dof), mesh_w=_lock(wts), mesh_k=_lock(k_mean), mesh_c=_lock(c_mesh),
-        mesh_freq=_lock(freq), mesh_phase=_lock(phase), mesh_table=_lock(table),
-        mesh_e0=_lock(e0), mesh_er=_lock(er), mesh_ephase=_lock(ephase), mesh_backlash=_lock(backlash),
-        mesh_ro_amp=_lock(ro_amp), mesh_ro_w=_lock(ro_w), mesh_ro_phase=_lock(ro_phase),
-        rb_row_dof=_lock(rb_row_dof), rb_row_w=_lock(rb_row_w), rb_par=_lock(rb_par), rb_int=_lock(rb_int),
-        ts_dof=_lock(np.array([layout.dof(b, "theta") for b, _, _, _ in loads.series], dtype=np.int64)),
-        ts_t0=_lock(np.array([t0 for _, t0, _, _ in loads.series], dtype=np.float64)),
-        ts_dt=_lock(np.array([dt for _, _, dt, _ in loads.series], dtype=np.float64)),
-        ts_len=_lock(ts_len), ts_val=_lock(ts_val),
-        sp_dof=_lock(np.array([layout.dof(b, "theta") for b, _, _ in loads.speed], dtype=np.int64)),
-        sp_k=_lock(np.array([k for _, k, _ in loads.speed], dtype=np.float64)),
-        sp_w=_lock(np.array([w for _, _, w in loads.speed], dtype=np.float64)),
-        ub_dof=_lock(ub_dof), ub_par=_lock(ub_par),
-    )
-    meshes = MeshArrays(mesh_names, _lock(W), kernel.mesh_k, kernel.mesh_c, kernel.mesh_freq, _lock(sig))
-    return CompiledModel(list(layout.dof_names), _lock(M), _lock(K), _lock(C), _lock(G), kernel.f_const,
-                         meshes, supports, support_dofs, dict(loads.mean_torque), rolling, loads, kernel)
+    return dict(kc_ptr=np.array(ptr, dtype=np.int64), kc_idx=np.array(idx, dtype=np.int64),
+                kc_val=np.array(val, dtype=np.float64))
 
 
 def _planet_preload(spec, layout, K):

@@ -39,6 +39,8 @@ def rk4_chunk(d, y, t0, dt, n_steps, decimation, step0, out_y, out_count, limit,
     k4 = work[3]
     ys = work[4]
     h2 = 0.5 * dt
+    c6 = dt / 6.0
+    until_output = decimation - step0 % decimation  # steps to the next output sample
     for s in range(n_steps):
         t = t0 + s * dt
         state_derivative(t, y, d, k1)
@@ -51,10 +53,11 @@ def rk4_chunk(d, y, t0, dt, n_steps, decimation, step0, out_y, out_count, limit,
         for i in range(m):
             ys[i] = y[i] + dt * k3[i]
         state_derivative(t + dt, ys, d, k4)
-        c = dt / 6.0
         for i in range(m):
-            y[i] += c * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i])
-        if (step0 + s + 1) % decimation == 0:
+            y[i] += c6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i])
+        until_output -= 1
+        if until_output == 0:
+            until_output = decimation
             bad = _check(y, limit)
             if out_count < out_y.shape[0]:
                 for i in range(m):

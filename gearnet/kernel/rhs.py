@@ -1,6 +1,9 @@
 """The compiled right-hand side: M q'' = f(t, q, q'), reading only the flat arrays of KernelData.
 
 No Python objects, dicts or allocation inside: `work` is the caller's scratch of length n.
+Compiled without numba's reference counting (`_nrt=False`: nothing here allocates), and the force
+sum with fused multiply-adds and reassociation allowed (never with the no-NaN/no-inf assumptions,
+so that a diverging run is still seen as one).
 """
 from __future__ import annotations
 
@@ -86,7 +89,7 @@ def series_value(d, k, t):
     return d.ts_val[k, i] * (1.0 - fr) + d.ts_val[k, i + 1] * fr
 
 
-@nb.njit(cache=True, _nrt=False)
+@nb.njit(cache=True, _nrt=False, fastmath={"contract", "arcp", "nsz", "reassoc"})
 def forces(t, q, v, d, f):
     """Generalised force vector f(t, q, q') into f (length n), unbalance inertia excluded."""
     n = d.n
@@ -138,7 +141,7 @@ def forces(t, q, v, d, f):
         f[d.sp_dof[k]] -= d.sp_k[k] * w * abs(w)
 
 
-@nb.njit(cache=True, _nrt=False)
+@nb.njit(cache=True, _nrt=False, inline="always")
 def acceleration(t, q, v, d, a):
     """a = M^-1 f; an unbalanced body (centroid at rho from its axis, seed eqs. 14-17) couples its
     x, y, theta through the 3x3 mass block [[m, 0, -m rho s], [0, m, m rho c], [., ., J + m rho^2]]
@@ -175,7 +178,7 @@ def acceleration(t, q, v, d, a):
         a[i] *= d.inv_mass[i]
 
 
-@nb.njit(cache=True, _nrt=False)
+@nb.njit(cache=True, _nrt=False, inline="always")
 def state_derivative(t, y, d, dy):
     """First-order form y = [q, v], dy = [v, a] (the integrator contract)."""
     n = d.n

@@ -8,7 +8,7 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
-from .rhs import state_derivative
+from .rhs import acceleration, state_derivative
 
 OK = 0
 NOT_FINITE = 1
@@ -26,35 +26,49 @@ def _check(y, limit):
 
 @nb.njit(cache=True, _nrt=False)
 def rk4_chunk(d, y, t0, dt, n_steps, decimation, step0, out_y, out_count, limit, work):
-    """Advance y from t0 by n_steps steps of dt; store y every `decimation` steps (counted from
-    the run's start, step0 steps done before this chunk) into out_y[out_count:].
+    """Advance y = [q, v] from t0 by n_steps steps of dt; store y every `decimation` steps
+    (counted from the run's start, step0 steps done before this chunk) into out_y[out_count:].
+
+    Classical RK4 written for the second-order form q' = v, v' = a(t, q, v): the q-slopes of the
+    stages are the stages' velocities, so only accelerations are evaluated and stored,
+        q+ = q + dt v + dt^2 / 6 (a1 + a2 + a3),   v+ = v + dt / 6 (a1 + 2 a2 + 2 a3 + a4),
+    the same scheme as RK4 on [q, v] up to rounding.
 
     Returns (new out_count, status, offending index); status OK, NOT_FINITE or RUNAWAY.
     work: (5, 2n) scratch.
     """
     m = y.shape[0]
-    k1 = work[0]
-    k2 = work[1]
-    k3 = work[2]
-    k4 = work[3]
-    ys = work[4]
+    n = m // 2
+    q = y[:n]
+    v = y[n:]
+    a1 = work[0, :n]
+    a2 = work[1, :n]
+    a3 = work[2, :n]
+    a4 = work[3, :n]
+    qs = work[4, :n]
+    vs = work[4, n:]
     h2 = 0.5 * dt
-    c6 = dt / 6.0
+    dt2_6 = dt * dt / 6.0
+    dt_6 = dt / 6.0
     until_output = decimation - step0 % decimation  # steps to the next output sample
     for s in range(n_steps):
         t = t0 + s * dt
-        state_derivative(t, y, d, k1)
-        for i in range(m):
-            ys[i] = y[i] + h2 * k1[i]
-        state_derivative(t + h2, ys, d, k2)
-        for i in range(m):
-            ys[i] = y[i] + h2 * k2[i]
-        state_derivative(t + h2, ys, d, k3)
-        for i in range(m):
-            ys[i] = y[i] + dt * k3[i]
-        state_derivative(t + dt, ys, d, k4)
-        for i in range(m):
-            y[i] += c6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i])
+        acceleration(t, q, v, d, a1)
+        for i in range(n):
+            qs[i] = q[i] + h2 * v[i]
+            vs[i] = v[i] + h2 * a1[i]
+        acceleration(t + h2, qs, vs, d, a2)
+        for i in range(n):
+            qs[i] = q[i] + h2 * (v[i] + h2 * a1[i])
+            vs[i] = v[i] + h2 * a2[i]
+        acceleration(t + h2, qs, vs, d, a3)
+        for i in range(n):
+            qs[i] = q[i] + dt * (v[i] + h2 * a2[i])
+            vs[i] = v[i] + dt * a3[i]
+        acceleration(t + dt, qs, vs, d, a4)
+        for i in range(n):
+            q[i] += dt * v[i] + dt2_6 * (a1[i] + a2[i] + a3[i])
+            v[i] += dt_6 * (a1[i] + 2.0 * (a2[i] + a3[i]) + a4[i])
         until_output -= 1
         if until_output == 0:
             until_output = decimation

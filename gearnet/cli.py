@@ -15,6 +15,8 @@ import sys
 import time
 from pathlib import Path
 
+from .text import table
+
 METHODS = ("rk4", "DOP853", "Radau", "RK45", "LSODA")
 RESULT_SUFFIXES = (".rrd", ".npz")
 
@@ -49,21 +51,6 @@ def _load(path):
 def _clean(x, scale):
     """0 for values that are round-off next to `scale` (a fixed member's -4e-14 rad/s)."""
     return 0.0 if abs(x) <= 1e-9 * max(scale, 1e-300) else x
-
-
-def _table(headers, rows, align=None):
-    """Plain text table; align is a string of 'l'/'r' per column (default: first l, rest r)."""
-    rows = [[str(c) for c in r] for r in rows]
-    align = align or "l" + "r" * (len(headers) - 1)
-    widths = [max([len(h)] + [len(r[i]) for r in rows]) for i, h in enumerate(headers)]
-
-    def fmt(cells):
-        out = [c.ljust(w) if a == "l" else c.rjust(w) for c, w, a in zip(cells, widths, align)]
-        return "  ".join(out).rstrip()
-
-    lines = [fmt(headers), "  ".join("-" * w for w in widths)]
-    lines += [fmt(r) for r in rows]
-    return "\n".join(lines)
 
 
 def _g(x, digits=6):
@@ -139,7 +126,7 @@ def cmd_info(args):
         else:
             value, unit = d["mass"], "kg"
         rows.append([d["index"], d["name"], _g(value), unit, d["frame"]])
-    out.append(_table(["#", "DOF", "mass/inertia", "unit", "frame"], rows, "rlrll"))
+    out.append(table(["#", "DOF", "mass/inertia", "unit", "frame"], rows, "rlrll"))
 
     out.append("")
     if data["input_speed"] is None:
@@ -148,7 +135,7 @@ def cmd_info(args):
         sp = data["input_speed"]
         out.append(f"Nominal speeds (input: {sp['body']} at {_g(sp['rpm'])} rpm)")
         rows = [[b, f"{data['speeds_rpm'][b]:.4f}", f"{data['speeds_hz'][b]:.4f}"] for b in data["speeds_rpm"]]
-        out.append(_table(["body", "rpm", "Hz"], rows))
+        out.append(table(["body", "rpm", "Hz"], rows))
 
     out.append("")
     if data["meshes"]:
@@ -161,7 +148,7 @@ def cmd_info(args):
                 no_teeth = True
             else:
                 rows.append([n, f"{v['frequency_hz']:.4f}"])
-        out.append(_table(["mesh", "Hz"], rows))
+        out.append(table(["mesh", "Hz"], rows))
         if data["input_speed"] is None:
             out.append("(0 Hz at rest)")
         if no_teeth:
@@ -173,7 +160,7 @@ def cmd_info(args):
     if data["loads_nm"]:
         out.append("Loads")
         rows = [[n, m.spec.loads[n].body, _g(t)] for n, t in data["loads_nm"].items()]
-        out.append(_table(["load", "body", "N m"], rows, "llr"))
+        out.append(table(["load", "body", "N m"], rows, "llr"))
     else:
         out.append("Loads: none")
     print("\n".join(out))
@@ -204,7 +191,7 @@ def cmd_modes(args):
     total = len(modes.frequency_hz)
     shown = len(rows)
     print(f"{m.name}: {shown} of {total} modes (linearised at the static operating point)")
-    print(_table(["#", "f (Hz)", "dominant body", "body %", "x %", "y %", "z %", "theta %"], rows,
+    print(table(["#", "f (Hz)", "dominant body", "body %", "x %", "y %", "z %", "theta %"], rows,
                  "rrlrrrrr"))
     return 0
 

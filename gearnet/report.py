@@ -41,6 +41,7 @@ import numpy as np
 import scipy.signal
 
 from .analysis.spectrum import amplitude_spectrum, find_peaks, label_peaks
+from .text import table
 
 HIGHPASS_HZ = 5.0  # "vibration" = above this
 HIGHPASS_ORDER = 4
@@ -500,7 +501,7 @@ class Report:
             rows.append([r["name"], f"{r['paper_hz']:.4f}", "-" if r["gearnet_hz"] is None else f"{r['gearnet_hz']:.4f}",
                          "-" if r["diff_hz"] is None else f"{r['diff_hz']:+.3f}",
                          "-" if r["diff_pct"] is None else f"{r['diff_pct']:+.1f}", note])
-        out.append(_table(["name", "paper (Hz)", "gearnet (Hz)", "paper-gearnet (Hz)", "(%)", "note"], rows,
+        out.append(table(["name", "paper (Hz)", "gearnet (Hz)", "paper-gearnet (Hz)", "(%)", "note"], rows,
                           "lrrrrl"))
         out += [_wrap(f"[{i + 1}] {t}", "", "    ") for i, t in enumerate(foot)]
         tr = self.total_ratio
@@ -517,7 +518,7 @@ class Report:
                          f"detrended window, Hann)", "", "   "))
         out.append("   labels: integer combinations (up to 2 terms, order <= 5) of these frequencies, "
                    "tolerance max(1.5 bins, 0.5 %):")
-        out.append(_indent(_table(["label f_<name>", "Hz", "same frequency as"],
+        out.append(_indent(table(["label f_<name>", "Hz", "same frequency as"],
                                   [[l["name"], f"{l['hz']:.4f}", _short(l["also"], 2)] for l in self.labels], "lrl")))
         rows = []
         for ch in self.peaks:
@@ -531,7 +532,7 @@ class Report:
                              label])
             if not ch["peaks"]:
                 rows.append([ch["channel"], "-", "-", "", "no peaks"])
-        out.append(_indent(_table(["DOF", "f (Hz)", "amp (um)", "mode (Hz)", "label"], rows, "lrrrl")))
+        out.append(_indent(table(["DOF", "f (Hz)", "amp (um)", "mode (Hz)", "label"], rows, "lrrrl")))
         out.append(_wrap("mode: a natural frequency of the model (linearised at the static point) within the label "
                          "tolerance; 'resonance?' where it is closer to the peak than the label's combination",
                          "   ", "   "))
@@ -542,7 +543,7 @@ class Report:
             out.append(f"{'abcdefgh'[i]}. {f.claim}: {f.verdict.upper()}")
             out.append(_wrap(f"metric: {f.metric}", "   ", "           "))
             if f.rows:
-                out.append(_indent(_table(f.headers, f.rows)))
+                out.append(_indent(table(f.headers, f.rows)))
             out.append(_wrap(f"-> {f.verdict}: {f.summary}", "   ", "      "))
             out.append("")
         if self.notes:
@@ -692,18 +693,6 @@ def main_report(path, results_path=None, t_end=None) -> str:
 
 
 # --------------------------------------------------------------------------------------------
-
-def _table(headers, rows, align=None):
-    """Plain text table; align: 'l'/'r' per column (default: first l, rest r)."""
-    rows = [[str(c) for c in r] for r in rows]
-    align = align or "l" + "r" * (len(headers) - 1)
-    widths = [max([len(h)] + [len(r[i]) for r in rows]) for i, h in enumerate(headers)]
-
-    def fmt(cells):
-        return "  ".join(c.ljust(w) if a == "l" else c.rjust(w) for c, w, a in zip(cells, widths, align)).rstrip()
-
-    return "\n".join([fmt(headers), "  ".join("-" * w for w in widths)] + [fmt(r) for r in rows])
-
 
 def _wrap(text, first, rest, width=110):
     return textwrap.fill(text, width=width, initial_indent=first, subsequent_indent=rest,

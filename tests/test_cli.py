@@ -145,7 +145,6 @@ def test_run_rejects_other_suffix(capsys, tmp_path):
 
 
 def test_run_default_is_a_recording_with_the_assembly_run_defaults(capsys, tmp_path, monkeypatch):
-    pytest.importorskip("gearnet.sinks.rerun_sink")
     monkeypatch.chdir(tmp_path)
     code, out, err = run_cli(capsys, "run", LIN_PARKER, "--t-end", "2 ms")
     assert code == 0, err
@@ -218,7 +217,7 @@ def test_help_and_usage(capsys):
 # --- wind ----------------------------------------------------------------------------------------
 
 def test_wind_csv(capsys, tmp_path):
-    wind = pytest.importorskip("gearnet.wind")
+    from gearnet import wind
     target = tmp_path / "wind.csv"
     code, out, err = run_cli(capsys, "wind", "--mean", "11 m/s", "--class", "B", "--hub-height", "90 m",
                              "--duration", "10 s", "--dt", "50 ms", "--seed", 3, "-o", target)

@@ -16,12 +16,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-rr = pytest.importorskip("rerun")
-from rerun.chunk import RrdReader  # noqa: E402
+from rerun.chunk import RrdReader
 
-import gearnet  # noqa: E402
-from gearnet.sinks import rerun_sink  # noqa: E402
-from gearnet.sinks.rerun_sink import unit_factor, write_recording  # noqa: E402
+import gearnet
+from gearnet.sinks import rerun_sink
+from gearnet.sinks.rerun_sink import unit_factor, write_recording
 
 ROOT = Path(__file__).resolve().parents[1]
 MODEL_YAML = ROOT / "assemblies" / "three_stage_linear.yaml"
@@ -196,7 +195,7 @@ def test_mesh_channels_and_supports(run, store):
 
 
 def test_spectra_on_a_hz_axis_with_peak_tables(run, store):
-    spectrum = pytest.importorskip("gearnet.analysis.spectrum")
+    from gearnet.analysis import spectrum
     m, r = run
     j = r.dof_names.index("stage1.sun.x")
     i0 = int(round(0.1 * T_END / OUTPUT_DT))  # default skip: the first 10 % of the run

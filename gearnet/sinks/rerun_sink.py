@@ -39,10 +39,7 @@ import rerun.blueprint as rrb
 from ..components.bodies import Carrier, Gear
 from ..components.mesh import Mesh
 
-try:  # written alongside; without it the recording has no spectra
-    from ..analysis.spectrum import amplitude_spectrum, find_peaks, label_peaks, peak_table_markdown
-except ImportError:  # pragma: no cover
-    amplitude_spectrum = None
+from ..analysis.spectrum import amplitude_spectrum, find_peaks, label_peaks, peak_table_markdown
 
 APPLICATION_ID = "gearnet"
 TIMELINE = "time"
@@ -296,8 +293,6 @@ def _spectrum_targets(ctx):
 
 def _spectrum(ctx, x):
     """(freq, amp, peaks) of the steady part of x, or an error string."""
-    if amplitude_spectrum is None:
-        return "gearnet.analysis.spectrum is not available"
     if not ctx.uniform:
         return "the output times are not uniformly spaced"
     try:

@@ -7,7 +7,6 @@ YAML and .rrd files the notebooks write to `tempfile` folders land there, not in
 """
 from __future__ import annotations
 
-import importlib.util
 import os
 import re
 import time
@@ -22,16 +21,6 @@ NOTEBOOKS = ROOT / "notebooks"
 REN = "ren2015_wind_turbine.ipynb"
 COMPOSE = "compose_a_drivetrain.ipynb"
 CELL_TIMEOUT = 300  # s per cell
-# modules the notebooks use that are written alongside them; without one the notebooks cannot run
-NEEDED = {"gearnet.report": "the report (build_report)", "gearnet.sinks.rerun_sink": "the Rerun sink (write_recording)"}
-
-
-def _skip_without_modules():
-    for module, what in NEEDED.items():
-        if importlib.util.find_spec(module) is None:
-            pytest.skip(f"{module} is missing: the notebooks need {what}")
-
-
 def _stdout(cell) -> str:
     return "".join(o.get("text", "") for o in cell.get("outputs", [])
                    if o.get("output_type") == "stream" and o.get("name") == "stdout")
@@ -49,7 +38,6 @@ def _errors(nb) -> list:
 @pytest.fixture(scope="session")
 def executed(tmp_path_factory):
     """name -> (executed notebook, its TMPDIR, wall seconds); each notebook runs once."""
-    _skip_without_modules()
     runs = {}
 
     def run(name):

@@ -35,6 +35,7 @@ __all__ = [
     "overlap_ratio",
     "iso6336_mesh_stiffness",
     "mesh_damping",
+    "planet_mesh_lag",
     "planet_mesh_phases",
     "planet_assembly_ok",
     "equally_spaced",
@@ -191,6 +192,13 @@ def _frac_cycles(x):
     return np.where(ph > 1.0 - _PHASE_SNAP, 0.0, ph)
 
 
+def planet_mesh_lag(teeth, dpsi, sense=1.0):
+    """Lag [cycles, in [0, 1)] of a planet's mesh with a sun or ring of `teeth` teeth, relative to
+    planet 1, for the planet at dpsi [rad] from planet 1: frac(sense z dpsi / 2 pi), sense the
+    direction (+1/-1) in which that gear turns relative to the carrier (Parker & Lin 2004)."""
+    return _frac_cycles(sense * teeth * np.asarray(dpsi, dtype=float) / (2.0 * math.pi))
+
+
 def planet_mesh_phases(z_sun, z_ring, psi):
     """Mesh phase lags of each planet's sun and ring meshes relative to planet 1 [cycles].
 
@@ -207,9 +215,7 @@ def planet_mesh_phases(z_sun, z_ring, psi):
     """
     psi = np.atleast_1d(np.asarray(psi, dtype=float))
     dpsi = psi - psi[0]
-    sun = _frac_cycles(z_sun * dpsi / (2.0 * math.pi))
-    ring = _frac_cycles(-z_ring * dpsi / (2.0 * math.pi))
-    return sun, ring
+    return planet_mesh_lag(z_sun, dpsi, 1.0), planet_mesh_lag(z_ring, dpsi, -1.0)
 
 
 def planet_assembly_ok(z_sun, z_ring, psi, tol=1e-6):

@@ -49,11 +49,6 @@ def static_forces(cm, q, d=None) -> np.ndarray:
     return f
 
 
-def mean_force_vector(cm) -> np.ndarray:
-    """Generalised force on the undeformed drivetrain at mean conditions."""
-    return static_forces(cm, np.zeros(len(cm.dof_names)))
-
-
 def mesh_mean_forces(cm, q):
     """(F, dF/ddelta) of each mesh at mean stiffness: F = k g(W q - e0)."""
     d = cm.kernel

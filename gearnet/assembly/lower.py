@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .. import geometry as geo
 from ..components.loads import lower_loads
 from ..components.mesh import Mesh
 from ..components.rolling_bearing import RollingBearing
@@ -285,15 +286,11 @@ def _planet_preload(spec, layout, K):
 
 
 def mesh_phase(mesh: Mesh, layout: Layout) -> float:
-    """Mesh-cycle lag: the mesh's own phase plus planet phasing (Parker & Lin 2004).
-
-    Relative to planet 1, the mesh of planet n with the sun (or ring) lags frac(s z psi_n / 2 pi)
-    cycles, s the sense of rotation of that gear relative to the carrier.
-    """
+    """Mesh-cycle lag: the mesh's own phase plus planet phasing (geometry.planet_mesh_lag, with
+    the sense in which the sun or ring turns relative to the carrier)."""
     lag = mesh.phase
     if mesh.phasing is not None:
         gear, psi = mesh.phasing
         rel = layout.speed(gear) - (layout.speed(mesh.carrier) if mesh.carrier else 0.0)
-        sense = -1.0 if rel < 0 else 1.0
-        lag += sense * layout.bodies[gear].teeth * psi / (2 * math.pi)
+        lag += float(geo.planet_mesh_lag(layout.bodies[gear].teeth, psi, -1.0 if rel < 0 else 1.0))
     return lag - math.floor(lag)

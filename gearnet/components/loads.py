@@ -137,25 +137,16 @@ def load_from_spec(name, spec, errors):
         p = read_params(spec, TORQUE_PARAMS, errors, ignore=("type",))
         if len(errors) > n_err:
             return None
-        value = None
-        if p["value"] != "balance":
-            try:
-                value = to_si(p["value"], "torque")
-            except UnitError as exc:
-                errors.append(spec.error("value", f"{exc} (or 'balance')"))
-                return None
-        return Torque(name=name, body=p["body"], value=value, sense=p["sense"])
+        ok, value = _value_or_balance(spec, "value", p["value"], lambda v: to_si(v, "torque"), errors)
+        return Torque(name=name, body=p["body"], value=value, sense=p["sense"]) if ok else None
     if type_name == "GeneratorTorque":
         p = read_params(spec, GENERATOR_PARAMS, errors, ignore=("type",))
         if len(errors) > n_err:
             return None
-        k = None
-        if p["k"] != "balance":
-            try:
-                k = to_si(p["k"], "dimensionless") if isinstance(p["k"], (int, float)) else _k_omega2(p["k"])
-            except UnitError as exc:
-                errors.append(spec.error("k", f"{exc} (or 'balance')"))
-                return None
+        ok, k = _value_or_balance(spec, "k", p["k"], lambda v: to_si(v, "dimensionless")
+                                  if isinstance(v, (int, float)) else _k_omega2(v), errors)
+        if not ok:
+            return None
         return GeneratorTorque(name=name, body=p["body"], k=k)
     if type_name == "TorqueSeries":
         p = read_params(spec, SERIES_PARAMS, errors, ignore=("type",))
@@ -181,6 +172,17 @@ def load_from_spec(name, spec, errors):
                       power_coefficient=p["power_coefficient"], air_density=p["air_density"], mean_speed=w["mean"],
                       turbulence_class=w["class"], intensity=w["intensity"], hub_height=w["hub_height"],
                       duration=w["duration"], dt=w["dt"], order=w["order"], seed=w["seed"])
+
+
+def _value_or_balance(spec, key, raw, convert, errors):
+    """(ok, SI value or None for 'balance'); a bad value is reported at `key`."""
+    if raw == "balance":
+        return True, None
+    try:
+        return True, convert(raw)
+    except UnitError as exc:
+        errors.append(spec.error(key, f"{exc} (or 'balance')"))
+        return False, None
 
 
 def _k_omega2(text):
@@ -298,7 +300,3 @@ def lower_loads(loads: list, speeds: dict) -> LoweredLoads:
         channels[name] = ("series", t0, dt, np.asarray(vals, float))
     return LoweredLoads(constant, series, speed, channels, wind, mean)
 
-
-def resolve_balance(loads: list, speeds: dict) -> dict:
-    """Mean signed torque of every load, N m (balance loads resolved)."""
-    return lower_loads(loads, speeds).mean_torque

@@ -49,9 +49,6 @@ class Mesh:
         return (self.gear_i, self.gear_j)
 
     # --- geometry -----------------------------------------------------------------------
-    def internal(self, layout: Layout) -> bool:
-        return layout.bodies[self.gear_j].internal
-
     def transverse_angle(self, layout: Layout) -> float:
         return layout.bodies[self.gear_i].transverse_pressure_angle
 

@@ -196,7 +196,7 @@ def planet_mesh_lag(teeth, dpsi, sense=1.0):
     """Lag [cycles, in [0, 1)] of a planet's mesh with a sun or ring of `teeth` teeth, relative to
     planet 1, for the planet at dpsi [rad] from planet 1: frac(sense z dpsi / 2 pi), sense the
     direction (+1/-1) in which that gear turns relative to the carrier (Parker & Lin 2004)."""
-    return _frac_cycles(sense * teeth * np.asarray(dpsi, dtype=float) / (2.0 * math.pi))
+    return np.mod(sense * teeth * np.asarray(dpsi, dtype=float) / (2.0 * math.pi), 1.0)
 
 
 def planet_mesh_phases(z_sun, z_ring, psi):
@@ -215,7 +215,7 @@ def planet_mesh_phases(z_sun, z_ring, psi):
     """
     psi = np.atleast_1d(np.asarray(psi, dtype=float))
     dpsi = psi - psi[0]
-    return planet_mesh_lag(z_sun, dpsi, 1.0), planet_mesh_lag(z_ring, dpsi, -1.0)
+    return _frac_cycles(planet_mesh_lag(z_sun, dpsi, 1.0)), _frac_cycles(planet_mesh_lag(z_ring, dpsi, -1.0))
 
 
 def planet_assembly_ok(z_sun, z_ring, psi, tol=1e-6):

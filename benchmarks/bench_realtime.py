@@ -15,7 +15,7 @@ from pathlib import Path
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
 import gearnet  # noqa: E402
-from gearnet.simulate import run_rk4  # noqa: E402
+from gearnet.analysis.simulate import run_rk4  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 

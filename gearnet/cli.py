@@ -15,7 +15,7 @@ import sys
 import time
 from pathlib import Path
 
-from .text import table
+from .report.text import table
 
 METHODS = ("rk4", "DOP853", "Radau", "RK45", "LSODA")
 RESULT_SUFFIXES = (".rrd", ".npz")
@@ -29,7 +29,7 @@ class UsageError(Exception):
 
 def _si(value, quantity, option):
     """A command-line number with an optional unit, in SI; UsageError naming the option."""
-    from .units import UnitError, to_si
+    from .input.units import UnitError, to_si
     try:
         return to_si(value, quantity)
     except UnitError as exc:
@@ -277,12 +277,13 @@ def cmd_wind(args):
     if not out.parent.is_dir():
         raise UsageError(f"-o {out}: folder {out.parent} does not exist")
     try:
-        from . import wind
+        from .physics import wind
     except ImportError as exc:
         raise UsageError(f"wind generation is not available in this build ({exc})") from None
     t, v = wind.generate_wind(mean, duration, dt, turbulence_class=args.turbulence_class, intensity=intensity,
                               hub_height=hub, order=args.order, seed=args.seed)
-    wind.write_wind_csv(out, t, v)
+    from .input.series import write_wind_csv
+    write_wind_csv(out, t, v)
     import numpy as np
     v = np.asarray(v, dtype=float)
     print(f"wrote {out}: {len(v)} samples over {duration:g} s (dt {dt:g} s), "

@@ -16,7 +16,7 @@ from .assembly.lower import CompiledModel, lower
 from .assembly.parse import Spec, load_spec
 from .components.mesh import Mesh
 from .results import Results
-from .simulate import make_results, run_adaptive, run_rk4
+from .analysis.simulate import make_results, run_adaptive, run_rk4
 
 FLANK_TOL = 1e-9  # N: a mesh force below minus this is carried by the other flank
 

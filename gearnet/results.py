@@ -6,11 +6,11 @@ Saved as .npz holding at least `time` (n), `dof_names` (m), `q` (n x m) and `v` 
 from __future__ import annotations
 
 import json
-import os
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
+
+from .files import atomic_path
 
 
 @dataclass
@@ -42,9 +42,7 @@ class Results:
         return self.mesh_force[:, self.mesh_names.index(name)]
 
     def save(self, path) -> None:
-        """Write .npz atomically (temporary file in the same folder, then rename)."""
-        path = Path(path)
-        tmp = path.with_name(f".{path.name}.tmp.npz")
+        """Write .npz atomically (gearnet.files)."""
         arrays = {"time": self.time, "dof_names": np.array(self.dof_names), "q": self.q, "v": self.v,
                   "mesh_names": np.array(self.mesh_names, dtype=str),
                   "status": np.array(self.status), "meta": np.array(json.dumps(self.meta))}
@@ -56,12 +54,8 @@ class Results:
         for name, f in self.support_force.items():
             arrays[f"support_force/{name}"] = f
             arrays[f"support_dofs/{name}"] = np.array(self.support_dofs[name], dtype=str)
-        try:
+        with atomic_path(path) as tmp:
             np.savez(tmp, **arrays)
-            os.replace(tmp, path)
-        finally:
-            if tmp.exists():
-                tmp.unlink()
 
     @classmethod
     def load(cls, path) -> "Results":

@@ -1,5 +1,5 @@
 """Assembly tests: structural properties of the compiled model, the compiled right-hand side against
-the plain-numpy reference (gearnet/reference.py), energy conservation of the compiled RK4, and
+the plain-numpy reference (tests/oracle/reference.py), energy conservation of the compiled RK4, and
 validation errors reported all at once with their file, line and key.
 """
 from __future__ import annotations
@@ -14,7 +14,7 @@ import yaml
 import gearnet
 from gearnet.analysis.static import rigid_body_modes, static_forces, tangent_stiffness
 from gearnet.kernel.rhs import state_derivative
-from gearnet.reference import mass_vector, mesh_state, reference_acceleration
+from tests.oracle.reference import mass_vector, mesh_state, reference_acceleration
 
 from conftest import LIN_PARKER_YAML, ROOT, SEED_YAML, lin_parker_turning, read_yaml, write_yaml
 

@@ -110,7 +110,7 @@ def test_ring_carrier_and_inertia_bodies():
 def test_iso_mesh_stiffness_and_damping_ratio():
     # k = c' (0.75 eps_alpha + 0.25) b (ISO 6336-1, MODEL.md), c = 2 zeta sqrt(k m_e),
     # m_e = 1 / (r_b1^2 / J1 + r_b2^2 / J2). Tolerance 1e-12: the same closed forms.
-    from gearnet import geometry as geo
+    from gearnet.physics import gear_geometry as geo
     model = gearnet.load(pair(mesh={"damping_ratio": 0.07}))
     mesh, b = model.spec.connectors["m"], model.spec.bodies
     eps = geo.transverse_contact_ratio(40, 20, 0.005, math.radians(20), 0.0)

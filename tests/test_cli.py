@@ -217,7 +217,7 @@ def test_help_and_usage(capsys):
 # --- wind ----------------------------------------------------------------------------------------
 
 def test_wind_csv(capsys, tmp_path):
-    from gearnet import wind
+    from gearnet.physics import wind
     target = tmp_path / "wind.csv"
     code, out, err = run_cli(capsys, "wind", "--mean", "11 m/s", "--class", "B", "--hub-height", "90 m",
                              "--duration", "10 s", "--dt", "50 ms", "--seed", 3, "-o", target)

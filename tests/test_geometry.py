@@ -1,4 +1,4 @@
-"""Unit tests of gearnet.geometry against hand calculations.
+"""Unit tests of gearnet.physics.gear_geometry against hand calculations.
 
 Gear data: seed paper (Ren et al. 2015) Table 1:
   planetary (spur): ring 123, sun 27, planet 48 teeth, m = 12 mm, alpha = 22.5 deg
@@ -15,7 +15,7 @@ import math
 import numpy as np
 import pytest
 
-from gearnet import geometry as g
+from gearnet.physics import gear_geometry as g
 
 deg = math.radians
 HAND = dict(rel=1e-6)  # 7 significant digits in the hand calculations

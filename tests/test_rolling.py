@@ -1,4 +1,4 @@
-"""Rolling-element bearings: gearnet.rolling (reference) and gearnet.kernel.rolling (numba).
+"""Rolling-element bearings: gearnet.physics.rolling_contact (reference) and gearnet.kernel.rolling (numba).
 
 Sources and tolerances, per test:
 - Hertz point contact of a 6205 ball bearing: hand calculation written out below (Harris,
@@ -21,7 +21,7 @@ import numpy as np
 import pytest
 from scipy.special import gamma
 
-from gearnet import rolling as rb
+from gearnet.physics import rolling_contact as rb
 from gearnet.kernel import rolling as kr
 
 deg = math.radians
@@ -348,7 +348,7 @@ def test_static_deflection_with_clearance_and_angle():
 
 def test_kernel_contact_force_equals_reference_on_random_states():
     """gearnet.kernel.rolling.contact_force (the compiled law the right-hand side calls) against
-    gearnet.rolling.bearing_force and loaded_count: balls and rollers, clearance and preload,
+    gearnet.physics.rolling_contact.bearing_force and loaded_count: balls and rollers, clearance and preload,
     contact angles of both signs, random cage angles. Tolerance 1e-12 of the force scale: round-off
     (the two evaluate delta the same way, the kernel with a rotation recurrence for the angles)."""
     rng = np.random.default_rng(20150101)

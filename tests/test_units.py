@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from gearnet.units import QUANTITIES, UnitError, format_si, to_si, to_si_vector
+from gearnet.input.units import QUANTITIES, UnitError, format_si, to_si, to_si_vector
 
 
 @pytest.mark.parametrize("value, quantity, expected", [
@@ -164,5 +164,5 @@ def test_format_si():
 
 
 def test_import_does_not_load_pint():
-    code = "import sys, gearnet.units; assert 'pint' not in sys.modules"
+    code = "import sys, gearnet.input.units; assert 'pint' not in sys.modules"
     subprocess.run([sys.executable, "-c", code], check=True, cwd=Path(__file__).parents[1])

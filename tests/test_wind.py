@@ -1,4 +1,4 @@
-"""Tests of gearnet.wind: Kaimal AR wind speed (MODEL.md section 4, seed section 3.1).
+"""Tests of gearnet.physics.wind: Kaimal AR wind speed (MODEL.md section 4, seed section 3.1).
 
 Sources named in the tests: IEC 61400-1 ed. 3 (normal turbulence model, section 6.3.1.3; Kaimal
 spectrum and integral scale, annex B), MODEL.md section 4 (P = 1/2 rho pi R^2 v^3 C_p, correcting
@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 from scipy import integrate, signal
 
-from gearnet import wind
+from gearnet.input import series
+from gearnet.physics import wind
 
 V = 11.0            # m/s, rated-ish mean wind speed
 DT = 0.1            # s
@@ -97,7 +98,7 @@ def test_fit_ar_reproduces_autocovariance_at_first_lags():
 
 
 def test_default_order_is_smallest_within_half_a_db():
-    # Source: the documented rule in gearnet.wind - smallest ladder order whose AR spectrum is
+    # Source: the documented rule in gearnet.physics.wind - smallest ladder order whose AR spectrum is
     # within ORDER_TOL_DB = 0.5 dB of the sampled Kaimal spectrum on 0.005..1 Hz.  For V = 11 m/s,
     # L = 340.2 m, dt = 0.1 s that is 384; the ladder step below (256) misses the 0.5 dB.
     # Against the plain (unaliased) Kaimal spectrum the deviation stays below 0.5 dB + the
@@ -230,18 +231,18 @@ def test_csv_round_trip(tmp_path):
     # Source: the API contract; exact float equality (17 significant digits), header time,speed.
     t, v = wind.generate_wind(V, 120.0, DT, seed=5)
     path = tmp_path / "wind.csv"
-    wind.write_wind_csv(path, t, v)
+    series.write_wind_csv(path, t, v)
     assert path.read_text().splitlines()[0] == "time,speed"
-    t2, v2 = wind.read_wind_csv(path)
+    t2, v2 = series.read_wind_csv(path)
     assert np.array_equal(t, t2) and np.array_equal(v, v2)
     # overwrite in place; no temporary file left behind
-    wind.write_wind_csv(str(path), t[:10], v[:10] + 1)
-    t3, v3 = wind.read_wind_csv(str(path))
+    series.write_wind_csv(str(path), t[:10], v[:10] + 1)
+    t3, v3 = series.read_wind_csv(str(path))
     assert np.array_equal(t3, t[:10]) and np.array_equal(v3, v[:10] + 1)
     assert sorted(os.listdir(tmp_path)) == ["wind.csv"]
     # one-row file
-    wind.write_wind_csv(path, [0.0], [9.5])
-    t4, v4 = wind.read_wind_csv(path)
+    series.write_wind_csv(path, [0.0], [9.5])
+    t4, v4 = series.read_wind_csv(path)
     assert t4.tolist() == [0.0] and v4.tolist() == [9.5]
 
 
@@ -249,16 +250,16 @@ def test_csv_errors(tmp_path):
     bad = tmp_path / "bad.csv"
     bad.write_text("t,v\n0,1\n")
     with pytest.raises(ValueError, match="header"):
-        wind.read_wind_csv(bad)
+        series.read_wind_csv(bad)
     bad.write_text("time,speed\n0,1\n0,2\n")
     with pytest.raises(ValueError, match="increasing"):
-        wind.read_wind_csv(bad)
+        series.read_wind_csv(bad)
     bad.write_text("time,speed\n0,1\n1,abc\n")
     with pytest.raises(ValueError) as exc:
-        wind.read_wind_csv(bad)
+        series.read_wind_csv(bad)
     assert "\n" not in str(exc.value)
     with pytest.raises(ValueError, match="same non-zero length"):
-        wind.write_wind_csv(tmp_path / "x.csv", [0.0, 1.0], [1.0])
+        series.write_wind_csv(tmp_path / "x.csv", [0.0, 1.0], [1.0])
     assert not (tmp_path / "x.csv").exists()
 
 

@@ -61,7 +61,7 @@ def mesh_mean_forces(cm, q):
 
 def rolling_contacts(cm, q, t=0.0) -> dict:
     """{bearing: (force on the inner race, 3x3 tangent -dF/dd)} of each rolling bearing at q, the
-    cage as at time t (analytic, gearnet.rolling)."""
+    cage as at time t (analytic, gearnet.physics.rolling_contact)."""
     d = cm.kernel
     out = {}
     for b, (name, (B, rb)) in enumerate(cm.rolling.items()):

@@ -11,6 +11,7 @@ from ..components.mesh import Mesh
 from ..components.rolling_bearing import RollingBearing
 from ..components.support import Bearing, Shaft
 from ..errors import SpecError, SpecErrors
+from ..input.suggest import did_you_mean
 from .layout import GROUND
 
 
@@ -50,9 +51,7 @@ def validate(spec, errors: list | None = None) -> nx.MultiGraph:
                 bad = True
                 if port in spec.failed:
                     continue  # its own error is reported already
-                import difflib
-                near = difflib.get_close_matches(port, list(bodies), n=1)
-                hint = f" (did you mean {near[0]!r}?)" if near else ""
+                hint = did_you_mean(port, bodies)
                 errors.append(_err(spec, name, key, f"unknown body {port!r}{hint}"))
         if bad:
             continue

@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 
-from ..params import DOF_TYPES
+from ..input.params import DOF_TYPES
 
 GROUND = "ground"
 

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import geometry as geo
+from ..physics import gear_geometry as geo
 from ..components.loads import lower_loads
 from ..components.mesh import Mesh
 from ..components.rolling_bearing import RollingBearing

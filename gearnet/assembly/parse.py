@@ -14,8 +14,9 @@ from ..components.mesh import mesh_from_spec
 from ..components.rolling_bearing import rolling_bearing_from_spec
 from ..components.support import bearing_from_spec, shaft_from_spec
 from ..errors import SpecError, SpecErrors
-from ..params import Param, read_params
-from ..yamlio import LocatedMap, deep_merge, load_yaml, located_from_python
+from ..input.suggest import did_you_mean
+from ..input.params import Param, read_params
+from ..input.yamlio import LocatedMap, deep_merge, load_yaml, located_from_python
 from .layout import GROUND
 from .planetary import expand_planetary
 
@@ -77,9 +78,7 @@ class Library:
             return spec
         ref = spec["part"]
         if ref not in self.parts:
-            import difflib
-            near = difflib.get_close_matches(str(ref), list(self.parts), n=1)
-            hint = f" (did you mean {near[0]!r}?)" if near else ""
+            hint = did_you_mean(ref, self.parts)
             errors.append(spec.error("part", f"unknown part {ref!r}{hint}"))
             return None
         base = self.resolve(self.parts[ref], errors)

@@ -9,13 +9,13 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from .. import geometry as geo
+from ..physics import gear_geometry as geo
 from ..components.bodies import body_from_spec
 from ..components.mesh import mesh_from_spec
 from ..components.rolling_bearing import rolling_bearing_from_spec
 from ..components.support import bearing_from_spec
-from ..params import Param, positive_int, read_params
-from ..yamlio import LocatedMap
+from ..input.params import Param, positive_int, read_params
+from ..input.yamlio import LocatedMap
 from .layout import GROUND
 
 STAGE_PARAMS = {

@@ -9,8 +9,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from .. import geometry as geo
-from ..params import REQUIRED, Param, angle_between, nonnegative, positive, positive_int, read_params
+from ..physics import gear_geometry as geo
+from ..input.params import REQUIRED, Param, angle_between, nonnegative, positive, positive_int, read_params
 
 STEEL_DENSITY = 7850.0
 

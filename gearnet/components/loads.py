@@ -14,15 +14,15 @@ Each load lowers to a constant, a uniform-grid series, or a speed law (see `lowe
 """
 from __future__ import annotations
 
-import csv
 import math
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from ..params import Param, positive, read_params
-from ..units import UnitError, to_si
+from ..input.params import Param, positive, read_params
+from ..input.series import read_series_csv
+from ..input.units import UnitError, to_si
 
 
 @dataclass
@@ -81,14 +81,14 @@ class WindTorque:
 
     def wind(self):
         """(t, v) of the wind-speed series, m/s (the same seed gives the same series)."""
-        from ..wind import generate_wind
+        from ..physics.wind import generate_wind
         return generate_wind(self.mean_speed, self.duration, self.dt, turbulence_class=self.turbulence_class,
                              intensity=self.intensity, hub_height=self.hub_height, order=self.order, seed=self.seed)
 
     def torque(self, v, omega):
-        """T = P / Omega along the rotation, P = 1/2 rho pi R^2 v^3 C_p."""
-        p = 0.5 * self.air_density * math.pi * self.rotor_radius ** 2 * np.asarray(v) ** 3 * self.power_coefficient
-        return p / omega
+        """T = P / Omega along the rotation (gearnet.physics.wind.aerodynamic_power)."""
+        from ..physics.wind import aerodynamic_power
+        return aerodynamic_power(v, self.rotor_radius, self.power_coefficient, self.air_density) / omega
 
 
 TORQUE_PARAMS = {
@@ -187,29 +187,13 @@ def _value_or_balance(spec, key, raw, convert, errors):
 
 def _k_omega2(text):
     """k of a k omega^2 law from a string with units, e.g. '1.4 N*m*s^2/rad^2'."""
-    from ..units import _ureg
+    from ..input.units import _ureg
     ureg = _ureg()
     try:
         q = ureg.parse_expression(text)
         return float(q.to("N*m*s**2/rad**2").magnitude)
     except Exception:
         raise UnitError(f"'{text}' is not a k of a k omega^2 law (N*m*s^2/rad^2)") from None
-
-
-def read_series_csv(path):
-    """(t, value) from a two-column CSV with a header line; t strictly increasing."""
-    path = Path(path)
-    if not path.is_file():
-        raise ValueError(f"file not found: {path}")
-    with open(path, newline="") as fh:
-        rows = list(csv.reader(fh))
-    try:
-        data = np.array([[float(r[0]), float(r[1])] for r in rows[1:] if r], dtype=float)
-    except (ValueError, IndexError):
-        raise ValueError(f"{path}: expected a header line, then rows of two numbers (time, value)") from None
-    if len(data) < 2 or np.any(np.diff(data[:, 0]) <= 0):
-        raise ValueError(f"{path}: needs at least two rows with strictly increasing time")
-    return data[:, 0], data[:, 1]
 
 
 @dataclass(frozen=True)

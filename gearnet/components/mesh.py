@@ -15,9 +15,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import geometry as geo
+from ..physics import gear_geometry as geo
 from ..assembly.layout import Layout, combine, rot
-from ..params import Param, nonnegative, positive, read_params
+from ..input.params import Param, nonnegative, positive, read_params
 
 
 @dataclass

@@ -1,7 +1,7 @@
 """RollingBearing: a nonlinear rolling-element bearing connector (MODEL.md section 3, seed
 eqs. 20-31): Z balls (exponent 3/2, contact angle alpha_0) or rollers (10/9), radial clearance,
 cage rotation from the speeds of both races, contact only in compression, axial force for
-angular contact. The force law itself is gearnet.rolling (reference) / gearnet.kernel.rolling.
+angular contact. The force law itself is gearnet.physics.rolling_contact (reference) / gearnet.kernel.rolling.
 
 d = (inner race point) - (outer race point) in the common frame of the two bodies; the cage angle
 is measured in that frame, so a bearing in a rotating carrier frame uses the cage speed
@@ -14,9 +14,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import rolling
+from ..physics import rolling_contact as rolling
 from ..assembly.layout import GROUND, Layout, combine
-from ..params import Param, nonnegative, positive, positive_int, read_params
+from ..input.params import Param, nonnegative, positive, positive_int, read_params
 
 
 @dataclass
@@ -70,7 +70,7 @@ class RollingBearing:
 
     def contact(self, x, y, z, cage_angle):
         """(force on the inner race (Fx, Fy, Fz), tangent -dF/dd 3x3) at d = (x, y, z), summed over
-        the rows (the reference law gearnet.rolling; the kernel evaluates the same)."""
+        the rows (the reference law gearnet.physics.rolling_contact; the kernel evaluates the same)."""
         force, tangent = np.zeros(3), np.zeros((3, 3))
         args = (self.elements, self.hertz_constant(), self.exponent, self.clearance)
         for a0 in self.row_angles():

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..assembly.layout import GROUND, Layout, combine, rot
-from ..params import Param, nonnegative, positive, read_params
+from ..input.params import Param, nonnegative, positive, read_params
 
 
 @dataclass

@@ -1,6 +1,6 @@
 """Compiled contact force of a rolling-element bearing, read from flat arrays.
 
-Same law as the reference gearnet.rolling (checked against it in tests/test_rolling.py); no
+Same law as the reference gearnet.physics.rolling_contact (checked against it in tests/test_rolling.py); no
 allocation and no Python objects inside, for the compiled right-hand side (gearnet.kernel.rhs),
 which computes the relative displacement d = inner - outer of each bearing from its lowered rows.
 

@@ -26,7 +26,7 @@ Terms, each from its component:
   runout of either gear, backlash;
 - linear bearings and shafts from the relative displacement of their attachment points; a support
   to ground of a body in a turning frame sees the body's inertial velocity;
-- rolling bearings: the element law of gearnet.rolling on the relative displacement of the races;
+- rolling bearings: the element law of gearnet.physics.rolling_contact on the relative displacement of the races;
 - the geometric stiffness of the steady centrifugal load that a bearing holds for a body on a
   turning carrier (see `_preload_forces`);
 - loads: constant torques, series, wind, k omega^2 generators, `balance`.
@@ -37,13 +37,13 @@ import math
 
 import numpy as np
 
-from . import rolling
-from .assembly.layout import GROUND
-from .assembly.lower import TABLE_POINTS, mesh_phase
-from .components.loads import GeneratorTorque, Torque, TorqueSeries, WindTorque
-from .components.mesh import Mesh
-from .components.rolling_bearing import RollingBearing
-from .components.support import Bearing, Shaft
+from gearnet.physics import rolling_contact as rolling
+from gearnet.assembly.layout import GROUND
+from gearnet.assembly.lower import TABLE_POINTS, mesh_phase
+from gearnet.components.loads import GeneratorTorque, Torque, TorqueSeries, WindTorque
+from gearnet.components.mesh import Mesh
+from gearnet.components.rolling_bearing import RollingBearing
+from gearnet.components.support import Bearing, Shaft
 
 J = np.array([[0.0, -1.0], [1.0, 0.0]])  # z x (.) in the plane
 
@@ -221,7 +221,7 @@ def _shaft_forces(model, io: _Bodies, shaft: Shaft, q, v, f):
 
 # --- rolling bearings ------------------------------------------------------------------------------
 def _rolling_forces(model, io: _Bodies, rb: RollingBearing, t, q, v, f):
-    """The element law of gearnet.rolling on d = inner race - outer race (frame coordinates, z axial),
+    """The element law of gearnet.physics.rolling_contact on d = inner race - outer race (frame coordinates, z axial),
     elements at the cage angle seen in the frame, plus viscous damping on d'."""
     layout = model.layout
     d, dv, offset = _relative(model, io, rb.body, rb.other, q, v)

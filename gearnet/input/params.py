@@ -1,12 +1,12 @@
 """Parameter schemas: read a component's YAML mapping into SI values, collecting every error."""
 from __future__ import annotations
 
-import difflib
 import math
 from dataclasses import dataclass
 from typing import Any, Callable
 
-from .errors import SpecError
+from ..errors import SpecError
+from .suggest import did_you_mean
 from .units import UnitError, to_si
 
 REQUIRED = object()
@@ -99,8 +99,7 @@ def read_params(spec, schema: dict[str, Param], errors: list, ignore=()) -> dict
     for key in spec:
         if key in schema or key in ignore:
             continue
-        near = difflib.get_close_matches(str(key), list(schema), n=1)
-        hint = f" (did you mean {near[0]!r}?)" if near else ""
+        hint = did_you_mean(key, schema)
         errors.append(spec.error(key, f"unknown key{hint}"))
     for key, p in schema.items():
         if key not in spec or spec[key] is None:

@@ -8,9 +8,9 @@ import time as wallclock
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from .kernel.rhs import mesh_channels_series, rolling_channels_series, state_derivative
-from .kernel.rk4 import NOT_FINITE, OK, rk4_chunk
-from .results import Results
+from ..kernel.rhs import mesh_channels_series, rolling_channels_series, state_derivative
+from ..kernel.rk4 import NOT_FINITE, OK, rk4_chunk
+from ..results import Results
 
 TRANSLATION_LIMIT = 1.0  # m: a gearbox body one metre off its seat has diverged
 ROTATION_LIMIT = 1e4  # rad of deviation from the nominal rotation

@@ -40,7 +40,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.signal
 
-from .analysis.spectrum import amplitude_spectrum, find_peaks, label_peaks
+from ..analysis.spectrum import amplitude_spectrum, find_peaks, label_peaks
 from .text import table
 
 HIGHPASS_HZ = 5.0  # "vibration" = above this
@@ -675,15 +675,15 @@ def build_report(model, results, skip=None, max_peaks=MAX_PEAKS) -> Report:
 def main_report(path, results_path=None, t_end=None) -> str:
     """The report's text for a model file: from saved results (.npz), or from a run with the
     model's run defaults (spec.run: t_end, dt, output_dt; t_end overridable, s or '2 s')."""
-    from . import load
-    from .results import Results
+    from .. import load
+    from ..results import Results
     model = load(path)
     if results_path is not None:
         results = Results.load(results_path)
     else:
         run = dict(getattr(model.spec, "run", None) or {})
         if t_end is not None:
-            from .units import to_si
+            from ..input.units import to_si
             run["t_end"] = to_si(t_end, "time")
         if not run.get("t_end"):
             raise ValueError(f"report: {path}: no t_end (give one, or set run.t_end in the model)")

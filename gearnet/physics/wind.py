@@ -40,11 +40,8 @@ from __future__ import annotations
 import functools
 import math
 import numbers
-import os
-import tempfile
 import warnings
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 from scipy import integrate, linalg, signal
@@ -53,7 +50,6 @@ __all__ = [
     "BETZ_LIMIT", "I_REF", "ORDER_BAND", "ORDER_TOL_DB", "MAX_ORDER",
     "kaimal_sigma", "kaimal_length", "kaimal_spectrum", "kaimal_autocovariance",
     "fit_ar", "ar_spectrum", "generate_wind",
-    "write_wind_csv", "read_wind_csv",
     "aerodynamic_power", "rotor_torque", "generator_torque",
     "WindSeries",
 ]
@@ -73,7 +69,6 @@ MAX_ORDER = 4096
 
 _ORDER_LADDER = tuple(sorted({1, 2, 3} | {m * 2 ** k for k in range(13) for m in (4, 6)}))
 _ORDER_LADDER = tuple(p for p in _ORDER_LADDER if p <= MAX_ORDER)
-_CSV_HEADER = "time,speed"
 
 
 # ---------------------------------------------------------------------------------------------
@@ -318,61 +313,7 @@ def _stationary_factor(dt, order, scale):
     return np.linalg.cholesky(linalg.toeplitz(r[:phi.size]))
 
 
-# ---------------------------------------------------------------------------------------------
-# csv
-
-def write_wind_csv(path, t, v):
-    """Write a wind series as csv with the header ``time,speed`` (s, m/s), atomically.
-
-    The rows go to a temporary file in the destination folder, which then replaces ``path``
-    (os.replace), so readers never see a partial file.  Values are written with 17 significant
-    digits, so ``read_wind_csv`` gives back the same floats.
-    """
-    t, v = _check_series(t, v, "wind series")
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", newline="\n") as fh:
-            fh.write(_CSV_HEADER + "\n")
-            np.savetxt(fh, np.column_stack([t, v]), fmt="%.17g", delimiter=",")
-            fh.flush()
-            os.fsync(fh.fileno())
-        try:
-            mode = path.stat().st_mode & 0o777
-        except FileNotFoundError:
-            mode = 0o644
-        os.chmod(tmp, mode)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
-
-
-def read_wind_csv(path):
-    """Read a csv written by ``write_wind_csv``: returns (t, v) float arrays (s, m/s)."""
-    path = Path(path)
-    with open(path, encoding="utf-8") as fh:
-        header = fh.readline().strip()
-        if header.replace(" ", "") != _CSV_HEADER:
-            raise ValueError(f"{path}: expected the header {_CSV_HEADER!r}, got {header!r}")
-        try:
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore")
-                data = np.loadtxt(fh, delimiter=",", ndmin=2, dtype=float)
-        except ValueError as exc:
-            raise ValueError(f"{path}: {str(exc).splitlines()[0]}") from None
-    if data.size == 0 or data.shape[1] != 2:
-        raise ValueError(f"{path}: expected rows of two numbers (time, speed)")
-    try:
-        return _check_series(data[:, 0], data[:, 1], str(path))
-    except ValueError as exc:
-        raise ValueError(str(exc)) from None
-
-
-def _check_series(t, v, what):
+def check_series(t, v, what):
     t = np.asarray(t, dtype=float)
     v = np.asarray(v, dtype=float)
     if t.ndim != 1 or v.ndim != 1 or t.size != v.size or t.size == 0:
@@ -430,7 +371,7 @@ class WindSeries:
     v: np.ndarray
 
     def __post_init__(self):
-        t, v = _check_series(self.t, self.v, "WindSeries")
+        t, v = check_series(self.t, self.v, "WindSeries")
         object.__setattr__(self, "t", t)
         object.__setattr__(self, "v", v)
 

@@ -1,0 +1,1 @@
+"""The input boundary: units, located YAML, parameter schemas, series files."""

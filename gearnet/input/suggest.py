@@ -1,0 +1,10 @@
+"""'Did you mean' suggestions for misspelt names and keys."""
+from __future__ import annotations
+
+import difflib
+
+
+def did_you_mean(name, candidates) -> str:
+    """' (did you mean 'x'?)' for the closest candidate, or '' when none is close."""
+    near = difflib.get_close_matches(str(name), [str(c) for c in candidates], n=1)
+    return f" (did you mean {near[0]!r}?)" if near else ""

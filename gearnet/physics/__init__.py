@@ -1,0 +1,1 @@
+"""Pure physics formulas: gear geometry, Hertz rolling contact, wind and aerodynamics, frames."""

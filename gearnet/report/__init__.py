@@ -41,12 +41,12 @@ import numpy as np
 import scipy.signal
 
 from ..analysis.spectrum import amplitude_spectrum, find_peaks, label_peaks
+from ..analysis.window import startup_skip
 from .text import table
 
 HIGHPASS_HZ = 5.0  # "vibration" = above this
 HIGHPASS_ORDER = 4
 MAX_PEAKS = 6
-DEFAULT_SKIP_FRACTION = 0.10
 VC_SEARCH_BINS = 2  # peak sought within +/- this many bins of the VC frequency
 VC_FLOOR_BAND = 0.20  # local floor: median amplitude within +/- this fraction of it
 VC_RATIO = 3.0  # present when peak / floor exceeds this
@@ -564,14 +564,9 @@ def _radius(body):
 
 
 def default_skip(model, results) -> tuple:
-    """(skip in s, where it came from): spec.run.spectrum_skip if it leaves some of the run,
-    else 10 % of the run."""
-    span = float(results.time[-1] - results.time[0])
+    """(skip in s, where it came from): gearnet.analysis.window.startup_skip of the model's run settings."""
     run = getattr(model.spec, "run", None) or {}
-    s = run.get("spectrum_skip")
-    if s is not None and 0 <= float(s) < 0.9 * span:
-        return float(s), "spec.run.spectrum_skip"
-    return DEFAULT_SKIP_FRACTION * span, f"{DEFAULT_SKIP_FRACTION:.0%} of the run"
+    return startup_skip(run.get("spectrum_skip"), results.time[0], results.time[-1])
 
 
 def build_report(model, results, skip=None, max_peaks=MAX_PEAKS) -> Report:

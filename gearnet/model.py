@@ -8,17 +8,15 @@ from functools import cached_property
 import numpy as np
 
 from .analysis.modal import Modes, modal_analysis
-from .analysis.static import StaticResult, solve_static
+from .analysis.static import StaticResult, solve_static, static_loads
 from .assembly.graph import validate
 from .assembly.kinematics import nominal_speeds
 from .assembly.layout import Layout
 from .assembly.lower import CompiledModel, lower
 from .assembly.parse import Spec, load_spec
-from .components.mesh import Mesh
 from .results import Results
 from .analysis.simulate import make_results, run_adaptive, run_rk4
 
-FLANK_TOL = 1e-9  # N: a mesh force below minus this is carried by the other flank
 
 
 class Model:
@@ -32,18 +30,21 @@ class Model:
         self.compiled = self._compile_with_loaded_flanks()
 
     def _compile_with_loaded_flanks(self) -> CompiledModel:
-        """The loaded flank of each `auto` mesh follows the transmitted torque of the static load."""
-        meshes = {n: c for n, c in self.spec.connectors.items() if isinstance(c, Mesh)}
-        sigmas = {n: (c.flank or (-1 if self.spec.bodies[c.gear_j].internal else 1)) for n, c in meshes.items()}
-        cm = lower(self.spec, self.layout, sigmas)
+        """Lowering choices that follow the static load (the loaded flank of each `auto` mesh
+        follows the transmitted torque): lower, solve, revise, until nothing changes."""
+        connectors = self.spec.connectors
+        choices = {n: c.initial_choice(self.spec.bodies) for n, c in connectors.items()}
+        choices = {n: v for n, v in choices.items() if v is not None}
+        cm = lower(self.spec, self.layout, choices)
         for _ in range(4):
-            forces = solve_static(cm).mesh_force
-            flip = [n for n, c in meshes.items() if c.flank == 0 and forces[n] < -FLANK_TOL]
-            if not flip:
+            if not choices:
                 break
-            for n in flip:
-                sigmas[n] = -sigmas[n]
-            cm = lower(self.spec, self.layout, sigmas)
+            loads = static_loads(cm, solve_static(cm).q)
+            revised = {n: connectors[n].revised_choice(v, loads) for n, v in choices.items()}
+            if revised == choices:
+                break
+            choices = revised
+            cm = lower(self.spec, self.layout, choices)
         return cm
 
     # --- naming -------------------------------------------------------------------------------
@@ -65,15 +66,11 @@ class Model:
         return body_positions(self.spec)
 
     def characteristic_frequencies(self) -> dict:
-        """name -> Hz: every shaft speed (`<body>.shaft`) and mesh frequency (`<mesh>.mesh`)."""
-        out = {}
-        for name, w in self.speeds.items():
-            out[f"{name}.shaft"] = abs(w) / (2 * math.pi)
-        for name, f in zip(self.compiled.meshes.names, self.compiled.meshes.freq):
-            out[f"{name}.mesh"] = float(f)
-        for name, (_, rb) in self.compiled.rolling.items():
-            for key, f in rb.frequencies(self.layout).items():
-                out[f"{name}.{key}"] = float(f)
+        """name -> Hz: every shaft speed (`<body>.shaft`) and each connector's own frequencies
+        (`<mesh>.mesh`, `<bearing>.cage`, `<bearing>.vc`, ...)."""
+        out = {f"{name}.shaft": abs(w) / (2 * math.pi) for name, w in self.speeds.items()}
+        for name, con in self.spec.connectors.items():
+            out.update({f"{name}.{key}": float(f) for key, f in con.frequencies(self.layout).items()})
         return out
 
     # --- analyses ----------------------------------------------------------------------------

@@ -124,7 +124,7 @@ def test_iso_mesh_stiffness_and_damping_ratio():
 def test_rectangular_stiffness_wave_in_the_kernel():
     # The kernel's k(t) over one mesh cycle: mean k_mean (1e-9, the table is normalised), double to
     # single contact 2 (edges smoothed over 2 % of the cycle), double contact for eps - 1 of the cycle.
-    from gearnet.kernel.rhs import mesh_channels
+    from gearnet.kernel.mesh import mesh_channels
     model = gearnet.load(pair(mesh={"varying_stiffness": "rectangular", "damping": 0}))
     d, n = model.compiled.kernel, model.n_dofs
     f_m = model.compiled.meshes.freq[0]

@@ -8,7 +8,8 @@ import time as wallclock
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from ..kernel.rhs import mesh_channels_series, rolling_channels_series, state_derivative
+from ..kernel.laws import apart_fraction
+from ..kernel.rhs import state_derivative
 from ..kernel.rk4 import NOT_FINITE, OK, rk4_chunk
 from ..results import Results
 
@@ -70,27 +71,24 @@ def run_adaptive(cm, y0, t_end, output_dt, method="DOP853", t0=0.0, rtol=1e-8, a
 
 
 def make_results(cm, times, Y, status, meta) -> Results:
+    """Results of a run: the states, and the post-pass channels of every connector type."""
     n = len(cm.dof_names)
-    nm = len(cm.meshes.names)
-    force = np.zeros((len(times), nm))
-    dte = np.zeros((len(times), nm))
-    if nm:
-        mesh_channels_series(np.ascontiguousarray(times), np.ascontiguousarray(Y), cm.kernel, force, dte)
     q, v = Y[:, :n], Y[:, n:]
+    mesh_names, force, dte = [], np.zeros((len(times), 0)), np.zeros((len(times), 0))
     support, support_dofs, channels = {}, {}, {}
     for name, (B, Kb, Cb) in cm.supports.items():
         support[name] = -(q @ B.T) @ Kb.T - (v @ B.T) @ Cb.T
         support_dofs[name] = list(cm.support_dofs[name])
-    if cm.rolling:
-        rb = np.zeros((len(times), len(cm.rolling), 4))
-        rolling_channels_series(np.ascontiguousarray(times), np.ascontiguousarray(Y), cm.kernel, rb)
-        for b, name in enumerate(cm.rolling):
-            support[name] = rb[:, b, :3]
-            support_dofs[name] = ["x", "y", "z"]
-        channels.update({f"{name}.loaded_elements": rb[:, b, 3] for b, name in enumerate(cm.rolling)})
+    for group in cm.groups.values():
+        part = group.cls.post_pass(cm, group, times, Y)
+        if part.meshes is not None:
+            mesh_names, force, dte = part.meshes
+        for name, (values, dofs) in (part.supports or {}).items():
+            support[name], support_dofs[name] = values, list(dofs)
+        channels.update(part.channels or {})
     channels.update(load_channels(cm, times, v))
     results = Results(time=np.asarray(times), dof_names=list(cm.dof_names), q=q.copy(), v=v.copy(),
-                      channels=channels, mesh_names=list(cm.meshes.names), mesh_force=force, mesh_dte=dte,
+                      channels=channels, mesh_names=list(mesh_names), mesh_force=force, mesh_dte=dte,
                       support_force=support, support_dofs=support_dofs, status=status, meta=dict(meta))
     results.meta["mesh_contact"] = contact_loss(results, cm.kernel.mesh_backlash)
     return results
@@ -118,12 +116,12 @@ def load_channels(cm, times, v) -> dict:
 
 
 def contact_loss(results: Results, backlash) -> dict:
-    """Per mesh: fraction of the output samples with the teeth apart (|delta| <= b) and in
-    back-side contact (delta < -b)."""
+    """Per mesh: fraction of the output samples with the teeth apart (inside the dead band of the
+    backlash law) and in back-side contact (delta < -b)."""
     out = {}
     for m, name in enumerate(results.mesh_names):
         b = backlash[m]
         delta = results.mesh_dte[:, m]
-        out[name] = {"separated": float(np.mean(np.abs(delta) <= b)) if b > 0 else 0.0,
+        out[name] = {"separated": float(apart_fraction(np.ascontiguousarray(delta), float(b))),
                      "back_side": float(np.mean(delta < -b))}
     return out

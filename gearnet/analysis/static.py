@@ -1,9 +1,10 @@
 """Static equilibrium under the mean load: the default initial state of a run.
 
-Mean conditions: mean mesh stiffness, mean transmission error e0, loads at their mean values,
-gravity as at t = 0. A drivetrain free to turn (rigid-body modes) is solved for the deformed
-state orthogonal to its rigid-body motion; an unbalanced load's rigid-body acceleration is
-reported rather than hidden (`load_imbalance`, relative).
+Mean conditions: each connector type's mean kernel arrays (mean mesh stiffness, no oscillating
+transmission error or runout), loads and gravity as at t = 0 (the first sample of a varying load).
+A drivetrain free to turn (rigid-body modes) is solved for the deformed state orthogonal to its
+rigid-body motion; an unbalanced load's rigid-body acceleration is reported rather than hidden
+(`load_imbalance`, relative). Unbalance (a mass-matrix coupling) is left out.
 """
 from __future__ import annotations
 
@@ -34,12 +35,13 @@ class StaticResult:
 
 
 def mean_kernel(cm):
-    """The kernel data at mean conditions: mean mesh stiffness, no oscillating transmission error
-    or runout (e0 kept). Evaluated at t = 0: loads, gravity in turning frames and the cage angles
-    as at the start of a run, so that a run from this state starts without a transient."""
+    """The kernel data at mean conditions (each connector type's `mean_arrays`). Evaluated at
+    t = 0: loads, gravity in turning frames and the cage angles as at the start of a run, so that
+    a run from this state starts without a transient."""
     d = cm.kernel
-    return d._replace(mesh_table=np.ones_like(d.mesh_table), mesh_er=np.zeros_like(d.mesh_er),
-                      mesh_ro_amp=np.zeros_like(d.mesh_ro_amp))
+    for group in cm.groups.values():
+        d = d._replace(**group.cls.mean_arrays(d))
+    return d
 
 
 def static_forces(cm, q, d=None) -> np.ndarray:
@@ -49,39 +51,21 @@ def static_forces(cm, q, d=None) -> np.ndarray:
     return f
 
 
-def mesh_mean_forces(cm, q):
-    """(F, dF/ddelta) of each mesh at mean stiffness: F = k g(W q - e0)."""
-    d = cm.kernel
-    delta = cm.meshes.W @ q - d.mesh_e0
-    b = d.mesh_backlash
-    g = np.where(b == 0.0, delta, np.where(delta > b, delta - b, np.where(delta < -b, delta + b, 0.0)))
-    dg = ((np.abs(delta) > b) | (b == 0.0)).astype(float)
-    return d.mesh_k * g, d.mesh_k * dg
-
-
-def rolling_contacts(cm, q, t=0.0) -> dict:
-    """{bearing: (force on the inner race, 3x3 tangent -dF/dd)} of each rolling bearing at q, the
-    cage as at time t (analytic, gearnet.physics.rolling_contact)."""
-    d = cm.kernel
-    out = {}
-    for b, (name, (B, rb)) in enumerate(cm.rolling.items()):
-        out[name] = rb.contact(*(B @ q), d.rb_par[b, 6] + d.rb_par[b, 5] * t)
-    return out
-
-
-def rolling_tangents(cm, q, t=0.0) -> dict:
-    return {name: tangent for name, (_, tangent) in rolling_contacts(cm, q, t).items()}
-
-
 def tangent_stiffness(cm, q, t=0.0) -> np.ndarray:
-    """-df/dq at q, mean conditions: K + W' diag(k g') W + sum B' K_b B of the rolling bearings."""
-    _, kt = mesh_mean_forces(cm, q)
-    W = cm.meshes.W
-    K = cm.K + W.T @ (kt[:, None] * W)
-    for name, Kb in rolling_tangents(cm, q, t).items():
-        B = cm.rolling[name][0]
-        K = K + B.T @ Kb @ B
+    """-df/dq at q, mean conditions: K plus each nonlinear connector type's tangent."""
+    K = cm.K.copy()
+    for group in cm.groups.values():
+        K += group.cls.tangent(cm, group, q, t)
     return K
+
+
+def static_loads(cm, q) -> dict:
+    """{'mesh_force': {...}, 'support_force': {...}} of every connector at the static state q."""
+    out = {"mesh_force": {}, "support_force": {name: -(Kb @ (B @ q)) for name, (B, Kb, Cb) in cm.supports.items()}}
+    for group in cm.groups.values():
+        for key, values in group.cls.static_loads(cm, group, q).items():
+            out[key].update(values)
+    return out
 
 
 def rigid_body_modes(M, K, left=False):
@@ -109,12 +93,11 @@ def solve_static(cm, max_iter=60, tol=1e-10) -> StaticResult:
     q = np.zeros(n)
     f_ext = static_forces(cm, q, d)
     # A floor of stiffness where contacts are still open (clearance): 1e-3 of the typical stiffness.
-    floor = 1e-3 * np.abs(np.diag(cm.K + cm.meshes.W.T @ (cm.meshes.k_mean[:, None] * cm.meshes.W))).max(initial=1.0)
+    closed = cm.K + sum((g.cls.contact_stiffness(cm, g) for g in cm.groups.values()), np.zeros((n, n)))
+    floor = 1e-3 * np.abs(np.diag(closed)).max(initial=1.0)
     Kt = tangent_stiffness(cm, q)
-    # The rigid-body motions of the loaded drivetrain: every mesh in contact.
-    W = cm.meshes.W
-    phi, psi = rigid_body_modes(M, cm.K + W.T @ (cm.meshes.k_mean[:, None] * W) + _open_floor(cm, floor),
-                                left=True)
+    # The rigid-body motions of the loaded drivetrain: every contact closed.
+    phi, psi = rigid_body_modes(M, closed + _open_floor(cm, floor, q), left=True)
     Mphi = M @ phi
     has_rigid = phi.shape[1] > 0
     rigid_acc = np.linalg.solve(psi.T @ Mphi, psi.T @ f_ext) if has_rigid else np.zeros(0)
@@ -147,31 +130,15 @@ def solve_static(cm, max_iter=60, tol=1e-10) -> StaticResult:
         q, r = q_new, r_new
         if np.linalg.norm(step * dq) <= tol * max(np.linalg.norm(q), 1e-30) or np.linalg.norm(r) <= 1e-12 * r0:
             break
-    F, _ = mesh_mean_forces(cm, q)
-    support = {name: -(Kb @ (B @ q)) for name, (B, Kb, Cb) in cm.supports.items()}
-    for name, (force, _) in rolling_contacts(cm, q).items():
-        support[name] = force
-    return StaticResult(q=q, dof_names=cm.dof_names, mesh_force=dict(zip(cm.meshes.names, F)),
-                        support_force=support, rigid_acceleration=rigid_acc,
+    loads = static_loads(cm, q)
+    return StaticResult(q=q, dof_names=cm.dof_names, mesh_force=loads["mesh_force"],
+                        support_force=loads["support_force"], rigid_acceleration=rigid_acc,
                         load_imbalance=imbalance, iterations=it)
 
 
-def _open_floor(cm, floor, q=None):
+def _open_floor(cm, floor, q):
     """A small stiffness on the relative coordinates of contacts that are open (rolling bearings
     inside their clearance, meshes inside their backlash), so that Newton can start from the
     unloaded state."""
     n = len(cm.dof_names)
-    out = np.zeros((n, n))
-    if q is None:
-        q = np.zeros(n)
-    _, kt = mesh_mean_forces(cm, q)
-    W = cm.meshes.W
-    open_mesh = kt == 0.0
-    if open_mesh.any():
-        out += W[open_mesh].T @ (1e-3 * cm.meshes.k_mean[open_mesh][:, None] * W[open_mesh])
-    for name, Kb in rolling_tangents(cm, q).items():
-        B = cm.rolling[name][0]
-        weak = np.diag(Kb) < floor
-        if weak.any():
-            out += B[weak].T @ B[weak] * floor
-    return out
+    return sum((g.cls.open_floor(cm, g, q, floor) for g in cm.groups.values()), np.zeros((n, n)))

@@ -1,17 +1,15 @@
-"""Nominal speeds of every body from the input speed through the gear graph (MODEL.md section 5).
+"""Nominal speeds of every body from the input speed through the gear graph (docs/model.md section 5).
 
-For a mesh of gears a, b on carrier c (ground for fixed axes):
-    z_a (Omega_a - Omega_c) = -s z_b (Omega_b - Omega_c),  s = +1 external, -1 internal.
-Shafts and body-to-body torsional bearings tie speeds together; a torsional support to ground
-holds a body's nominal speed at 0 (a fixed ring, a fixed carrier).
+Each connector states its own linear constraint on the nominal speeds (`speed_constraint`): a mesh
+of gears a, b on carrier c (ground for fixed axes) z_a (Omega_a - Omega_c) = -s z_b (Omega_b - Omega_c),
+s = +1 external, -1 internal; shafts and body-to-body torsional bearings tie speeds together; a
+torsional support to ground holds a body's nominal speed at 0 (a fixed ring, a fixed carrier).
 """
 from __future__ import annotations
 
 import numpy as np
 import scipy.linalg
 
-from ..components.mesh import Mesh
-from ..components.support import Bearing, Shaft
 from ..errors import SpecErrors
 from .layout import GROUND
 
@@ -31,18 +29,9 @@ def nominal_speeds(spec) -> dict:
         rhs.append(value)
 
     for con in spec.connectors.values():
-        if isinstance(con, Mesh):
-            gi, gj = spec.bodies[con.gear_i], spec.bodies[con.gear_j]
-            s = -1.0 if gj.internal else 1.0
-            ri, rj = gi.pitch_radius, gj.pitch_radius
-            coefs = {con.gear_i: ri, con.gear_j: s * rj}
-            if con.carrier:
-                coefs[con.carrier] = coefs.get(con.carrier, 0.0) - ri - s * rj
-            scale = max(ri, rj)
-            add({k: v / scale for k, v in coefs.items()})
-        elif isinstance(con, Shaft) or (isinstance(con, Bearing) and "theta" in con.stiffness):
-            a, b = con.ports
-            add({a: 1.0, b: -1.0} if b != GROUND else {a: 1.0})
+        coefs = con.speed_constraint(spec.bodies)
+        if coefs:
+            add(coefs)
     if spec.input_speed is None:
         return {n: 0.0 for n in names}
     body, value = spec.input_speed
@@ -55,7 +44,7 @@ def nominal_speeds(spec) -> dict:
                                                "(a loop of meshes and shafts with different ratios, or two fixed members)")])
     null = scipy.linalg.null_space(A)
     if null.size:
-        meshed = {p for c in spec.connectors.values() if isinstance(c, Mesh) for p in c.ports}
+        meshed = {p for c in spec.connectors.values() if c.speed_constraint(spec.bodies) for p in c.ports}
         loose = [names[i] for i in np.nonzero(np.abs(null).max(axis=1) > 1e-9)[0]
                  if "theta" in spec.bodies[names[i]].dofs or names[i] in meshed]
         if loose:

@@ -1,18 +1,10 @@
 """DOF addressing and the placed bodies: what connectors need to lower themselves."""
 from __future__ import annotations
 
-import math
-
-import numpy as np
-
 from ..input.params import DOF_TYPES
+from ..physics.frames import rot
 
 GROUND = "ground"
-
-
-def rot(a):
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[c, -s], [s, c]])
 
 
 class Layout:
@@ -37,6 +29,11 @@ class Layout:
     def dof(self, body: str, d: str):
         """Index of a DOF, or None where the body lacks it (or is ground)."""
         return self.index.get((body, d))
+
+    def single(self, body: str, d: str) -> dict:
+        """The row {index: 1.0} of one DOF, or {} where the body lacks it (or is ground)."""
+        i = self.dof(body, d)
+        return {} if i is None else {i: 1.0}
 
     def speed(self, body: str) -> float:
         return 0.0 if body == GROUND else self.speeds.get(body, 0.0)

@@ -8,11 +8,7 @@ import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..components.bodies import BODY_TYPES, body_from_spec
-from ..components.loads import load_from_spec
-from ..components.mesh import mesh_from_spec
-from ..components.rolling_bearing import rolling_bearing_from_spec
-from ..components.support import bearing_from_spec, shaft_from_spec
+from ..components import registry
 from ..errors import SpecError, SpecErrors
 from ..input.suggest import did_you_mean
 from ..input.params import Param, read_params
@@ -44,8 +40,8 @@ class Spec:
     name: str
     file: str
     bodies: dict = field(default_factory=dict)  # name -> Body
-    connectors: dict = field(default_factory=dict)  # name -> Mesh | Bearing | Shaft
-    loads: dict = field(default_factory=dict)  # name -> Torque
+    connectors: dict = field(default_factory=dict)  # name -> Connector
+    loads: dict = field(default_factory=dict)  # name -> Load
     stages: dict = field(default_factory=dict)  # name -> StageInfo
     input_speed: tuple | None = None  # (body, rad/s)
     gravity: float = 9.81  # 0 when off
@@ -138,13 +134,11 @@ def load_spec(source, file: str | None = None, errors: list | None = None) -> Sp
         if body_spec is None:
             spec.failed.add(name)
             continue
-        type_name = body_spec.get("type")
-        if type_name not in BODY_TYPES:
-            errors.append(body_spec.error("type" if "type" in body_spec else "part",
-                                          f"unknown body type {type_name!r}; one of {', '.join(BODY_TYPES)}"))
+        cls = _registered("body", body_spec, "part", errors)
+        if cls is None:
             spec.failed.add(name)
             continue
-        add("body", spec.bodies, name, body_from_spec(type_name, name, body_spec, errors, default_dofs), body_spec,
+        add("body", spec.bodies, name, cls.from_spec(name, body_spec, errors, default_dofs=default_dofs), body_spec,
             bodies.where(name))
 
     stages = _map(doc, "stages", errors)
@@ -177,7 +171,8 @@ def load_spec(source, file: str | None = None, errors: list | None = None) -> Sp
                 spec.failed_ports.update(raw[k] for k in ("body", "other") if isinstance(raw.get(k), str))
             spec.failed.add(name)
             continue
-        con = connector_from_spec(name, con_spec, errors)
+        cls = _registered("connector", con_spec, "between", errors)
+        con = None if cls is None else cls.from_spec(name, con_spec, errors)
         if con is None:
             pair = con_spec.get("between")
             spec.failed_ports.update(p for p in (pair if isinstance(pair, list) else []) if isinstance(p, str))
@@ -189,7 +184,8 @@ def load_spec(source, file: str | None = None, errors: list | None = None) -> Sp
         if not isinstance(raw, LocatedMap):
             errors.append(loads.error(name, "expected a mapping"))
             continue
-        add("load", spec.loads, name, load_from_spec(name, raw, errors), raw, loads.where(name))
+        cls = _registered("load", raw, "body", errors)
+        add("load", spec.loads, name, None if cls is None else cls.from_spec(name, raw, errors), raw, loads.where(name))
 
     if "speed" in doc:
         sp = read_params(_map(doc, "speed", errors), SPEED_PARAMS, errors)
@@ -212,26 +208,15 @@ def _plain(obj):
     return obj
 
 
-CONNECTOR_TYPES = ("Mesh", "Bearing", "RollingBearing", "Shaft")
-
-
-def connector_from_spec(name, spec, errors):
+def _registered(role, spec, fallback_key, errors):
+    """The registered class named by the mapping's `type`, or None (the problem in errors)."""
+    types = registry(role)
     type_name = spec.get("type")
-    if type_name == "Bearing":
-        return bearing_from_spec(name, spec, errors)
-    if type_name == "RollingBearing":
-        return rolling_bearing_from_spec(name, spec, errors)
-    if type_name not in CONNECTOR_TYPES:
-        errors.append(spec.error("type" if "type" in spec else "between",
-                                 f"unknown connector type {type_name!r}; one of {', '.join(CONNECTOR_TYPES)}"))
+    if type_name not in types:
+        errors.append(spec.error("type" if "type" in spec else fallback_key,
+                                 f"unknown {role} type {type_name!r}; one of {', '.join(types)}"))
         return None
-    pair = spec.get("between")
-    if not (isinstance(pair, list) and len(pair) == 2 and all(isinstance(p, str) for p in pair)):
-        errors.append(spec.error("between" if "between" in spec else "type", "needs between: [body_a, body_b]"))
-        return None
-    if type_name == "Mesh":
-        return mesh_from_spec(name, spec, errors, tuple(pair))
-    return shaft_from_spec(name, spec, errors, tuple(pair))
+    return types[type_name]
 
 
 def _map(doc, key, errors) -> LocatedMap:

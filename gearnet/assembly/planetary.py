@@ -9,11 +9,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from ..components import registry
 from ..physics import gear_geometry as geo
-from ..components.bodies import body_from_spec
-from ..components.mesh import mesh_from_spec
-from ..components.rolling_bearing import rolling_bearing_from_spec
-from ..components.support import bearing_from_spec
 from ..input.params import Param, positive_int, read_params
 from ..input.yamlio import LocatedMap
 from .layout import GROUND
@@ -72,7 +69,7 @@ def expand_planetary(stage, raw: LocatedMap, library, errors, default_dofs):
         if member == "planet":
             made[member] = spec
             continue
-        body = body_from_spec(type_name, names[member], spec, errors, default_dofs)
+        body = registry("body")[type_name].from_spec(names[member], spec, errors, default_dofs=default_dofs)
         if body is not None:
             made[member] = (body, spec)
     if len(errors) > n_err:
@@ -80,7 +77,8 @@ def expand_planetary(stage, raw: LocatedMap, library, errors, default_dofs):
     sun, ring, carrier = made["sun"][0], made["ring"][0], made["carrier"][0]
     planets = []
     for k in range(n):
-        body = body_from_spec("Planet", f"{stage}.planet{k + 1}", made["planet"], errors, default_dofs)
+        body = registry("body")["Planet"].from_spec(f"{stage}.planet{k + 1}", made["planet"], errors,
+                                                   default_dofs=default_dofs)
         if body is None:
             return None
         planets.append(body)
@@ -120,7 +118,8 @@ def expand_planetary(stage, raw: LocatedMap, library, errors, default_dofs):
         rel = psi[k] - psi[0]
         for key, gi, gj, gear, extra in (("sun_mesh", sun.name, planet.name, sun.name, 0.0),
                                          ("ring_mesh", planet.name, ring.name, ring.name, p["ring_mesh_phase"])):
-            mesh = mesh_from_spec(f"{stage}.{key.split('_')[0]}_planet{k + 1}", subs[key], errors, (gi, gj))
+            mesh = registry("connector")["Mesh"].from_spec(f"{stage}.{key.split('_')[0]}_planet{k + 1}", subs[key],
+                                                           errors, gears=(gi, gj))
             if mesh is None:
                 return None
             mesh.center_line_angle = psi[k]
@@ -143,13 +142,17 @@ def expand_planetary(stage, raw: LocatedMap, library, errors, default_dofs):
     return info, bodies, connectors
 
 
+SUPPORT_TYPES = ("Bearing", "RollingBearing")
+
+
 def _support(name, spec, errors, body, other):
     """A linear Bearing, or a RollingBearing (`type: RollingBearing`; a planet's inner race is on
     the carrier pin, its outer race in the planet)."""
-    if spec.get("type") == "RollingBearing":
-        return rolling_bearing_from_spec(name, spec, errors, body=body, other=other,
-                                         inner_race="other" if other != GROUND else None)
-    if spec.get("type", "Bearing") != "Bearing":
-        errors.append(spec.error("type", "a stage support is a Bearing or a RollingBearing"))
+    type_name = spec.get("type", "Bearing")
+    if type_name not in SUPPORT_TYPES:
+        errors.append(spec.error("type", f"a stage support is one of {', '.join(SUPPORT_TYPES)}"))
         return None
-    return bearing_from_spec(name, spec, errors, body=body, other=other)
+    given = {"body": body, "other": other}
+    if type_name == "RollingBearing" and other != GROUND:
+        given["inner_race"] = "other"
+    return registry("connector")[type_name].from_spec(name, spec, errors, **given)

@@ -9,14 +9,18 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from ..input.params import REQUIRED, Param, angle_between, nonnegative, positive, positive_int
 from ..physics import gear_geometry as geo
-from ..input.params import REQUIRED, Param, angle_between, nonnegative, positive, positive_int, read_params
+from .base import Component, SinkHint
 
 STEEL_DENSITY = 7850.0
 
 
 @dataclass
-class Body:
+class Body(Component):
+    """A rigid body owning DOFs (abstract). Concrete types give `schema`, `from_spec` and `check`."""
+
+    role = "body"
     name: str
     dofs: tuple
     mass: float
@@ -32,6 +36,40 @@ class Body:
     runout_phase: float = 0.0
 
     kind = "Body"
+
+    @classmethod
+    def from_spec(cls, name, spec, errors, default_dofs=("x", "y", "z", "theta")):
+        """The body from its (merged) YAML mapping; problems go to `errors`. None if unusable."""
+        p = cls.read(spec, errors)
+        if p is None:
+            return None
+        body = cls.construct(name, p["dofs"] or default_dofs, p, spec, errors)
+        if body is None:
+            return None
+        for key, msg in body.check():
+            errors.append(spec.error(key, msg) if key in spec else spec.error_here(f"{key}: {msg}"))
+        return body
+
+    @classmethod
+    def construct(cls, name, dofs, p, spec, errors):
+        """The body from its read parameters `p` (mass and inertia derived where absent)."""
+        raise NotImplementedError
+
+    @staticmethod
+    def _common(p) -> dict:
+        return {k: p.get(k, 0.0) for k in ("eccentricity", "eccentricity_phase", "runout", "runout_phase")}
+
+    @staticmethod
+    def _mass_or_derived(body, mass, inertia, derive) -> bool:
+        """Fill the body's absent mass or inertia from derive() -> (m, J) or None (False)."""
+        if mass is not None and inertia is not None:
+            return True
+        derived = derive()
+        if derived is None:
+            return False
+        body.mass = mass if mass is not None else derived[0]
+        body.inertia = inertia if inertia is not None else derived[1]
+        return True
 
     @property
     def translational(self):
@@ -89,7 +127,11 @@ class Gear(Body):
     base_radius_override: float | None = None
 
     kind = "Gear"
+    type_name = "Gear"
+    summary = "external spur or helical gear"
+    schema = GEAR_PARAMS
     internal = False
+    sink = SinkHint(group="gears", schematic="gear")
 
     @property
     def transverse_pressure_angle(self):
@@ -118,6 +160,16 @@ class Gear(Body):
             return 0
         return 1 if self.hand == "right" else -1
 
+    @classmethod
+    def construct(cls, name, dofs, p, spec, errors):
+        mass, inertia = p.get("mass"), p.get("inertia")
+        body = cls(name=name, dofs=dofs, mass=mass or 0.0, inertia=inertia or 0.0, teeth=p["teeth"] or 0,
+                   module=p["module"] or 0.0, pressure_angle=p["pressure_angle"], helix_angle=p["helix_angle"],
+                   hand=p["hand"], face_width=p["face_width"], base_radius_override=p["base_radius"],
+                   **cls._common(p))
+        ok = cls._mass_or_derived(body, mass, inertia, lambda: _derive_gear_mass(body, p, spec, errors))
+        return body if ok else None
+
     def check(self):
         problems = super().check()
         if self.helix_angle > 0 and self.hand is None:
@@ -130,16 +182,20 @@ class Gear(Body):
 
 
 class Sun(Gear):
-    kind = "Sun"
+    kind = type_name = "Sun"
+    summary = "sun gear of a planetary stage (a Gear)"
 
 
 class Planet(Gear):
-    kind = "Planet"
+    kind = type_name = "Planet"
+    summary = "planet gear (a Gear; placed on the carrier by its stage)"
 
 
 class Ring(Gear):
-    kind = "Ring"
+    kind = type_name = "Ring"
+    summary = "internal (ring) gear"
     internal = True
+    sink = SinkHint(group="gears", schematic="ring")
 
 
 CARRIER_PARAMS = {
@@ -152,8 +208,26 @@ CARRIER_PARAMS = {
 
 @dataclass
 class Carrier(Body):
+    """Planet carrier: its rotating frame holds the translations of its stage's members."""
+
     radius: float | None = None
-    kind = "Carrier"
+    kind = type_name = "Carrier"
+    summary = "planet carrier of a planetary stage"
+    schema = CARRIER_PARAMS
+    sink = SinkHint(group="gears", schematic="carrier")
+
+    @classmethod
+    def construct(cls, name, dofs, p, spec, errors):
+        mass, inertia = p.get("mass"), p.get("inertia")
+        body = cls(name=name, dofs=dofs, mass=mass or 0.0, inertia=inertia or 0.0, radius=p["radius"],
+                   **cls._common(p))
+
+        def derive():
+            if p["diameter"] is None or p["width"] is None:
+                errors.append(spec.error_here("a carrier needs mass and inertia, or diameter and width to derive them"))
+                return None
+            return geo.mass_inertia_disc(p["diameter"] / 2, p["width"], p["density"])
+        return body if cls._mass_or_derived(body, mass, inertia, derive) else None
 
 
 INERTIA_PARAMS = {
@@ -169,49 +243,15 @@ INERTIA_PARAMS = {
 class Inertia(Body):
     """Torsion-only terminal: rotor hub, generator rotor."""
 
-    kind = "Inertia"
+    kind = type_name = "Inertia"
+    summary = "rigid inertia, torsion only by default (rotor hub, generator rotor)"
+    schema = INERTIA_PARAMS
+    sink = SinkHint(group="shafts", schematic="disc")
 
-
-BODY_TYPES = {"Gear": Gear, "Sun": Sun, "Planet": Planet, "Ring": Ring, "Carrier": Carrier, "Inertia": Inertia}
-BODY_SCHEMAS = {"Gear": GEAR_PARAMS, "Sun": GEAR_PARAMS, "Planet": GEAR_PARAMS, "Ring": GEAR_PARAMS,
-                "Carrier": CARRIER_PARAMS, "Inertia": INERTIA_PARAMS}
-
-
-def body_from_spec(type_name: str, name: str, spec, errors: list, default_dofs: tuple):
-    """Build a body from its (merged) YAML mapping; problems go to `errors`. None if unusable."""
-    n_err = len(errors)
-    p = read_params(spec, BODY_SCHEMAS[type_name], errors, ignore=("type", "part"))
-    if len(errors) > n_err:
-        return None
-    cls = BODY_TYPES[type_name]
-    dofs = p["dofs"] or default_dofs
-    mass, inertia = p.get("mass"), p.get("inertia")
-    common = {k: p.get(k, 0.0) for k in ("eccentricity", "eccentricity_phase", "runout", "runout_phase")}
-    if issubclass(cls, Gear):
-        body = cls(name=name, dofs=dofs, mass=mass or 0.0, inertia=inertia or 0.0, teeth=p["teeth"] or 0,
-                   module=p["module"] or 0.0, pressure_angle=p["pressure_angle"], helix_angle=p["helix_angle"],
-                   hand=p["hand"], face_width=p["face_width"], base_radius_override=p["base_radius"], **common)
-        if mass is None or inertia is None:
-            derived = _derive_gear_mass(body, p, spec, errors)
-            if derived is None:
-                return None
-            body.mass = mass if mass is not None else derived[0]
-            body.inertia = inertia if inertia is not None else derived[1]
-    elif cls is Carrier:
-        body = Carrier(name=name, dofs=dofs, mass=mass or 0.0, inertia=inertia or 0.0, radius=p["radius"], **common)
-        if mass is None or inertia is None:
-            if p["diameter"] is None or p["width"] is None:
-                errors.append(spec.error_here("a carrier needs mass and inertia, or diameter and width to derive them"))
-                return None
-            m, j = geo.mass_inertia_disc(p["diameter"] / 2, p["width"], p["density"])
-            body.mass = mass if mass is not None else m
-            body.inertia = inertia if inertia is not None else j
-    else:
-        body = Inertia(name=name, dofs=dofs, mass=p["mass"], inertia=p["inertia"], eccentricity=p["eccentricity"],
-                       eccentricity_phase=p["eccentricity_phase"])
-    for key, msg in body.check():
-        errors.append(spec.error(key, msg) if key in spec else spec.error_here(f"{key}: {msg}"))
-    return body
+    @classmethod
+    def construct(cls, name, dofs, p, spec, errors):
+        return cls(name=name, dofs=dofs, mass=p["mass"], inertia=p["inertia"], eccentricity=p["eccentricity"],
+                   eccentricity_phase=p["eccentricity_phase"])
 
 
 def _derive_gear_mass(body: Gear, p, spec, errors):

@@ -1,4 +1,4 @@
-"""The gear mesh: one law for spur and helical, external and internal meshes (MODEL.md section 2).
+"""The gear mesh: one law for spur and helical, external and internal meshes (docs/model.md section 2).
 
     delta = n . [(u_i + theta_i z x rho_i) - (u_j + theta_j z x rho_j)] + s_h tan(beta_b) (z_i - z_j) - e(t)
     F = k(t) g(delta) + c delta'   along (n, s_h tan beta_b) on gear j, opposite on gear i.
@@ -15,13 +15,44 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..physics import gear_geometry as geo
-from ..assembly.layout import Layout, combine, rot
+from ..assembly.layout import Layout, combine
 from ..input.params import Param, nonnegative, positive, read_params
+from ..kernel.laws import dead_band, in_contact
+from ..kernel.mesh import TABLE_POINTS, mesh_channels_series
+from ..physics import gear_geometry as geo
+from ..physics.frames import rot
+from .base import Connector, Group, PostPass, SinkHint, between_ports, pack_rows
+
+
+MESH_PARAMS = {
+    "between": Param(kind="any", default=None),
+    "stiffness": Param("stiffness", None, check=positive, doc="mean; default ISO 6336-1 from face width"),
+    "damping": Param("damping", None, check=nonnegative),
+    "damping_ratio": Param("dimensionless", 0.05, check=nonnegative),
+    "center_line_angle": Param("angle", 0.0),
+    "flank": Param(kind="choice", default="auto", choices=("auto", 1, -1)),
+    "varying_stiffness": Param(kind="choice", default="constant", choices=("constant", "rectangular", "fourier")),
+    "fourier": Param(kind="any", default=None, doc="[[a1, b1], [a2, b2], ...] of k/k_mean"),
+    "double_to_single": Param("dimensionless", 2.0, check=positive),
+    "edge_width": Param("dimensionless", 0.02, check=positive),
+    "transmission_error": Param(kind="map", default=None, doc="{mean, amplitude, phase}"),
+    "backlash": Param("length", 0.0, check=nonnegative),
+    "phase": Param("dimensionless", 0.0, doc="mesh-cycle lag, cycles"),
+}
+TE_PARAMS = {
+    "mean": Param("length", 0.0),
+    "amplitude": Param("length", 0.0, check=nonnegative),
+    "phase": Param("angle", 0.0),
+}
+
+
+
+
+FLANK_TOL = 1e-9  # N: a mesh force below minus this is carried by the other flank
 
 
 @dataclass
-class Mesh:
+class Mesh(Connector):
     name: str
     gear_i: str
     gear_j: str
@@ -43,10 +74,113 @@ class Mesh:
     phasing: tuple | None = None  # (sun or ring body, planet angle from planet 1): planet mesh phasing
 
     type_name = "Mesh"
+    summary = "gear mesh: spur or helical, external or internal, time-varying stiffness, transmission error, backlash"
+    schema = MESH_PARAMS
+    kernel_block = "mesh"
+    port_dofs = ("x", "y", "z", "theta")
+    sink = SinkHint(group="meshes", unit="N", schematic="none")
+
+    @classmethod
+    def from_spec(cls, name, spec, errors, gears=None):
+        """The mesh; `gears` (gear_i, gear_j) given by a stage block overrides `between`."""
+        if gears is None:
+            gears = between_ports(spec, errors)
+            if gears is None:
+                return None
+        p = cls.read(spec, errors)
+        if p is None:
+            return None
+        n_err = len(errors)
+        te = {"mean": 0.0, "amplitude": 0.0, "phase": 0.0}
+        if p.get("transmission_error") is not None:
+            if not hasattr(p["transmission_error"], "items"):
+                errors.append(spec.error("transmission_error", "expected a mapping {mean, amplitude, phase}"))
+            else:
+                te = read_params(p["transmission_error"], TE_PARAMS, errors)
+        fourier = None
+        if p.get("varying_stiffness") == "fourier":
+            try:
+                fourier = [(float(a), float(b)) for a, b in (p["fourier"] or [])]
+                if not fourier:
+                    raise ValueError
+            except (TypeError, ValueError):
+                errors.append(spec.error("fourier", "expected a list of [a_l, b_l] pairs"))
+        if len(errors) > n_err:
+            return None
+        return cls(name=name, gear_i=gears[0], gear_j=gears[1], stiffness=p["stiffness"], damping=p["damping"],
+                   damping_ratio=p["damping_ratio"], center_line_angle=p["center_line_angle"],
+                   flank=0 if p["flank"] == "auto" else p["flank"], varying=p["varying_stiffness"],
+                   fourier=fourier, double_to_single=p["double_to_single"], edge_width=p["edge_width"],
+                   te_mean=te["mean"], te_amplitude=te["amplitude"], te_phase=te["phase"],
+                   backlash=p["backlash"], phase=p["phase"])
 
     @property
     def ports(self):
         return (self.gear_i, self.gear_j)
+
+    # --- assembly ----------------------------------------------------------------------------
+    def check(self, bodies) -> list:
+        gi, gj = bodies[self.gear_i], bodies[self.gear_j]
+        out = [("between", f"{b.name!r} is a {b.kind}, not a gear") for b in (gi, gj) if not hasattr(b, "teeth")]
+        if out:
+            return out
+        if gi.internal and not gj.internal:
+            self.gear_i, self.gear_j = self.gear_j, self.gear_i  # the ring is always gear j
+            gi, gj = gj, gi
+        if gi.internal:
+            out.append(("between", "two internal gears cannot mesh"))
+        if gi.frame != gj.frame:
+            out.append(("between", f"{gi.name!r} and {gj.name!r} are in different frames"))
+        if abs(gi.transverse_pressure_angle - gj.transverse_pressure_angle) > 1e-9:
+            out.append(("between", "the gears' pressure or helix angles differ"))
+        if gi.teeth and gj.teeth and abs(gi.module - gj.module) > 1e-12:
+            out.append(("between", "the gears' modules differ"))
+        if gi.hand_sign or gj.hand_sign:
+            same = gi.hand_sign == gj.hand_sign
+            if gj.internal != same:
+                need = "the same hand" if gj.internal else "opposite hands"
+                out.append(("between", f"a helical {'internal' if gj.internal else 'external'} mesh needs {need}"))
+        if not any(d in b.dofs for b in (gi, gj) for d in self.port_dofs):
+            out.append(("between", "neither gear has a DOF"))
+        if self.varying == "rectangular" and not (gi.teeth and gj.teeth):
+            out.append(("varying_stiffness", "a rectangular wave needs the teeth counts"))
+        if self.stiffness is None and (gi.face_width is None or gj.face_width is None or not (gi.teeth and gj.teeth)):
+            out.append(("stiffness", "give the mesh stiffness, or teeth and face widths for ISO 6336"))
+        return out
+
+    def speed_constraint(self, bodies) -> dict:
+        """z_i (W_i - W_c) = -s z_j (W_j - W_c) as pitch radii (docs/model.md section 5), scaled to 1."""
+        gi, gj = bodies[self.gear_i], bodies[self.gear_j]
+        s = -1.0 if gj.internal else 1.0
+        ri, rj = gi.pitch_radius, gj.pitch_radius
+        coefs = {self.gear_i: ri, self.gear_j: s * rj}
+        if self.carrier:
+            coefs[self.carrier] = coefs.get(self.carrier, 0.0) - ri - s * rj
+        scale = max(ri, rj)
+        return {k: v / scale for k, v in coefs.items()}
+
+    def centre_offset(self, bodies):
+        """Fixed axes: gear j sits a centre distance from gear i along the centre line (an internal
+        mesh's line runs from the ring to the planet). A stage places its own meshes."""
+        if self.carrier is not None:
+            return None
+        gi, gj = bodies[self.gear_i], bodies[self.gear_j]
+        dist = gj.pitch_radius - gi.pitch_radius if gj.internal else gi.pitch_radius + gj.pitch_radius
+        e = np.array([math.cos(self.center_line_angle), math.sin(self.center_line_angle)])
+        return -dist * e if gj.internal else dist * e
+
+    def frequencies(self, layout) -> dict:
+        return {"mesh": self.mesh_frequency(layout)}
+
+    def initial_choice(self, bodies):
+        """The loaded flank: as given, else +1 external and -1 internal until the static load says."""
+        return self.flank or (-1 if bodies[self.gear_j].internal else 1)
+
+    def revised_choice(self, choice, static_loads):
+        """An `auto` flank follows the transmitted torque: a tensile static force means the other flank."""
+        if self.flank == 0 and static_loads["mesh_force"][self.name] < -FLANK_TOL:
+            return -choice
+        return choice
 
     # --- geometry -----------------------------------------------------------------------
     def transverse_angle(self, layout: Layout) -> float:
@@ -118,50 +252,88 @@ class Mesh:
         return geo.stiffness_table("rectangular", n_points, eps_alpha=self.contact_ratio(layout),
                                    double_to_single=self.double_to_single, edge_width=self.edge_width)
 
+    # --- lowering and the kernel block gearnet.kernel.mesh ---------------------------------------
+    @classmethod
+    def lower_block(cls, items, layout, choices):
+        """Deflection rows, stiffness tables, transmission error, runout, backlash."""
+        names = [m.name for m in items]
+        nm = len(items)
+        sig = np.array([choices[m.name] for m in items], dtype=float)
+        dof, wts, W = pack_rows([m.row(layout, int(s)) for m, s in zip(items, sig)], layout.n)
+        ro_amp, ro_w, ro_phase = np.zeros((nm, 2)), np.zeros((nm, 2)), np.zeros((nm, 2))
+        for m, mesh in enumerate(items):
+            n_vec = mesh.vectors(layout, int(sig[m]))[0]
+            for side, (gear, sign) in enumerate(((mesh.gear_i, 1.0), (mesh.gear_j, -1.0))):
+                body = layout.bodies[gear]
+                if body.runout:
+                    # the pitch-circle centre offset e_g (cos, sin)(Omega t + phase) displaces the gear along n
+                    ro_amp[m, side] = sign * body.runout
+                    ro_w[m, side] = layout.speed(gear) - layout.frame_speed(gear)
+                    ro_phase[m, side] = body.runout_phase + body.axis_angle - math.atan2(n_vec[1], n_vec[0])
+        arrays = dict(
+            mesh_dof=dof, mesh_w=wts,
+            mesh_k=np.array([m.mean_stiffness(layout) for m in items], dtype=float),
+            mesh_c=np.array([m.damping_coefficient(layout) for m in items], dtype=float),
+            mesh_freq=np.array([m.mesh_frequency(layout) for m in items], dtype=float),
+            mesh_phase=np.array([m.cycle_lag(layout) for m in items], dtype=float),
+            mesh_table=np.array([m.stiffness_table(layout, TABLE_POINTS) for m in items], dtype=float).reshape(
+                nm, TABLE_POINTS),
+            mesh_e0=np.array([m.te_mean for m in items], dtype=float),
+            mesh_er=np.array([m.te_amplitude for m in items], dtype=float),
+            mesh_ephase=np.array([m.te_phase for m in items], dtype=float),
+            mesh_backlash=np.array([m.backlash for m in items], dtype=float),
+            mesh_ro_amp=ro_amp, mesh_ro_w=ro_w, mesh_ro_phase=ro_phase)
+        return arrays, Group(cls, names, list(items), W, {"sigma": sig})
 
-MESH_PARAMS = {
-    "between": Param(kind="any", default=None),
-    "stiffness": Param("stiffness", None, check=positive, doc="mean; default ISO 6336-1 from face width"),
-    "damping": Param("damping", None, check=nonnegative),
-    "damping_ratio": Param("dimensionless", 0.05, check=nonnegative),
-    "center_line_angle": Param("angle", 0.0),
-    "flank": Param(kind="choice", default="auto", choices=("auto", 1, -1)),
-    "varying_stiffness": Param(kind="choice", default="constant", choices=("constant", "rectangular", "fourier")),
-    "fourier": Param(kind="any", default=None, doc="[[a1, b1], [a2, b2], ...] of k/k_mean"),
-    "double_to_single": Param("dimensionless", 2.0, check=positive),
-    "edge_width": Param("dimensionless", 0.02, check=positive),
-    "transmission_error": Param(kind="map", default=None, doc="{mean, amplitude, phase}"),
-    "backlash": Param("length", 0.0, check=nonnegative),
-    "phase": Param("dimensionless", 0.0, doc="mesh-cycle lag, cycles"),
-}
-TE_PARAMS = {
-    "mean": Param("length", 0.0),
-    "amplitude": Param("length", 0.0, check=nonnegative),
-    "phase": Param("angle", 0.0),
-}
+    @classmethod
+    def mean_arrays(cls, kernel) -> dict:
+        """Mean stiffness, no oscillating transmission error or runout (e0 kept)."""
+        return {"mesh_table": np.ones_like(kernel.mesh_table), "mesh_er": np.zeros_like(kernel.mesh_er),
+                "mesh_ro_amp": np.zeros_like(kernel.mesh_ro_amp)}
 
+    @classmethod
+    def mean_forces(cls, cm, group, q):
+        """(F, dF/ddelta) of each mesh at mean stiffness: F = k g(W q - e0) (the kernel's law)."""
+        d = cm.kernel
+        delta = group.rows @ q - d.mesh_e0
+        g = np.array([dead_band(x, b) for x, b in zip(delta, d.mesh_backlash)])
+        slope = np.array([in_contact(x, b) for x, b in zip(delta, d.mesh_backlash)])
+        return d.mesh_k * g, d.mesh_k * slope
 
-def mesh_from_spec(name, spec, errors, gears: tuple):
-    n_err = len(errors)
-    p = read_params(spec, MESH_PARAMS, errors, ignore=("type",))
-    te = {"mean": 0.0, "amplitude": 0.0, "phase": 0.0}
-    if p.get("transmission_error") is not None:
-        if not hasattr(p["transmission_error"], "items"):
-            errors.append(spec.error("transmission_error", "expected a mapping {mean, amplitude, phase}"))
-        else:
-            te = read_params(p["transmission_error"], TE_PARAMS, errors)
-    fourier = None
-    if p.get("varying_stiffness") == "fourier":
-        try:
-            fourier = [(float(a), float(b)) for a, b in (p["fourier"] or [])]
-            if not fourier:
-                raise ValueError
-        except (TypeError, ValueError):
-            errors.append(spec.error("fourier", "expected a list of [a_l, b_l] pairs"))
-    if len(errors) > n_err:
-        return None
-    return Mesh(name=name, gear_i=gears[0], gear_j=gears[1], stiffness=p["stiffness"], damping=p["damping"],
-                damping_ratio=p["damping_ratio"], center_line_angle=p["center_line_angle"],
-                flank=0 if p["flank"] == "auto" else p["flank"], varying=p["varying_stiffness"], fourier=fourier,
-                double_to_single=p["double_to_single"], edge_width=p["edge_width"], te_mean=te["mean"],
-                te_amplitude=te["amplitude"], te_phase=te["phase"], backlash=p["backlash"], phase=p["phase"])
+    @classmethod
+    def tangent(cls, cm, group, q, t=0.0):
+        _, kt = cls.mean_forces(cm, group, q)
+        return group.rows.T @ (kt[:, None] * group.rows)
+
+    @classmethod
+    def contact_stiffness(cls, cm, group):
+        return group.rows.T @ (cm.kernel.mesh_k[:, None] * group.rows)
+
+    @classmethod
+    def open_floor(cls, cm, group, q, floor):
+        _, kt = cls.mean_forces(cm, group, q)
+        open_ = kt == 0.0
+        W = group.rows[open_]
+        return W.T @ (1e-3 * cm.kernel.mesh_k[open_][:, None] * W)
+
+    @classmethod
+    def static_loads(cls, cm, group, q) -> dict:
+        F, _ = cls.mean_forces(cm, group, q)
+        return {"mesh_force": dict(zip(group.names, F))}
+
+    @classmethod
+    def post_pass(cls, cm, group, times, Y) -> PostPass:
+        nm = len(group.names)
+        force, dte = np.zeros((len(times), nm)), np.zeros((len(times), nm))
+        mesh_channels_series(np.ascontiguousarray(times), np.ascontiguousarray(Y), cm.kernel, force, dte)
+        return PostPass(meshes=(list(group.names), force, dte))
+
+    def cycle_lag(self, layout: Layout) -> float:
+        """Mesh-cycle lag: the mesh's own phase plus planet phasing (gear_geometry.planet_mesh_lag,
+        with the sense in which the sun or ring turns relative to the carrier)."""
+        lag = self.phase
+        if self.phasing is not None:
+            gear, psi = self.phasing
+            rel = layout.speed(gear) - (layout.speed(self.carrier) if self.carrier else 0.0)
+            lag += float(geo.planet_mesh_lag(layout.bodies[gear].teeth, psi, -1.0 if rel < 0 else 1.0))
+        return lag - math.floor(lag)

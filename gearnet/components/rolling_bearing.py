@@ -1,7 +1,8 @@
-"""RollingBearing: a nonlinear rolling-element bearing connector (MODEL.md section 3, seed
-eqs. 20-31): Z balls (exponent 3/2, contact angle alpha_0) or rollers (10/9), radial clearance,
+"""RollingBearing: a nonlinear rolling-element bearing connector (docs/model.md section 3,
+Ren et al. (2015) eqs. 20-31): Z balls (exponent 3/2, contact angle alpha_0) or rollers (10/9), radial clearance,
 cage rotation from the speeds of both races, contact only in compression, axial force for
-angular contact. The force law itself is gearnet.physics.rolling_contact (reference) / gearnet.kernel.rolling.
+angular contact. The force law itself is gearnet.physics.rolling_contact (reference) and
+gearnet.kernel.rolling (the kernel block).
 
 d = (inner race point) - (outer race point) in the common frame of the two bodies; the cage angle
 is measured in that frame, so a bearing in a rotating carrier frame uses the cage speed
@@ -14,13 +15,40 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..physics import rolling_contact as rolling
 from ..assembly.layout import GROUND, Layout, combine
-from ..input.params import Param, nonnegative, positive, positive_int, read_params
+from ..input.params import Param, nonnegative, positive, positive_int
+from ..kernel.rolling import RB_NINT, RB_NPAR, RB_ROWS, RB_Z, cage_angle, pack_rb_par, rolling_channels_series
+from ..physics import rolling_contact as rolling
+from ..physics.frames import J
+from .base import Connector, Group, PostPass, SinkHint, pack_rows
+
+
+ROLLING_PARAMS = {
+    "body": Param(kind="str", default=None),
+    "other": Param(kind="str", default=GROUND),
+    "kind": Param(kind="choice", default="ball", choices=("ball", "roller")),
+    "elements": Param(kind="int", check=positive_int),
+    "element_diameter": Param("length", check=positive),
+    "pitch_diameter": Param("length", check=positive),
+    "contact_angle": Param("angle", 0.0, check=lambda a: None if abs(a) < math.radians(60) else
+                           "must be within +/-60 deg (negative: the axial load taken the other way)"),
+    "clearance": Param("length", 0.0, check=nonnegative, doc="radial clearance c_r"),
+    "load_constant": Param(kind="any", default=None, doc="K_c in N/m^1.5 (ball) or N/m^(10/9) (roller)"),
+    "inner_conformity": Param("dimensionless", 0.52, check=lambda f: None if f > 0.5 else "must exceed 0.5"),
+    "outer_conformity": Param("dimensionless", 0.52, check=lambda f: None if f > 0.5 else "must exceed 0.5"),
+    "roller_length": Param("length", None, check=positive),
+    "youngs_modulus": Param("pressure", rolling.E_STEEL, check=positive),
+    "poisson_ratio": Param("dimensionless", rolling.NU_STEEL),
+    "damping": Param("damping", None, kind="per_dof"),
+    "inner_race": Param(kind="choice", default="body", choices=("body", "other")),
+    "cage_phase": Param("angle", 0.0),
+    "rows": Param(kind="int", default=1, check=lambda r: None if r in (1, 2) else "must be 1 or 2"),
+}
+
 
 
 @dataclass
-class RollingBearing:
+class RollingBearing(Connector):
     name: str
     body: str
     other: str = GROUND
@@ -43,10 +71,34 @@ class RollingBearing:
     n_rows: int = 1  # YAML `rows`; 2: two rows at +/- contact_angle (double-row angular contact, a paired mounting)
 
     type_name = "RollingBearing"
+    summary = "rolling-element bearing: Z balls or rollers, Hertzian contact, clearance, cage, one or two rows"
+    schema = ROLLING_PARAMS
+    port_keys = ("body", "other")
+    grounded = (False, True)
+    kernel_block = "rolling"
+    sink = SinkHint(group="bearings", unit="N", schematic="none")
 
     @property
     def ports(self):
         return (self.body, self.other)
+
+    @property
+    def support_dofs(self):
+        return ["x", "y", "z"]
+
+    def check(self, bodies) -> list:
+        inner = bodies[self.body]
+        out = []
+        if "x" not in inner.dofs:
+            out.append(("body", f"a rolling bearing needs x and y DOFs, {self.body!r} has none"))
+        if self.contact_angle and "z" not in inner.dofs:
+            out.append(("contact_angle", f"an angular-contact bearing needs a z DOF on {self.body!r}"))
+        if self.other != GROUND and bodies[self.other].frame != inner.frame:
+            out.append(("other", f"{self.body!r} and {self.other!r} are in different frames"))
+        return out
+
+    def radial_stiffness(self) -> float:
+        return math.inf  # a Hertzian contact holds any centrifugal load (its preload factor is 1)
 
     @property
     def exponent(self) -> float:
@@ -95,7 +147,7 @@ class RollingBearing:
         bearing), 0 for a support to ground or in fixed axes (gravity, fixed meshes)."""
         return layout.frame_speed(self.body) if self.other != GROUND else 0.0
 
-    def frequencies(self, layout: Layout) -> dict:
+    def frequencies(self, layout) -> dict:
         """{'cage': Hz, 'vc': Hz}: the cage speed and the varying-compliance frequency Z |f_cage - f_load|."""
         f_cage = self.cage_speed(layout) / (2 * math.pi)
         f_load = self.load_direction_speed(layout) / (2 * math.pi)
@@ -115,70 +167,120 @@ class RollingBearing:
         sign = 1.0 if self.inner_race == "body" else -1.0
         return [combine((sign, bx), (-sign, ox)), combine((sign, by), (-sign, oy)), {k: sign * v for k, v in rz.items()}]
 
+    # --- lowering and the kernel block gearnet.kernel.rolling -------------------------------------
+    @classmethod
+    def lower_block(cls, items, layout, choices):
+        """Rows of d = inner - outer (3 per bearing) and the contact parameters."""
+        names = [rb.name for rb in items]
+        dof, w, dense = pack_rows([row for rb in items for row in rb.rows(layout)], layout.n)
+        rb_par = np.zeros((len(items), RB_NPAR))
+        rb_int = np.zeros((len(items), RB_NINT), dtype=np.int64)
+        for b, rb in enumerate(items):
+            rb_par[b] = pack_rb_par(rb.hertz_constant(), rb.exponent, rb.clearance, rb.contact_angle,
+                                    rb.curvature_centre_distance(), rb.cage_speed(layout) - layout.frame_speed(rb.body),
+                                    rb.cage_phase, rb.damping_radial, rb.damping_axial, Z=rb.elements)
+            rb_int[b, RB_Z], rb_int[b, RB_ROWS] = rb.elements, rb.n_rows
+        slots = dof.shape[1]
+        arrays = dict(rb_row_dof=dof.reshape(len(items), 3, slots), rb_row_w=w.reshape(len(items), 3, slots),
+                      rb_par=rb_par, rb_int=rb_int)
+        return arrays, Group(cls, names, list(items), dense)
 
-ROLLING_PARAMS = {
-    "body": Param(kind="str", default=None),
-    "other": Param(kind="str", default=GROUND),
-    "kind": Param(kind="choice", default="ball", choices=("ball", "roller")),
-    "elements": Param(kind="int", check=positive_int),
-    "element_diameter": Param("length", check=positive),
-    "pitch_diameter": Param("length", check=positive),
-    "contact_angle": Param("angle", 0.0, check=lambda a: None if abs(a) < math.radians(60) else
-                           "must be within +/-60 deg (negative: the axial load taken the other way)"),
-    "clearance": Param("length", 0.0, check=nonnegative, doc="radial clearance c_r"),
-    "load_constant": Param(kind="any", default=None, doc="K_c in N/m^1.5 (ball) or N/m^(10/9) (roller)"),
-    "inner_conformity": Param("dimensionless", 0.52, check=lambda f: None if f > 0.5 else "must exceed 0.5"),
-    "outer_conformity": Param("dimensionless", 0.52, check=lambda f: None if f > 0.5 else "must exceed 0.5"),
-    "roller_length": Param("length", None, check=positive),
-    "youngs_modulus": Param("pressure", rolling.E_STEEL, check=positive),
-    "poisson_ratio": Param("dimensionless", rolling.NU_STEEL),
-    "damping": Param("damping", None, kind="per_dof"),
-    "inner_race": Param(kind="choice", default="body", choices=("body", "other")),
-    "cage_phase": Param("angle", 0.0),
-    "rows": Param(kind="int", default=1, check=lambda r: None if r in (1, 2) else "must be 1 or 2"),
-}
+    def frame_stiffness(self, layout) -> list:
+        """A radial damper to ground of a body in a turning frame acts on the inertial relative
+        velocity R (d' + w J d): -c w J d in the frame (folded into K like a linear bearing's)."""
+        w_frame = layout.frame_speed(self.body)
+        if not (w_frame and self.other == GROUND and self.damping_radial):
+            return []
+        B = np.array([[c for c in (self._dense(row, layout.n))] for row in self.rows(layout)[:2]])
+        K = B.T @ (self.damping_radial * w_frame * J) @ B
+        i, j = np.nonzero(K)
+        return list(zip(i, j, K[i, j]))
 
+    @staticmethod
+    def _dense(row, n):
+        out = np.zeros(n)
+        for k, v in row.items():
+            out[k] = v
+        return out
 
-def rolling_bearing_from_spec(name, spec, errors, body=None, other=None, inner_race=None):
-    n_err = len(errors)
-    p = read_params(spec, ROLLING_PARAMS, errors, ignore=("type",))
-    if len(errors) > n_err:
-        return None
-    body = body or p["body"]
-    if body is None:
-        errors.append(spec.error_here("missing key 'body'"))
-        return None
-    kc = p["load_constant"]
-    if kc is not None:
-        try:
-            kc = float(kc)
-            if kc <= 0:
-                raise ValueError
-        except (TypeError, ValueError):
-            errors.append(spec.error("load_constant", "must be a positive number in SI (N/m^1.5 or N/m^(10/9))"))
+    @classmethod
+    def contacts(cls, cm, group, q, t=0.0) -> dict:
+        """{bearing: (force on the inner race, 3x3 tangent -dF/dd)} at q, the cage as at time t
+        (the reference law gearnet.physics.rolling_contact, analytic tangent)."""
+        rb_par = cm.kernel.rb_par
+        return {rb.name: rb.contact(*(group.rows[3 * b:3 * b + 3] @ q), cage_angle(rb_par, b, t))
+                for b, rb in enumerate(group.items)}
+
+    @classmethod
+    def tangent(cls, cm, group, q, t=0.0):
+        K = np.zeros((len(q), len(q)))
+        for b, (_, Kb) in enumerate(cls.contacts(cm, group, q, t).values()):
+            B = group.rows[3 * b:3 * b + 3]
+            K += B.T @ Kb @ B
+        return K
+
+    @classmethod
+    def open_floor(cls, cm, group, q, floor):
+        out = np.zeros((len(q), len(q)))
+        for b, (_, Kb) in enumerate(cls.contacts(cm, group, q).values()):
+            B = group.rows[3 * b:3 * b + 3]
+            weak = np.diag(Kb) < floor
+            out += B[weak].T @ B[weak] * floor
+        return out
+
+    @classmethod
+    def static_loads(cls, cm, group, q) -> dict:
+        return {"support_force": {name: force for name, (force, _) in cls.contacts(cm, group, q).items()}}
+
+    @classmethod
+    def post_pass(cls, cm, group, times, Y) -> PostPass:
+        rb = np.zeros((len(times), len(group.names), 4))
+        rolling_channels_series(np.ascontiguousarray(times), np.ascontiguousarray(Y), cm.kernel, rb)
+        return PostPass(supports={name: (rb[:, b, :3], ["x", "y", "z"]) for b, name in enumerate(group.names)},
+                        channels={f"{name}.loaded_elements": rb[:, b, 3] for b, name in enumerate(group.names)})
+
+    @classmethod
+    def from_spec(cls, name, spec, errors, body=None, other=None, inner_race=None):
+        """The bearing; `body`, `other`, `inner_race` given by a stage block override the spec
+        (a planet's inner race is on the carrier pin, its outer race in the planet)."""
+        p = cls.read(spec, errors)
+        if p is None:
             return None
-    if p["kind"] == "roller" and kc is None and p["roller_length"] is None:
-        errors.append(spec.error_here("a roller bearing needs load_constant or roller_length"))
-        return None
-    if p["kind"] == "roller" and p["contact_angle"]:
-        errors.append(spec.error("contact_angle", "roller bearings are modelled radial (contact_angle 0)"))
-        return None
-    if p["rows"] == 2 and not p["contact_angle"]:
-        errors.append(spec.error("rows", "two rows take the axial load both ways: they need a contact_angle"))
-        return None
-    if p["element_diameter"] >= p["pitch_diameter"]:
-        errors.append(spec.error("element_diameter", "must be smaller than the pitch diameter"))
-        return None
-    damping = p["damping"] or {}
-    for d in damping:
-        if d not in ("x", "y", "z"):
-            errors.append(spec.error("damping", "rolling-bearing damping is radial (x = y) and axial (z)"))
+        body = body or p["body"]
+        if body is None:
+            errors.append(spec.error_here("missing key 'body'"))
             return None
-    return RollingBearing(name=name, body=body, other=other or p["other"], kind=p["kind"], elements=p["elements"],
-                          element_diameter=p["element_diameter"], pitch_diameter=p["pitch_diameter"],
-                          contact_angle=p["contact_angle"], clearance=p["clearance"], load_constant=kc,
-                          inner_conformity=p["inner_conformity"], outer_conformity=p["outer_conformity"],
-                          roller_length=p["roller_length"], youngs_modulus=p["youngs_modulus"],
-                          poisson_ratio=p["poisson_ratio"], damping_radial=damping.get("x", damping.get("y", 0.0)),
-                          damping_axial=damping.get("z", 0.0), inner_race=inner_race or p["inner_race"],
-                          cage_phase=p["cage_phase"], n_rows=p["rows"])
+        kc = p["load_constant"]
+        if kc is not None:
+            try:
+                kc = float(kc)
+                if kc <= 0:
+                    raise ValueError
+            except (TypeError, ValueError):
+                errors.append(spec.error("load_constant", "must be a positive number in SI (N/m^1.5 or N/m^(10/9))"))
+                return None
+        if p["kind"] == "roller" and kc is None and p["roller_length"] is None:
+            errors.append(spec.error_here("a roller bearing needs load_constant or roller_length"))
+            return None
+        if p["kind"] == "roller" and p["contact_angle"]:
+            errors.append(spec.error("contact_angle", "roller bearings are modelled radial (contact_angle 0)"))
+            return None
+        if p["rows"] == 2 and not p["contact_angle"]:
+            errors.append(spec.error("rows", "two rows take the axial load both ways: they need a contact_angle"))
+            return None
+        if p["element_diameter"] >= p["pitch_diameter"]:
+            errors.append(spec.error("element_diameter", "must be smaller than the pitch diameter"))
+            return None
+        damping = p["damping"] or {}
+        for d in damping:
+            if d not in ("x", "y", "z"):
+                errors.append(spec.error("damping", "rolling-bearing damping is radial (x = y) and axial (z)"))
+                return None
+        return cls(name=name, body=body, other=other or p["other"], kind=p["kind"], elements=p["elements"],
+                              element_diameter=p["element_diameter"], pitch_diameter=p["pitch_diameter"],
+                              contact_angle=p["contact_angle"], clearance=p["clearance"], load_constant=kc,
+                              inner_conformity=p["inner_conformity"], outer_conformity=p["outer_conformity"],
+                              roller_length=p["roller_length"], youngs_modulus=p["youngs_modulus"],
+                              poisson_ratio=p["poisson_ratio"], damping_radial=damping.get("x", damping.get("y", 0.0)),
+                              damping_axial=damping.get("z", 0.0), inner_race=inner_race or p["inner_race"],
+                              cage_phase=p["cage_phase"], n_rows=p["rows"])

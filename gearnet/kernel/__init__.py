@@ -1,4 +1,4 @@
-"""The compiled kernel: right-hand side, rolling contacts, RK4 loop (numba, cache=True).
+"""The compiled kernel: array schema, right-hand side and its blocks, RK4 loop (numba, cache=True).
 
 numba keys each cached function on its own source file only, so a cached function that inlines
 code from another kernel file would go stale when that file changes. The kernel's cache is
@@ -10,11 +10,11 @@ import hashlib
 from pathlib import Path
 
 _HERE = Path(__file__).resolve().parent
-_SOURCES = ("rhs.py", "rk4.py", "rolling.py")
+_SOURCES = sorted(p.name for p in _HERE.glob("*.py"))
 
 
 def _drop_stale_cache() -> None:
-    digest = hashlib.sha256(b"".join((_HERE / name).read_bytes() for name in _SOURCES)).hexdigest()
+    digest = hashlib.sha256(b"".join(name.encode() + (_HERE / name).read_bytes() for name in _SOURCES)).hexdigest()
     cache = _HERE / "__pycache__"
     stamp = cache / "gearnet_kernel.sha256"
     try:

@@ -4,6 +4,10 @@ No Python objects, dicts or allocation inside: `work` is the caller's scratch of
 Compiled without numba's reference counting (`_nrt=False`: nothing here allocates), and the force
 sum with fused multiply-adds and reassociation allowed (never with the no-NaN/no-inf assumptions,
 so that a diverging run is still seen as one).
+
+`forces` is the core forces (the folded linear connectors, gravity seen from turning frames, load
+torques) followed by each block of gearnet.kernel.schema.BLOCKS; its source is generated from that
+list (FORCES_SOURCE) so that a new block needs no edit here. numba inlines every block's `apply`.
 """
 from __future__ import annotations
 
@@ -11,68 +15,9 @@ import math
 
 import numba as nb
 
-from .rolling import contact_force, contact_force_cs
+from .schema import BLOCKS, UB_G, UB_INERTIA, UB_MASS, UB_MRHO, UB_PHASE, UB_SPEED, UB_THETA, UB_X, UB_Y
 
-TWO_PI = 2.0 * math.pi
-
-
-@nb.njit(cache=True, inline="always", _nrt=False)
-def mesh_state(d, m, t, q, v):
-    """(delta, delta', k(t)) of mesh m."""
-    delta = 0.0
-    ddelta = 0.0
-    for s in range(d.mesh_dof.shape[1]):
-        j = d.mesh_dof[m, s]
-        w = d.mesh_w[m, s]
-        delta += w * q[j]
-        ddelta += w * v[j]
-    f = d.mesh_freq[m]
-    tau = f * t - d.mesh_phase[m]
-    tau -= math.floor(tau)
-    npts = d.mesh_table.shape[1]
-    x = tau * npts
-    i0 = int(x)
-    if i0 >= npts:
-        i0 = npts - 1
-    fr = x - i0
-    i1 = i0 + 1 if i0 + 1 < npts else 0
-    k = d.mesh_k[m] * (d.mesh_table[m, i0] * (1.0 - fr) + d.mesh_table[m, i1] * fr)
-    for side in range(2):
-        a = d.mesh_ro_amp[m, side]
-        if a != 0.0:
-            w = d.mesh_ro_w[m, side]
-            arg = w * t + d.mesh_ro_phase[m, side]
-            delta += a * math.cos(arg)
-            ddelta -= a * w * math.sin(arg)
-    er = d.mesh_er[m]
-    if er != 0.0:
-        arg = TWO_PI * tau + d.mesh_ephase[m]
-        delta -= d.mesh_e0[m] + er * math.sin(arg)
-        ddelta -= er * TWO_PI * f * math.cos(arg)
-    else:
-        delta -= d.mesh_e0[m]
-    return delta, ddelta, k
-
-
-@nb.njit(cache=True, inline="always", _nrt=False)
-def mesh_force(d, m, delta, ddelta, k):
-    """F = k g(delta) + c delta'; no force (and no damping) while the teeth are apart."""
-    b = d.mesh_backlash[m]
-    if b == 0.0:
-        return k * delta + d.mesh_c[m] * ddelta
-    if delta > b:
-        return k * (delta - b) + d.mesh_c[m] * ddelta
-    if delta < -b:
-        return k * (delta + b) + d.mesh_c[m] * ddelta
-    return 0.0
-
-
-@nb.njit(cache=True, inline="always", _nrt=False)
-def row_value(dof, w, b, c, x):
-    s = 0.0
-    for k in range(dof.shape[2]):
-        s += w[b, c, k] * x[dof[b, c, k]]
-    return s
+FASTMATH = {"contract", "arcp", "nsz", "reassoc"}
 
 
 @nb.njit(cache=True, inline="always", _nrt=False)
@@ -89,9 +34,9 @@ def series_value(d, k, t):
     return d.ts_val[k, i] * (1.0 - fr) + d.ts_val[k, i + 1] * fr
 
 
-@nb.njit(cache=True, _nrt=False, fastmath={"contract", "arcp", "nsz", "reassoc"})
-def forces(t, q, v, d, f):
-    """Generalised force vector f(t, q, q') into f (length n), unbalance inertia excluded."""
+@nb.njit(cache=True, inline="always", _nrt=False)
+def core_forces(t, q, v, d, f):
+    """f = f_const - [K C] [q; v] + gravity seen from turning frames."""
     n = d.n
     for i in range(n):
         s = d.f_const[i]
@@ -110,30 +55,11 @@ def forces(t, q, v, d, f):
         fy = d.rot_f0[r, 1]
         f[d.rot_dof[r, 0]] += c * fx + sn * fy
         f[d.rot_dof[r, 1]] += -sn * fx + c * fy
-    for m in range(d.mesh_k.shape[0]):
-        delta, ddelta, k = mesh_state(d, m, t, q, v)
-        F = mesh_force(d, m, delta, ddelta, k)
-        for s in range(d.mesh_dof.shape[1]):
-            f[d.mesh_dof[m, s]] -= F * d.mesh_w[m, s]
-    c0 = 1.0
-    s0 = 0.0
-    for b in range(d.rb_int.shape[0]):
-        x = row_value(d.rb_row_dof, d.rb_row_w, b, 0, q)
-        y = row_value(d.rb_row_dof, d.rb_row_w, b, 1, q)
-        z = row_value(d.rb_row_dof, d.rb_row_w, b, 2, q)
-        if b == 0 or d.rb_par[b, 5] != d.rb_par[b - 1, 5] or d.rb_par[b, 6] != d.rb_par[b - 1, 6]:
-            ang = d.rb_par[b, 6] + d.rb_par[b, 5] * t  # a new cage: bearings of one cage share it
-            c0 = math.cos(ang)
-            s0 = math.sin(ang)
-        Fx, Fy, Fz, nl = contact_force_cs(x, y, z, c0, s0, d.rb_par, d.rb_int, b)
-        cr = d.rb_par[b, 7]
-        Fx -= cr * row_value(d.rb_row_dof, d.rb_row_w, b, 0, v)
-        Fy -= cr * row_value(d.rb_row_dof, d.rb_row_w, b, 1, v)
-        Fz -= d.rb_par[b, 8] * row_value(d.rb_row_dof, d.rb_row_w, b, 2, v)
-        for k in range(d.rb_row_dof.shape[2]):
-            f[d.rb_row_dof[b, 0, k]] += Fx * d.rb_row_w[b, 0, k]
-            f[d.rb_row_dof[b, 1, k]] += Fy * d.rb_row_w[b, 1, k]
-            f[d.rb_row_dof[b, 2, k]] += Fz * d.rb_row_w[b, 2, k]
+
+
+@nb.njit(cache=True, inline="always", _nrt=False)
+def load_forces(t, q, v, d, f):
+    """Torque series and speed-law torques -k w |w|, w = Omega + theta'."""
     for k in range(d.ts_dof.shape[0]):
         f[d.ts_dof[k]] += series_value(d, k, t)
     for k in range(d.sp_dof.shape[0]):
@@ -141,33 +67,49 @@ def forces(t, q, v, d, f):
         f[d.sp_dof[k]] -= d.sp_k[k] * w * abs(w)
 
 
+def _forces_source() -> str:
+    calls = "".join(f"    _block_{k}(t, q, v, d, f)  # {b.__name__}\n" for k, b in enumerate(BLOCKS))
+    return ("def forces(t, q, v, d, f):\n"
+            '    """Generalised force vector f(t, q, q\') into f (length n), unbalance inertia excluded."""\n'
+            "    core_forces(t, q, v, d, f)\n" + calls + "    load_forces(t, q, v, d, f)\n")
+
+
+FORCES_SOURCE = _forces_source()
+globals().update({f"_block_{k}": b.apply for k, b in enumerate(BLOCKS)})
+# Compiled as part of this module (numba's cache is located by its file, and gearnet.kernel drops
+# the cache whenever a kernel source, the block list included, changes).
+exec(compile(FORCES_SOURCE, __file__, "exec"), globals())
+forces = nb.njit(cache=True, _nrt=False, fastmath=FASTMATH)(forces)  # noqa: F821 (defined by exec)
+
+
 @nb.njit(cache=True, _nrt=False, inline="always")
 def acceleration(t, q, v, d, a):
-    """a = M^-1 f; an unbalanced body (centroid at rho from its axis, seed eqs. 14-17) couples its
-    x, y, theta through the 3x3 mass block [[m, 0, -m rho s], [0, m, m rho c], [., ., J + m rho^2]]
-    and feels m rho phi'^2 (c, s) and its weight's moment -m g rho c, phi = Omega t + theta + phase."""
+    """a = M^-1 f; an unbalanced body (centroid at rho from its axis, Ren et al. (2015) eqs. 14-17)
+    couples its x, y, theta through the 3x3 mass block [[m, 0, -m rho s], [0, m, m rho c],
+    [., ., J + m rho^2]] and feels m rho phi'^2 (c, s) and its weight's moment -m g rho c,
+    phi = Omega t + theta + phase."""
     forces(t, q, v, d, a)
     nu = d.ub_dof.shape[0]
     for u in range(nu):
-        ix = d.ub_dof[u, 0]
-        iy = d.ub_dof[u, 1]
-        it = d.ub_dof[u, 2]
-        m = d.ub_par[u, 0]
-        J = d.ub_par[u, 1]
-        mr = d.ub_par[u, 2]
+        ix = d.ub_dof[u, UB_X]
+        iy = d.ub_dof[u, UB_Y]
+        it = d.ub_dof[u, UB_THETA]
+        m = d.ub_par[u, UB_MASS]
+        J = d.ub_par[u, UB_INERTIA]
+        mr = d.ub_par[u, UB_MRHO]
         th = q[it] if it >= 0 else 0.0
         dth = v[it] if it >= 0 else 0.0
-        phi = d.ub_par[u, 3] * t + th + d.ub_par[u, 4]
+        phi = d.ub_par[u, UB_SPEED] * t + th + d.ub_par[u, UB_PHASE]
         c = math.cos(phi)
         s = math.sin(phi)
-        w = d.ub_par[u, 3] + dth
+        w = d.ub_par[u, UB_SPEED] + dth
         fx = a[ix] + mr * w * w * c
         fy = a[iy] + mr * w * w * s
         if it < 0:
             a[ix] = fx
             a[iy] = fy
             continue
-        ft = a[it] - mr * d.ub_par[u, 5] * c
+        ft = a[it] - mr * d.ub_par[u, UB_G] * c
         # Eliminate x'' and y'' from the 3x3 block: J theta'' = f_t + rho s f_x - rho c f_y.
         # Written pre-multiplied by the diagonal mass, which the loop below divides out.
         tdd = (ft + mr * (s * fx - c * fy) / m) / J
@@ -187,39 +129,3 @@ def state_derivative(t, y, d, dy):
     for i in range(n):
         dy[i] = v[i]
     acceleration(t, q, v, d, dy[n:])
-
-
-@nb.njit(cache=True, _nrt=False)
-def mesh_channels(t, q, v, d, force, deflection):
-    """Per mesh: force F and dynamic transmission error delta (post-pass, same law as the RHS)."""
-    for m in range(d.mesh_k.shape[0]):
-        delta, ddelta, k = mesh_state(d, m, t, q, v)
-        force[m] = mesh_force(d, m, delta, ddelta, k)
-        deflection[m] = delta
-
-
-@nb.njit(cache=True, _nrt=False)
-def mesh_channels_series(times, Y, d, force, deflection):
-    """mesh_channels at every output sample: Y (samples, 2n) -> force, deflection (samples, meshes)."""
-    n = d.n
-    for s in range(times.shape[0]):
-        mesh_channels(times[s], Y[s, :n], Y[s, n:], d, force[s], deflection[s])
-
-
-@nb.njit(cache=True, _nrt=False)
-def rolling_channels_series(times, Y, d, out):
-    """Per sample and rolling bearing: force on the inner race (Fx, Fy, Fz, contact + damping, in
-    the bodies' frame) and the number of loaded elements. out (samples, bearings, 4)."""
-    n = d.n
-    for s in range(times.shape[0]):
-        q = Y[s, :n]
-        v = Y[s, n:]
-        for b in range(d.rb_int.shape[0]):
-            x = row_value(d.rb_row_dof, d.rb_row_w, b, 0, q)
-            y = row_value(d.rb_row_dof, d.rb_row_w, b, 1, q)
-            z = row_value(d.rb_row_dof, d.rb_row_w, b, 2, q)
-            Fx, Fy, Fz, nl = contact_force(times[s], x, y, z, d.rb_par, d.rb_int, b)
-            out[s, b, 0] = Fx - d.rb_par[b, 7] * row_value(d.rb_row_dof, d.rb_row_w, b, 0, v)
-            out[s, b, 1] = Fy - d.rb_par[b, 7] * row_value(d.rb_row_dof, d.rb_row_w, b, 1, v)
-            out[s, b, 2] = Fz - d.rb_par[b, 8] * row_value(d.rb_row_dof, d.rb_row_w, b, 2, v)
-            out[s, b, 3] = nl

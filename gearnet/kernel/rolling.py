@@ -28,6 +28,8 @@ import math
 import numba as nb
 import numpy as np
 
+from .arrays import Array
+
 TWO_PI = 2.0 * math.pi
 
 RB_KC = 0
@@ -44,7 +46,17 @@ RB_ASA = 10    # A sin(alpha0)
 RB_CD = 11     # cos and sin of the pitch 2 pi / Z
 RB_SD = 12
 RB_NPAR = 13
+RB_Z = 0       # rb_int columns: elements per row, rows (1, or 2 for a pair at +/- alpha0)
+RB_ROWS = 1
+RB_NINT = 2
+ROW_X, ROW_Y, ROW_Z = 0, 1, 2  # rows of d = inner - outer: frame x, y and axial z
 
+ARRAYS = (
+    Array("rb_row_dof", "i8", ("nrb", 3, "slots"), "DOF indices of the rows ROW_X, ROW_Y, ROW_Z of d"),
+    Array("rb_row_w", "f8", ("nrb", 3, "slots"), "their coefficients"),
+    Array("rb_par", "f8", ("nrb", RB_NPAR), "parameters, columns RB_KC ... RB_SD"),
+    Array("rb_int", "i8", ("nrb", RB_NINT), "columns RB_Z, RB_ROWS"),
+)
 
 
 def pack_rb_par(Kc, n, clearance, alpha0, A, cage_speed, cage_phase=0.0, c_radial=0.0, c_axial=0.0, *, Z):
@@ -83,10 +95,16 @@ def _element(r, Aca, wa, pz, q0, B, Kc, n, is15):
 
 
 @nb.njit(cache=True, inline="always", _nrt=False)
+def cage_angle(rb_par, b, t):
+    """Angle of element 0 of bearing b at time t, in the frame of its bodies."""
+    return rb_par[b, RB_CAGE_PHASE] + rb_par[b, RB_CAGE_SPEED] * t
+
+
+@nb.njit(cache=True, inline="always", _nrt=False)
 def contact_force(t, x, y, z, rb_par, rb_int, b):
     """Contact force (Fx, Fy, Fz) on the inner ring of bearing b at relative displacement
     (x, y, z), and the number of loaded elements. No damping."""
-    ang = rb_par[b, RB_CAGE_PHASE] + rb_par[b, RB_CAGE_SPEED] * t
+    ang = cage_angle(rb_par, b, t)
     return contact_force_cs(x, y, z, math.cos(ang), math.sin(ang), rb_par, rb_int, b)
 
 
@@ -99,14 +117,14 @@ def contact_force_cs(x, y, z, c, s, rb_par, rb_int, b):
     cl = rb_par[b, RB_CLEARANCE]
     a0 = rb_par[b, RB_ALPHA0]
     A = rb_par[b, RB_A]
-    Z = rb_int[b, 0]
+    Z = rb_int[b, RB_Z]
     Aca = rb_par[b, RB_ACA]
     Asa = rb_par[b, RB_ASA]
     B = A + cl
     q0 = 2.0 * A * cl + cl * cl           # (A + c)^2 - A^2
     wa = Asa + z                          # axial component of the centre line, same for all j
     pz = 2.0 * Asa * z + z * z            # its share of S^2 - A^2
-    if _all_clear(x, y, Aca, pz, q0) and (rb_int[b, 1] == 1 or _all_clear(x, y, Aca, -2.0 * Asa * z + z * z, q0)):
+    if _all_clear(x, y, Aca, pz, q0) and (rb_int[b, RB_ROWS] == 1 or _all_clear(x, y, Aca, -2.0 * Asa * z + z * z, q0)):
         return 0.0, 0.0, 0.0, 0
     cd = rb_par[b, RB_CD]
     sd = rb_par[b, RB_SD]
@@ -134,7 +152,7 @@ def contact_force_cs(x, y, z, c, s, rb_par, rb_int, b):
             s = s * cd + c * sd
             c = cn
         return -sx, -sy, 0.0, nl
-    two_rows = rb_int[b, 1] == 2
+    two_rows = rb_int[b, RB_ROWS] == 2
     wb = -Asa + z                         # the second row of a pair, at -alpha0
     pzb = -2.0 * Asa * z + z * z
     for j in range(Z):
@@ -155,3 +173,62 @@ def contact_force_cs(x, y, z, c, s, rb_par, rb_int, b):
     return -sx, -sy, -sz, nl
 
 
+# --------------------------------------------------------------------------------------------
+# the block: relative displacement from the rows, contact plus linear damping, post-pass
+
+@nb.njit(cache=True, inline="always", _nrt=False)
+def row_value(d, b, r, x):
+    """Row r of bearing b applied to x (q for d, v for d')."""
+    s = 0.0
+    for k in range(d.rb_row_dof.shape[2]):
+        s += d.rb_row_w[b, r, k] * x[d.rb_row_dof[b, r, k]]
+    return s
+
+
+@nb.njit(cache=True, inline="always", _nrt=False)
+def bearing_force(d, b, q, v, c, s):
+    """(Fx, Fy, Fz, loaded elements): force on the inner race of bearing b, the contact law at the
+    cage angle (c, s) plus the linear damping c_r d' (radial) and c_a d' (axial)."""
+    x = row_value(d, b, ROW_X, q)
+    y = row_value(d, b, ROW_Y, q)
+    z = row_value(d, b, ROW_Z, q)
+    Fx, Fy, Fz, nl = contact_force_cs(x, y, z, c, s, d.rb_par, d.rb_int, b)
+    cr = d.rb_par[b, RB_CR]
+    Fx -= cr * row_value(d, b, ROW_X, v)
+    Fy -= cr * row_value(d, b, ROW_Y, v)
+    Fz -= d.rb_par[b, RB_CA] * row_value(d, b, ROW_Z, v)
+    return Fx, Fy, Fz, nl
+
+
+@nb.njit(cache=True, inline="always", _nrt=False)
+def apply(t, q, v, d, f):
+    c0 = 1.0
+    s0 = 0.0
+    for b in range(d.rb_int.shape[0]):
+        if b == 0 or d.rb_par[b, RB_CAGE_SPEED] != d.rb_par[b - 1, RB_CAGE_SPEED] \
+                or d.rb_par[b, RB_CAGE_PHASE] != d.rb_par[b - 1, RB_CAGE_PHASE]:
+            ang = cage_angle(d.rb_par, b, t)  # a new cage: bearings of one cage share it
+            c0 = math.cos(ang)
+            s0 = math.sin(ang)
+        Fx, Fy, Fz, nl = bearing_force(d, b, q, v, c0, s0)
+        for k in range(d.rb_row_dof.shape[2]):
+            f[d.rb_row_dof[b, ROW_X, k]] += Fx * d.rb_row_w[b, ROW_X, k]
+            f[d.rb_row_dof[b, ROW_Y, k]] += Fy * d.rb_row_w[b, ROW_Y, k]
+            f[d.rb_row_dof[b, ROW_Z, k]] += Fz * d.rb_row_w[b, ROW_Z, k]
+
+
+@nb.njit(cache=True, _nrt=False)
+def rolling_channels_series(times, Y, d, out):
+    """Per sample and rolling bearing: force on the inner race (Fx, Fy, Fz, contact + damping, in
+    the bodies' frame) and the number of loaded elements. out (samples, bearings, 4)."""
+    n = d.n
+    for s in range(times.shape[0]):
+        q = Y[s, :n]
+        v = Y[s, n:]
+        for b in range(d.rb_int.shape[0]):
+            ang = cage_angle(d.rb_par, b, times[s])
+            Fx, Fy, Fz, nl = bearing_force(d, b, q, v, math.cos(ang), math.sin(ang))
+            out[s, b, 0] = Fx
+            out[s, b, 1] = Fy
+            out[s, b, 2] = Fz
+            out[s, b, 3] = nl

@@ -8,7 +8,7 @@ meant to be read.
 Taken from the assembly are only the decisions that are not one component's physics: the body
 placement (`model.layout`: frames, axis angles, positions, nominal speeds), the loaded flank of
 each mesh (`model.compiled.meshes.sigma`, chosen from the static solution) and the mesh-cycle lag
-with planet phasing (`gearnet.assembly.lower.mesh_phase`).
+with planet phasing (`Mesh.cycle_lag`).
 
 Why the mesh law is written here again: the reference must not share code with the lowering
 (`Mesh.row`), so it rebuilds delta from the vectors n, rho of `Mesh.vectors(layout, sigma)`.
@@ -37,31 +37,15 @@ import math
 
 import numpy as np
 
+from gearnet.physics.frames import J, cross_z, moment_z, rot
 from gearnet.physics import rolling_contact as rolling
 from gearnet.assembly.layout import GROUND
-from gearnet.assembly.lower import TABLE_POINTS, mesh_phase
+from gearnet.components.bearing import Bearing
 from gearnet.components.loads import GeneratorTorque, Torque, TorqueSeries, WindTorque
 from gearnet.components.mesh import Mesh
 from gearnet.components.rolling_bearing import RollingBearing
-from gearnet.components.support import Bearing, Shaft
-
-J = np.array([[0.0, -1.0], [1.0, 0.0]])  # z x (.) in the plane
-
-
-def rot(a: float) -> np.ndarray:
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[c, -s], [s, c]])
-
-
-def cross_z(offset) -> np.ndarray:
-    """z x offset."""
-    return np.array([-offset[1], offset[0]])
-
-
-def moment_z(offset, force) -> float:
-    """z component of offset x force."""
-    return offset[0] * force[1] - offset[1] * force[0]
-
+from gearnet.components.shaft import Shaft
+from gearnet.kernel.mesh import TABLE_POINTS
 
 class _Bodies:
     """Read body coordinates out of a state vector and put generalised forces back into f."""
@@ -296,7 +280,7 @@ def mesh_state(model, mesh: Mesh, sigma: int, t, q, v, io: _Bodies | None = None
     io = io or _Bodies(model)
     n, rho_i, rho_j, axial = mesh.vectors(layout, sigma)
     f_m = mesh.mesh_frequency(layout)
-    cycle = f_m * t - mesh_phase(mesh, layout)  # mesh cycles, with planet phasing
+    cycle = f_m * t - mesh.cycle_lag(layout)  # mesh cycles, with planet phasing
     arg = 2 * math.pi * cycle + mesh.te_phase
     te = mesh.te_mean + mesh.te_amplitude * math.sin(arg)
     dte = mesh.te_amplitude * 2 * math.pi * f_m * math.cos(arg)

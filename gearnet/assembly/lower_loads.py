@@ -1,0 +1,69 @@
+"""Loads lowered for the kernel: every load's part at its body's nominal speed, `balance` resolved
+by power (sum T_k Omega_k = 0), collected by kind."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class LoweredLoads:
+    """Loads as the kernel reads them."""
+
+    constant: dict  # body -> N m
+    series: list  # (body, t0, dt, values) on uniform grids
+    speed: list  # (body, k, Omega) of -k w|w| laws
+    channels: dict  # load name -> ("constant", T) | ("series", t0, dt, values) | ("speed", k, Omega, body)
+    wind: tuple | None  # (t, v) of the wind speed, for the post-pass
+    mean_torque: dict  # load name -> mean torque, N m
+
+
+def _balancing_series(parts: dict, loads: list, speeds: dict, w: float):
+    """(t0, dt, values) of the torque at speed w that balances the varying loads' power at every
+    instant (and the constant loads' mean power), on the finest of their grids; None if none varies."""
+    varying = [(ld, parts[ld.name].series) for ld in loads if ld.name in parts and parts[ld.name].series]
+    if not varying:
+        return None
+    dt = min(s[1] for _, s in varying)
+    t0 = min(s[0] for _, s in varying)
+    t1 = max(s[0] + s[1] * (len(s[2]) - 1) for _, s in varying)
+    grid = np.arange(t0, t1 + 0.5 * dt, dt)
+    p = np.zeros_like(grid)
+    steady = sum(part.mean * speeds.get(ld.body, 0.0) for ld in loads if ld.name in parts
+                 for part in (parts[ld.name],) if part.series is None)
+    for ld, (s0, sdt, vals) in varying:
+        p += np.interp(grid, s0 + sdt * np.arange(len(vals)), vals) * speeds.get(ld.body, 0.0)
+    return float(t0), float(dt), -(p + steady) / w
+
+
+def lower_loads(loads: list, speeds: dict) -> LoweredLoads:
+    """Constant, series and speed parts of every load; `balance` loads resolved by power."""
+    parts = {ld.name: ld.lowered(speeds.get(ld.body, 0.0)) for ld in loads if not ld.balance}
+    balancing = [ld for ld in loads if ld.balance]
+    if len(balancing) > 1:
+        raise ValueError(f"only one load may be 'balance' ({', '.join(ld.name for ld in balancing)})")
+    for ld in balancing:
+        w = speeds.get(ld.body, 0.0)
+        if w == 0.0:
+            raise ValueError(f"load {ld.name!r}: 'balance' needs a body with a nominal speed")
+        power = sum(parts[o.name].mean * speeds.get(o.body, 0.0) for o in loads if o is not ld)
+        parts[ld.name] = ld.balanced(-power / w, w, _balancing_series(parts, loads, speeds, w))
+    constant, series, speed, channels = {}, [], [], {}
+    wind = None
+    for ld in balancing + [ld for ld in loads if not ld.balance]:
+        part, w = parts[ld.name], speeds.get(ld.body, 0.0)
+        if part.speed_k is not None:
+            speed.append((ld.body, part.speed_k, w))
+            channels[ld.name] = ("speed", part.speed_k, w, ld.body)
+        elif part.series is None:
+            constant[ld.body] = constant.get(ld.body, 0.0) + part.constant
+            channels[ld.name] = ("constant", part.constant)
+        wind = part.wind or wind
+    for ld in [ld for ld in loads if not ld.balance] + balancing:  # series in order, the balancing one last
+        part = parts[ld.name]
+        if part.series is not None:
+            t0, dt, vals = part.series
+            series.append((ld.body, t0, dt, np.asarray(vals, float)))
+            channels[ld.name] = ("series", t0, dt, np.asarray(vals, float))
+    return LoweredLoads(constant, series, speed, channels, wind, {ld.name: parts[ld.name].mean for ld in loads})

@@ -1,0 +1,251 @@
+"""The component contract: bodies, connectors and loads, each one type in its own file.
+
+A concrete type declares, on its class:
+- `type_name` (the YAML `type:`), `summary` (one line for docs/components.md) and `schema`
+  (every YAML key as an input.params.Param: quantity and unit, default, check);
+- `from_spec(name, spec, errors, **given)`: the object from its located YAML mapping, every
+  problem appended to `errors` (None if it cannot be built);
+- what the assembly asks of it (see Body, Connector and Load below): ports and the DOFs it needs,
+  speed constraints, characteristic frequencies, how it lowers to kernel arrays, its post-pass
+  channels, its tangent for the static solve and modal analysis, and what a sink needs to show it.
+
+Types register themselves by name when their class is defined; the contract is checked then, so a
+broken component fails at import. `registry(role)` lists them: parse, graph, lowering, the static
+solve, the post-pass, docs/components.md and `gearnet schema` all read the registry.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import ClassVar
+
+import numpy as np
+
+from ..assembly.layout import GROUND
+from ..errors import SpecErrors
+from ..input.params import read_params
+from ..input.yamlio import LocatedMap, located_from_python
+
+ROLES = ("body", "connector", "load")
+_REGISTRY: dict = {role: {} for role in ROLES}
+
+
+@dataclass(frozen=True)
+class SinkHint:
+    """How a sink shows a component: its display group, the unit of its post-pass channels, and
+    how the schematic draws it ("gear", "ring", "carrier", "disc", "link" between its ports, "none")."""
+
+    group: str = ""
+    unit: str = ""
+    schematic: str = "none"
+
+
+def registry(role: str) -> dict:
+    """{type_name: class} of the registered types of one role, in registration order."""
+    return dict(_REGISTRY[role])
+
+
+class Component:
+    """Base of every component type (abstract: no `type_name`)."""
+
+    role: ClassVar[str] = ""
+    type_name: ClassVar[str] = ""
+    summary: ClassVar[str] = ""
+    schema: ClassVar[dict] = {}
+    sink: ClassVar[SinkHint] = SinkHint()
+    name: str
+
+    _REQUIRED: ClassVar[tuple] = ("from_spec",)
+
+    def __init_subclass__(cls, **kwargs):
+        super().__init_subclass__(**kwargs)
+        type_name = cls.__dict__.get("type_name")
+        if not type_name:
+            return  # an abstract base or a helper class
+        problems = [f"needs a {attr}" for attr in ("role", "summary") if not getattr(cls, attr)]
+        problems += [f"does not define {m}" for m in cls._REQUIRED if getattr(cls, m, None) is None]
+        if cls.role not in ROLES:
+            problems.append(f"role {cls.role!r} is not one of {ROLES}")
+        elif type_name in _REGISTRY[cls.role] and _REGISTRY[cls.role][type_name] is not cls:
+            problems.append(f"{cls.role} type {type_name!r} is registered already "
+                            f"({_REGISTRY[cls.role][type_name].__module__})")
+        if problems:
+            raise TypeError(f"component {cls.__module__}.{cls.__qualname__}: " + "; ".join(problems))
+        _REGISTRY[cls.role][type_name] = cls
+
+    @classmethod
+    def read(cls, spec: LocatedMap, errors: list, ignore=("type", "part")) -> dict | None:
+        """SI values of the class's schema from `spec`; None (problems in `errors`) if any is bad."""
+        n_err = len(errors)
+        p = read_params(spec, cls.schema, errors, ignore=ignore)
+        return None if len(errors) > n_err else p
+
+    @classmethod
+    def build(cls, name: str, spec, **given):
+        """One component on its own, from a YAML-like dict (units allowed) or a located mapping:
+        for unit tests and scripts. Raises SpecErrors with every problem."""
+        if not isinstance(spec, LocatedMap):
+            spec = located_from_python(dict(spec), f"<{cls.type_name} {name}>")
+        errors: list = []
+        obj = cls.from_spec(name, spec, errors, **given)
+        if errors or obj is None:
+            raise SpecErrors(errors or [spec.error_here("could not be built")])
+        return obj
+
+    @classmethod
+    def from_spec(cls, name, spec, errors, **given):
+        raise NotImplementedError
+
+
+@dataclass
+class Group:
+    """The lowered items of one connector type in a compiled model."""
+
+    cls: type
+    names: list
+    items: list
+    rows: object = None  # dense rows (k * len(items), n) of the items' relative displacements
+    data: dict = None  # type-specific lowered values (the kernel arrays are in KernelData)
+
+
+@dataclass
+class PostPass:
+    """Derived channels of one connector type at the output samples."""
+
+    meshes: tuple | None = None  # (names, force (samples, k), deflection (samples, k)): gear meshes
+    supports: dict = None  # name -> (force (samples, dofs) on the connector's first body, dof names)
+    channels: dict = None  # name -> (samples,) other signals
+
+
+class Connector(Component):
+    """Base of the connector types: joins two ports (bodies, or ground where allowed).
+
+    Linear connectors (kernel_block None) give `matrices(layout)` -> (B, Kb, Cb): d = B q and the
+    generalised force -B^T (Kb B q + Cb B v); they are folded into K and C once.
+    Nonlinear connectors name their kernel block (a module in gearnet.kernel.schema.BLOCKS) and give
+    the class methods `lower_block`, `tangent`, `post_pass` (and optionally `contact_stiffness`,
+    `open_floor`, `mean_arrays`, `static_loads`).
+    """
+
+    role = "connector"
+    port_keys: ClassVar[tuple] = ("between", "between")  # the YAML key that names each port
+    grounded: ClassVar[tuple] = (False, False)  # which port may be ground
+    port_dofs: ClassVar[tuple] = ()  # DOF types each port body must have (any one of them)
+    kernel_block: ClassVar[str | None] = None
+    _REQUIRED = ("from_spec", "ports")
+
+    @property
+    def ports(self) -> tuple:
+        raise NotImplementedError
+
+    # --- assembly ---------------------------------------------------------------------------
+    def check(self, bodies: dict) -> list:
+        """[(yaml key, message)] of problems that need the port bodies (the ports exist)."""
+        return []
+
+    def speed_constraint(self, bodies: dict) -> dict | None:
+        """{body: c} with sum c Omega_body = 0 on the nominal speeds, or None (no constraint)."""
+        return None
+
+    def centre_offset(self, bodies: dict):
+        """Nominal centre of port b minus that of port a in the inertial plane (a 2-vector), for
+        connectors that fix where their bodies sit relative to each other; None otherwise."""
+        return None
+
+    def frequencies(self, layout) -> dict:
+        """Characteristic frequencies {suffix: Hz}, named `<connector>.<suffix>`."""
+        return {}
+
+    # --- linear connectors --------------------------------------------------------------------
+    @property
+    def support_dofs(self) -> list:
+        """Names of the rows of B (the post-pass channels of a linear connector)."""
+        return []
+
+    def matrices(self, layout):
+        return None
+
+    def frame_stiffness(self, layout) -> list:
+        """[(i, j, value)] added to K: terms of a damper seen from a rotating frame."""
+        return []
+
+    def radial_stiffness(self) -> float | None:
+        """The stiffness with which a bearing holds its body (a planet) on a turning carrier
+        against the centrifugal load (inf: a contact law); None for connectors that hold nothing."""
+        return None
+
+    # --- nonlinear connectors (classmethods over all items of the type) ----------------------
+    @classmethod
+    def lower_block(cls, items: list, layout, choices: dict) -> tuple:
+        """(kernel arrays {name: array}, Group) of the items; `choices` per item (a mesh's flank)."""
+        raise NotImplementedError
+
+    @classmethod
+    def mean_arrays(cls, kernel) -> dict:
+        """Kernel arrays replaced for the mean (static) conditions."""
+        return {}
+
+    @classmethod
+    def tangent(cls, cm, group: Group, q, t=0.0):
+        """-df/dq of the items at q (n x n), mean conditions."""
+        raise NotImplementedError
+
+    @classmethod
+    def contact_stiffness(cls, cm, group: Group):
+        """Stiffness (n x n) with every contact closed: what the loaded drivetrain resists with."""
+        return 0.0
+
+    @classmethod
+    def open_floor(cls, cm, group: Group, q, floor):
+        """A small stiffness (n x n) on contacts that are open at q, so that Newton can start."""
+        return 0.0
+
+    @classmethod
+    def static_loads(cls, cm, group: Group, q) -> dict:
+        """{'mesh_force' or 'support_force': {name: value}} at the static state q."""
+        return {}
+
+    @classmethod
+    def post_pass(cls, cm, group: Group, times, Y) -> PostPass:
+        raise NotImplementedError
+
+    # --- choices resolved from the static load --------------------------------------------------
+    def initial_choice(self, bodies):
+        """A lowering choice the static load may revise (a mesh's loaded flank); None: no choice."""
+        return None
+
+    def revised_choice(self, choice, static_loads: dict):
+        """The choice after a static solve, given the type's static_loads."""
+        return choice
+
+
+class Load(Component):
+    """Base of the load types: an external torque on one body's theta (a causal input)."""
+
+    role = "load"
+    body: str
+
+
+def between_ports(spec, errors):
+    """(a, b) of a two-body connector's `between: [a, b]`, or None (the problem in errors)."""
+    pair = spec.get("between")
+    if not (isinstance(pair, list) and len(pair) == 2 and all(isinstance(p, str) for p in pair)):
+        errors.append(spec.error("between" if "between" in spec else "type", "needs between: [body_a, body_b]"))
+        return None
+    if GROUND in pair:
+        errors.append(spec.error("between", f"joins two bodies; {GROUND!r} is not a body"))
+        return None
+    return tuple(pair)
+
+
+def pack_rows(rows: list, n: int):
+    """Rows {index: coefficient} -> (indices, weights) padded to the longest row, and the dense rows.
+    A kernel block loops over the padded slots (at most x, y, z, theta of two bodies)."""
+    slots = max((len(r) for r in rows), default=1) or 1
+    dof = np.zeros((len(rows), slots), dtype=np.int64)
+    w = np.zeros((len(rows), slots))
+    dense = np.zeros((len(rows), n))
+    for r, row in enumerate(rows):
+        for slot, (i, v) in enumerate(sorted(row.items())):
+            dof[r, slot], w[r, slot] = i, v
+            dense[r, i] = v
+    return dof, w, dense

@@ -1,0 +1,134 @@
+"""`Bearing`: a linear per-DOF spring-damper, body to ground or body to body (docs/model.md
+section 3). Constant and linear, so it is folded into the stiffness and damping matrices once.
+
+d = inner minus outer displacement at the inner body's centre, in the inner body's axes; the force
+on the inner body is F = -K d - C d', the reaction -F on the outer.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..assembly.layout import GROUND, Layout, combine
+from ..physics.frames import rot
+from ..input.params import Param
+from .base import Connector, SinkHint
+
+BEARING_PARAMS = {
+    "body": Param(kind="str", default=None),
+    "other": Param(kind="str", default=GROUND),
+    "stiffness": Param("stiffness", None, kind="per_dof"),
+    "damping": Param("damping", None, kind="per_dof"),
+}
+
+
+@dataclass
+class Bearing(Connector):
+    name: str
+    body: str
+    other: str = GROUND
+    stiffness: dict = field(default_factory=dict)  # dof -> N/m (theta: N m/rad)
+    damping: dict = field(default_factory=dict)  # dof -> N s/m (theta: N m s/rad)
+
+    type_name = "Bearing"
+    summary = "linear bearing: stiffness and damping per DOF (x, y, z, theta), to ground or to another body"
+    schema = BEARING_PARAMS
+    port_keys = ("body", "other")
+    grounded = (False, True)
+    sink = SinkHint(group="bearings", unit="N", schematic="none")
+
+    @classmethod
+    def from_spec(cls, name, spec, errors, body=None, other=None):
+        """The bearing; `body`/`other` given by a stage block (planet bearings, supports) override the spec."""
+        p = cls.read(spec, errors)
+        if p is None:
+            return None
+        p["body"] = body or p["body"]
+        p["other"] = other or p["other"]
+        if p["body"] is None:
+            errors.append(spec.error_here("missing key 'body'"))
+            return None
+        if not p["stiffness"] and not p["damping"]:
+            errors.append(spec.error_here("a bearing needs stiffness (and damping) per DOF"))
+            return None
+        return cls(name=name, body=p["body"], other=p["other"], stiffness=dict(p["stiffness"] or {}),
+                   damping=dict(p["damping"] or {}))
+
+    @property
+    def ports(self):
+        return (self.body, self.other)
+
+    @property
+    def dofs(self):
+        return [d for d in ("x", "y", "z", "theta") if d in self.stiffness or d in self.damping]
+
+    @property
+    def support_dofs(self):
+        return self.dofs
+
+    def check(self, bodies) -> list:
+        inner = bodies[self.body]
+        out = [("stiffness", f"a bearing on {d} but {self.body!r} has no {d} DOF") for d in self.dofs
+               if d not in inner.dofs]
+        if self.other != GROUND:
+            if bodies[self.other].frame != inner.frame:
+                out.append(("other", f"{self.body!r} and {self.other!r} are in different frames"))
+        elif inner.frame is not None and any(d in self.dofs for d in ("x", "y")):
+            for table in (self.stiffness, self.damping):
+                if table.get("x", 0.0) != table.get("y", 0.0):
+                    out.append(("stiffness", "a support to ground of a body in a rotating frame "
+                                             "must be isotropic in x and y"))
+                    break
+        return out
+
+    def speed_constraint(self, bodies):
+        """A torsional bearing ties the nominal speeds (to 0 against ground: a fixed member)."""
+        if "theta" not in self.stiffness:
+            return None
+        return {self.body: 1.0} if self.other == GROUND else {self.body: 1.0, self.other: -1.0}
+
+    def rows(self, layout: Layout) -> dict:
+        """{dof: row} of the relative displacement d, rows as {index: coefficient}."""
+        inner = layout.bodies[self.body]
+        offset = (0.0, 0.0)
+        if self.other != GROUND:
+            offset = tuple(np.subtract(inner.position, layout.bodies[self.other].position))
+        ux_i, uy_i = layout.point_rows(self.body, (0.0, 0.0))
+        ux_o, uy_o = layout.point_rows(self.other, offset)
+        back = rot(-inner.axis_angle)  # frame -> inner body's axes
+        dx = combine((1, ux_i), (-1, ux_o))
+        dy = combine((1, uy_i), (-1, uy_o))
+        out = {"x": combine((back[0, 0], dx), (back[0, 1], dy)),
+               "y": combine((back[1, 0], dx), (back[1, 1], dy))}
+        for d in ("z", "theta"):
+            out[d] = combine((1, layout.single(self.body, d)), (-1, layout.single(self.other, d)))
+        return {d: out[d] for d in self.dofs}
+
+    def matrices(self, layout: Layout):
+        """(B, Kb, Cb): d = B q; generalised force -B^T (Kb B q + Cb B v)."""
+        rows = self.rows(layout)
+        B = np.zeros((len(rows), layout.n))
+        for r, d in enumerate(rows):
+            for k, c in rows[d].items():
+                B[r, k] = c
+        Kb = np.diag([self.stiffness.get(d, 0.0) for d in rows])
+        Cb = np.diag([self.damping.get(d, 0.0) for d in rows])
+        return B, Kb, Cb
+
+    def frame_stiffness(self, layout: Layout) -> list:
+        """Extra stiffness-like term c Omega J of a damper to ground seen from a rotating frame.
+
+        The inertial relative velocity of a body held in a frame turning at Omega is
+        R (u' + Omega J u), so the damper adds -c Omega J u to the rotating-frame equations.
+        """
+        w = layout.frame_speed(self.body)
+        if self.other != GROUND or w == 0.0 or "x" not in self.damping:
+            return []
+        ix, iy = layout.dof(self.body, "x"), layout.dof(self.body, "y")
+        c = self.damping["x"]
+        return [(ix, iy, -c * w), (iy, ix, c * w)]
+
+    def radial_stiffness(self) -> float:
+        """The stiffness that holds a planet on its pin against the centrifugal load (x, radial)."""
+        return self.stiffness.get("x", 0.0)

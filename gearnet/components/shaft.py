@@ -1,0 +1,79 @@
+"""`Shaft`: a torsional spring-damper between two bodies turning at the same nominal speed.
+Constant and linear, so it is folded into the stiffness and damping matrices once."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..assembly.layout import Layout
+from ..input.params import Param, nonnegative, positive
+from .base import Connector, SinkHint, between_ports
+
+SHAFT_PARAMS = {
+    "between": Param(kind="any"),
+    "stiffness": Param("torsional_stiffness", check=positive),
+    "damping": Param("torsional_damping", None, check=nonnegative),
+    "damping_ratio": Param("dimensionless", 0.02, check=nonnegative),
+}
+
+
+def torsional_damping(stiffness, damping_ratio, ja, jb) -> float:
+    """c = 2 zeta sqrt(k J_a J_b / (J_a + J_b)): the ratio zeta of the two-inertia mode."""
+    return 2 * damping_ratio * math.sqrt(stiffness * ja * jb / (ja + jb))
+
+
+@dataclass
+class Shaft(Connector):
+    name: str
+    body_a: str
+    body_b: str
+    stiffness: float = 0.0  # N m/rad
+    damping: float | None = None  # N m s/rad; None: from damping_ratio
+    damping_ratio: float = 0.0
+
+    type_name = "Shaft"
+    summary = "torsional shaft: spring-damper between the theta of two bodies at one nominal speed"
+    schema = SHAFT_PARAMS
+    port_dofs = ("theta",)
+    sink = SinkHint(group="shafts", unit="N m", schematic="link")
+
+    @classmethod
+    def from_spec(cls, name, spec, errors):
+        pair = between_ports(spec, errors)
+        p = cls.read(spec, errors)
+        if pair is None or p is None:
+            return None
+        return cls(name=name, body_a=pair[0], body_b=pair[1], stiffness=p["stiffness"], damping=p["damping"],
+                   damping_ratio=p["damping_ratio"])
+
+    @property
+    def ports(self):
+        return (self.body_a, self.body_b)
+
+    @property
+    def support_dofs(self):
+        return ["theta"]
+
+    def check(self, bodies) -> list:
+        return [("between", f"{b!r} has no theta DOF for a shaft") for b in self.ports
+                if "theta" not in bodies[b].dofs]
+
+    def speed_constraint(self, bodies):
+        return {self.body_a: 1.0, self.body_b: -1.0}
+
+    def centre_offset(self, bodies):
+        return np.zeros(2)  # the two bodies share an axis
+
+    def damping_coefficient(self, layout: Layout) -> float:
+        if self.damping is not None:
+            return self.damping
+        return torsional_damping(self.stiffness, self.damping_ratio, layout.bodies[self.body_a].inertia,
+                                 layout.bodies[self.body_b].inertia)
+
+    def matrices(self, layout: Layout):
+        B = np.zeros((1, layout.n))
+        B[0, layout.dof(self.body_a, "theta")] = 1.0
+        B[0, layout.dof(self.body_b, "theta")] = -1.0
+        return B, np.array([[self.stiffness]]), np.array([[self.damping_coefficient(layout)]])

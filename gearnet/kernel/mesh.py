@@ -1,0 +1,106 @@
+"""Kernel block of the gear meshes (docs/model.md section 2): deflection, k(t), force, post-pass.
+
+    delta = W q + runout - e(t),   F = k(t) g(delta) + c delta'   (no damping while apart)
+
+applied as -F W^T on the generalised forces. Arrays (nmesh meshes, rows padded to `slots`):
+"""
+from __future__ import annotations
+
+import math
+
+import numba as nb
+
+from .arrays import Array
+from .laws import dead_band, in_contact
+
+TWO_PI = 2.0 * math.pi
+TABLE_POINTS = 2048  # samples of k(tau) / k_mean over one mesh cycle
+SIDE_I, SIDE_J = 0, 1  # columns of the runout arrays: gear i, gear j
+
+ARRAYS = (
+    Array("mesh_dof", "i8", ("nmesh", "slots"), "DOF indices of the deflection row W"),
+    Array("mesh_w", "f8", ("nmesh", "slots"), "coefficients of W (delta = sum w q[dof])"),
+    Array("mesh_k", "f8", ("nmesh",), "mean stiffness, N/m"),
+    Array("mesh_c", "f8", ("nmesh",), "damping, N s/m"),
+    Array("mesh_freq", "f8", ("nmesh",), "mesh frequency, Hz"),
+    Array("mesh_phase", "f8", ("nmesh",), "mesh-cycle lag in [0, 1), cycles (planet phasing)"),
+    Array("mesh_table", "f8", ("nmesh", TABLE_POINTS), "k(tau) / k_mean, tau = i / TABLE_POINTS"),
+    Array("mesh_e0", "f8", ("nmesh",), "mean transmission error e0, m"),
+    Array("mesh_er", "f8", ("nmesh",), "transmission-error amplitude e_r, m"),
+    Array("mesh_ephase", "f8", ("nmesh",), "transmission-error phase, rad"),
+    Array("mesh_backlash", "f8", ("nmesh",), "backlash b of g(x), m"),
+    Array("mesh_ro_amp", "f8", ("nmesh", 2), "runout of gear i, j along n (signed), m: delta += a cos(w t + p)"),
+    Array("mesh_ro_w", "f8", ("nmesh", 2), "runout angular rate relative to the frame, rad/s"),
+    Array("mesh_ro_phase", "f8", ("nmesh", 2), "runout phase, rad"),
+)
+
+
+@nb.njit(cache=True, inline="always", _nrt=False)
+def mesh_state(d, m, t, q, v):
+    """(delta, delta', k(t)) of mesh m."""
+    delta = 0.0
+    ddelta = 0.0
+    for s in range(d.mesh_dof.shape[1]):
+        j = d.mesh_dof[m, s]
+        w = d.mesh_w[m, s]
+        delta += w * q[j]
+        ddelta += w * v[j]
+    f = d.mesh_freq[m]
+    tau = f * t - d.mesh_phase[m]
+    tau -= math.floor(tau)
+    npts = d.mesh_table.shape[1]
+    x = tau * npts
+    i0 = int(x)
+    if i0 >= npts:
+        i0 = npts - 1
+    fr = x - i0
+    i1 = i0 + 1 if i0 + 1 < npts else 0
+    k = d.mesh_k[m] * (d.mesh_table[m, i0] * (1.0 - fr) + d.mesh_table[m, i1] * fr)
+    for side in range(2):
+        a = d.mesh_ro_amp[m, side]
+        if a != 0.0:
+            w = d.mesh_ro_w[m, side]
+            arg = w * t + d.mesh_ro_phase[m, side]
+            delta += a * math.cos(arg)
+            ddelta -= a * w * math.sin(arg)
+    er = d.mesh_er[m]
+    if er != 0.0:
+        arg = TWO_PI * tau + d.mesh_ephase[m]
+        delta -= d.mesh_e0[m] + er * math.sin(arg)
+        ddelta -= er * TWO_PI * f * math.cos(arg)
+    else:
+        delta -= d.mesh_e0[m]
+    return delta, ddelta, k
+
+
+@nb.njit(cache=True, inline="always", _nrt=False)
+def mesh_force(d, m, delta, ddelta, k):
+    """F = k g(delta) + c delta'; no force (and no damping) while the teeth are apart."""
+    b = d.mesh_backlash[m]
+    return in_contact(delta, b) * (k * dead_band(delta, b) + d.mesh_c[m] * ddelta)
+
+
+@nb.njit(cache=True, inline="always", _nrt=False)
+def apply(t, q, v, d, f):
+    for m in range(d.mesh_k.shape[0]):
+        delta, ddelta, k = mesh_state(d, m, t, q, v)
+        F = mesh_force(d, m, delta, ddelta, k)
+        for s in range(d.mesh_dof.shape[1]):
+            f[d.mesh_dof[m, s]] -= F * d.mesh_w[m, s]
+
+
+@nb.njit(cache=True, _nrt=False)
+def mesh_channels(t, q, v, d, force, deflection):
+    """Per mesh: force F and dynamic transmission error delta (post-pass, same law as the RHS)."""
+    for m in range(d.mesh_k.shape[0]):
+        delta, ddelta, k = mesh_state(d, m, t, q, v)
+        force[m] = mesh_force(d, m, delta, ddelta, k)
+        deflection[m] = delta
+
+
+@nb.njit(cache=True, _nrt=False)
+def mesh_channels_series(times, Y, d, force, deflection):
+    """mesh_channels at every output sample: Y (samples, 2n) -> force, deflection (samples, meshes)."""
+    n = d.n
+    for s in range(times.shape[0]):
+        mesh_channels(times[s], Y[s, :n], Y[s, n:], d, force[s], deflection[s])

@@ -1,0 +1,68 @@
+"""The compiled model's array schema: every kernel array named once, with its shape.
+
+    KernelData: n (int), then the core arrays below, then each block's ARRAYS in BLOCKS order.
+
+The core arrays are what every drivetrain has (masses, the folded linear connectors, gravity seen
+from turning frames, load torques, unbalance). A block is one kind of nonlinear connector, lowered
+to its own arrays and evaluated by its own kernel function `apply(t, q, v, d, f)`; the right-hand
+side calls the blocks in BLOCKS order (gearnet.kernel.rhs). Adding a connector type with a kernel
+of its own is one new module and one line in BLOCKS.
+"""
+from __future__ import annotations
+
+import importlib
+from collections import namedtuple
+
+import numpy as np
+
+from .arrays import Array
+
+# Columns of the core arrays with parameter columns.
+UB_X, UB_Y, UB_THETA = 0, 1, 2  # ub_dof: x, y, theta (-1: no theta)
+UB_MASS, UB_INERTIA, UB_MRHO, UB_SPEED, UB_PHASE, UB_G = range(6)  # ub_par
+UB_NPAR = 6
+
+CORE = (
+    Array("inv_mass", "f8", ("n",), "1 / diagonal of M (0 for a DOF without mass)"),
+    Array("f_const", "f8", ("n",), "constant forces: gravity in fixed frames, centrifugal loads, constant torques"),
+    Array("kc_ptr", "i8", ("n+1",), "CSR row pointers of [K C] acting on [q; v]"),
+    Array("kc_idx", "i8", ("nnz",), "CSR column indices (< n: q, >= n: v)"),
+    Array("kc_val", "f8", ("nnz",), "CSR values"),
+    Array("rot_dof", "i8", ("nrot", 2), "x, y DOFs of a body whose frame turns (gravity seen from it)"),
+    Array("rot_f0", "f8", ("nrot", 2), "its weight in its axes at t = 0, N"),
+    Array("rot_rate", "f8", ("nrot",), "the frame's rate, rad/s (sorted: equal rates share their trig)"),
+    Array("ts_dof", "i8", ("nts",), "theta DOF of each torque series"),
+    Array("ts_t0", "f8", ("nts",), "its first time, s"),
+    Array("ts_dt", "f8", ("nts",), "its uniform step, s"),
+    Array("ts_len", "i8", ("nts",), "its number of samples"),
+    Array("ts_val", "f8", ("nts", "longest"), "its torques, N m, padded"),
+    Array("sp_dof", "i8", ("nsp",), "theta DOF of each speed-law torque -k w |w|"),
+    Array("sp_k", "f8", ("nsp",), "k, N m s^2 / rad^2"),
+    Array("sp_w", "f8", ("nsp",), "nominal speed Omega, rad/s (w = Omega + theta')"),
+    Array("ub_dof", "i8", ("nub", 3), "unbalanced body: columns UB_X, UB_Y, UB_THETA"),
+    Array("ub_par", "f8", ("nub", UB_NPAR), "columns UB_MASS, UB_INERTIA, UB_MRHO, UB_SPEED, UB_PHASE, UB_G"),
+)
+
+# The connector blocks (modules of gearnet.kernel), in evaluation order: one line per block.
+BLOCKS = tuple(importlib.import_module(f"{__package__}.{name}") for name in (
+    "mesh",
+    "rolling",
+))
+
+ARRAYS = {a.name: a for a in CORE + tuple(a for block in BLOCKS for a in block.ARRAYS)}
+KernelData = namedtuple("KernelData", ("n",) + tuple(ARRAYS))
+
+
+def kernel_data(n: int, arrays: dict) -> KernelData:
+    """The kernel data of a model: the given arrays (checked against their declarations, made
+    contiguous and read-only), the empty array of its shape for each one not given."""
+    unknown = set(arrays) - set(ARRAYS)
+    if unknown:
+        raise TypeError(f"undeclared kernel arrays: {', '.join(sorted(unknown))}")
+    out = {}
+    for name, decl in ARRAYS.items():
+        a = np.ascontiguousarray(arrays[name], dtype=decl.dtype) if name in arrays else decl.empty()
+        decl.check(a)
+        a.setflags(write=False)
+        out[name] = a
+    return KernelData(n=int(n), **out)

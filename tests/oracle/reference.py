@@ -24,6 +24,8 @@ Terms, each from its component:
   which couples x'', y'' and theta'' through the mass matrix;
 - meshes: the geometric law of MODEL.md section 2 with time-varying stiffness, transmission error,
   runout of either gear, backlash;
+- the dead-band law of backlash and free play is the kernel's own (gearnet.kernel.laws, unit-tested
+  against its definition); the rest is written here again;
 - linear bearings and shafts from the relative displacement of their attachment points; a support
   to ground of a body in a turning frame sees the body's inertial velocity;
 - rolling bearings: the element law of gearnet.physics.rolling_contact on the relative displacement of the races;
@@ -45,6 +47,7 @@ from gearnet.components.loads import GeneratorTorque, Torque, TorqueSeries, Wind
 from gearnet.components.mesh import Mesh
 from gearnet.components.rolling_bearing import RollingBearing
 from gearnet.components.shaft import Shaft
+from gearnet.kernel.laws import dead_band, in_contact
 from gearnet.kernel.mesh import TABLE_POINTS
 
 class _Bodies:
@@ -298,10 +301,7 @@ def mesh_state(model, mesh: Mesh, sigma: int, t, q, v, io: _Bodies | None = None
 def mesh_force(mesh: Mesh, delta, ddelta, k, c) -> float:
     """F = k g(delta) + c delta' (compression positive); nothing while the teeth are apart (backlash)."""
     b = mesh.backlash
-    if b and abs(delta) <= b:
-        return 0.0
-    gap = delta - b if delta > b else (delta + b if delta < -b else delta)
-    return k * gap + c * ddelta
+    return in_contact(delta, b) * (k * dead_band(delta, b) + c * ddelta)
 
 
 def _mesh_forces(model, io: _Bodies, mesh: Mesh, sigma: int, t, q, v, f):

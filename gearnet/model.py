@@ -15,6 +15,7 @@ from .assembly.layout import Layout
 from .assembly.lower import CompiledModel, lower
 from .assembly.parse import Spec, load_spec
 from .components.mesh import Mesh
+from .model_info import ModelInfo
 from .results import Results
 from .analysis.simulate import make_results, run_adaptive, run_rk4
 
@@ -113,7 +114,9 @@ class Model:
             times, Y, status = run_adaptive(self.compiled, y0, t_end, output_dt, method=method, rtol=rtol, atol=atol)
         meta = {"model": self.name, "file": self.spec.file, "method": method, "dt": dt, "output_dt": output_dt,
                 "characteristic_frequencies": self.characteristic_frequencies()}
-        return make_results(self.compiled, times, Y, status, meta)
+        results = make_results(self.compiled, times, Y, status, meta)
+        results.info = ModelInfo.from_model(self)  # what a sink needs besides the samples
+        return results
 
 
 def load(source) -> Model:

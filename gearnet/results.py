@@ -1,16 +1,18 @@
 """Results of a run: time, DOF names, displacements and velocities, and derived channels
-(mesh forces, dynamic transmission errors, support forces) by connector name.
+(mesh forces, dynamic transmission errors, support forces) by connector name, with the model's
+metadata (`info`, gearnet.model_info.ModelInfo) that sinks need to present them.
 
-Saved as .npz holding at least `time` (n), `dof_names` (m), `q` (n x m) and `v` (n x m).
+Saved as .npz holding at least `time` (n), `dof_names` (m), `q` (n x m) and `v` (n x m); the
+writer is the .npz sink (gearnet.sinks.npz), `Results.load` the reader.
 """
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from .files import atomic_path
+from .model_info import ModelInfo
 
 
 @dataclass
@@ -27,6 +29,7 @@ class Results:
     channels: dict = field(default_factory=dict)  # other signals by name, each (n,): "loads.rotor_torque", "wind.speed"
     status: str = "ok"  # or the reason the run stopped early
     meta: dict = field(default_factory=dict)
+    info: ModelInfo | None = None  # the model's bodies, DOFs, connectors, ... (None from an older .npz)
 
     def dof(self, name: str) -> np.ndarray:
         """Displacement history of one DOF by name (`stage1.planet2.theta`)."""
@@ -41,21 +44,19 @@ class Results:
     def mesh(self, name: str) -> np.ndarray:
         return self.mesh_force[:, self.mesh_names.index(name)]
 
+    def samples(self, start=None, stop=None) -> "Results":
+        """The output samples [start, stop) as Results of their own (views, not copies): a chunk
+        for a sink (gearnet.sinks)."""
+        s = slice(start, stop)
+        cut = lambda a: None if a is None else a[s]  # noqa: E731
+        return replace(self, time=self.time[s], q=self.q[s], v=self.v[s], mesh_force=cut(self.mesh_force),
+                       mesh_dte=cut(self.mesh_dte), support_force={k: f[s] for k, f in self.support_force.items()},
+                       channels={k: c[s] for k, c in self.channels.items()})
+
     def save(self, path) -> None:
-        """Write .npz atomically (gearnet.files)."""
-        arrays = {"time": self.time, "dof_names": np.array(self.dof_names), "q": self.q, "v": self.v,
-                  "mesh_names": np.array(self.mesh_names, dtype=str),
-                  "status": np.array(self.status), "meta": np.array(json.dumps(self.meta))}
-        if self.mesh_force is not None:
-            arrays["mesh_force"] = self.mesh_force
-            arrays["mesh_dte"] = self.mesh_dte
-        for name, c in self.channels.items():
-            arrays[f"channel/{name}"] = c
-        for name, f in self.support_force.items():
-            arrays[f"support_force/{name}"] = f
-            arrays[f"support_dofs/{name}"] = np.array(self.support_dofs[name], dtype=str)
-        with atomic_path(path) as tmp:
-            np.savez(tmp, **arrays)
+        """Write .npz atomically (gearnet.sinks.npz, through gearnet.files)."""
+        from .sinks.npz import save_npz
+        save_npz(self, path)
 
     @classmethod
     def load(cls, path) -> "Results":
@@ -69,4 +70,5 @@ class Results:
                        mesh_dte=z["mesh_dte"] if "mesh_dte" in z.files else None,
                        support_force=support, support_dofs=dofs, channels=channels,
                        status=str(z["status"]) if "status" in z.files else "ok",
-                       meta=json.loads(str(z["meta"])) if "meta" in z.files else {})
+                       meta=json.loads(str(z["meta"])) if "meta" in z.files else {},
+                       info=ModelInfo.from_dict(json.loads(str(z["info"]))) if "info" in z.files else None)

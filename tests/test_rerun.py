@@ -1,4 +1,4 @@
-"""Rerun recording of a run (gearnet.sinks.rerun_sink): written atomically, read back with
+"""Rerun recording of a run (gearnet.sinks.rrd): written atomically, read back with
 rerun.chunk.RrdReader, and (when a software Vulkan driver is installed) opened in the real viewer.
 
 The DOF series must come back bit for bit equal to results.q times the display factor of the
@@ -19,8 +19,8 @@ import pytest
 from rerun.chunk import RrdReader
 
 import gearnet
-from gearnet.sinks import rerun_sink
-from gearnet.sinks.rerun_sink import unit_factor, write_recording
+from gearnet.sinks.rrd import recording as rrd_recording
+from gearnet.sinks.rrd import unit_factor, write_recording
 
 ROOT = Path(__file__).resolve().parents[1]
 MODEL_YAML = ROOT / "assemblies" / "three_stage_linear.yaml"
@@ -40,7 +40,7 @@ def recording(run, tmp_path_factory):
     folder = tmp_path_factory.mktemp("rrd")
     path = folder / "three_stage.rrd"
     t0 = time.perf_counter()
-    out = write_recording(m, r, path)
+    out = write_recording(r, path)
     seconds = time.perf_counter() - t0
     print(f"\nwrite_recording: {seconds:.3f} s, {path.stat().st_size / 1e6:.2f} MB")
     return path, out, seconds
@@ -116,9 +116,9 @@ def test_interrupted_write_leaves_nothing(run, tmp_path, monkeypatch):
     def interrupt(*args, **kwargs):
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(rerun_sink, "_log_orbits", interrupt)
+    monkeypatch.setattr(rrd_recording, "log_orbits", interrupt)
     with pytest.raises(KeyboardInterrupt):
-        write_recording(m, r, path)
+        write_recording(r, path)
     assert path.read_bytes() == b"previous"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["keep.rrd"]
 

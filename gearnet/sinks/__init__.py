@@ -1,15 +1,52 @@
-"""Output sinks for results: files meant for viewers.
+"""Output sinks for results, found by file suffix.
 
-`write_recording(model, results, path)` writes a Rerun .rrd (gearnet.sinks.rerun_sink). rerun is
-imported only when a sink is used, so `import gearnet` stays free of it.
+    from gearnet.sinks import write_results, sink_for, SUFFIXES
+    write_results(results, "run.rrd")    # Rerun recording (gearnet.sinks.rrd)
+    write_results(results, "run.npz")    # plain arrays, read back with Results.load (gearnet.sinks.npz)
+
+A sink takes Results alone: everything beyond the samples comes from `results.info`
+(gearnet.model_info.ModelInfo). The contract (open, write chunks, close atomically, abort) is
+gearnet.sinks.base.Sink; a sink class registers itself for its suffix when it is defined. The
+modules of the built-in sinks are imported only when a sink is asked for, so that `import gearnet`
+stays free of rerun.
 """
 from __future__ import annotations
 
-__all__ = ["write_recording"]
+import importlib
+from pathlib import Path
+
+# suffix -> module that defines (and so registers) its sink class
+SINK_MODULES = {".rrd": "gearnet.sinks.rrd.recording", ".npz": "gearnet.sinks.npz"}
+SUFFIXES = tuple(SINK_MODULES)
+
+__all__ = ["SUFFIXES", "sink_for", "write_results", "write_recording"]
+
+
+def sink_class(suffix: str):
+    """The Sink subclass registered for a suffix (".rrd"); ValueError naming the supported ones."""
+    from .base import REGISTRY
+    key = suffix.lower()
+    if key not in REGISTRY and key in SINK_MODULES:
+        importlib.import_module(SINK_MODULES[key])
+    if key not in REGISTRY:
+        supported = [*SUFFIXES, *(s for s in REGISTRY if s not in SUFFIXES)]
+        raise ValueError(f"unsupported results format {suffix or '(no suffix)'!r}; use {' or '.join(supported)}")
+    return REGISTRY[key]
+
+
+def sink_for(path, **options):
+    """A sink writing `path`, chosen by its suffix; options go to the sink class."""
+    return sink_class(Path(path).suffix)(path, **options)
+
+
+def write_results(results, path, **options) -> Path:
+    """Write whole Results to `path` through the sink of its suffix: open, write, close."""
+    from .base import write_all
+    return write_all(sink_for(path, **options), results)
 
 
 def __getattr__(name):
     if name == "write_recording":
-        from .rerun_sink import write_recording
+        from .rrd.recording import write_recording
         return write_recording
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

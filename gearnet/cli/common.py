@@ -1,0 +1,55 @@
+"""What the commands share: the usage error, option values with units, the model loader, number
+formatting and the progress bar. Light at import (no numpy, no model)."""
+from __future__ import annotations
+
+import math
+
+
+class UsageError(Exception):
+    """A bad command-line value: reported on one line, exit 2."""
+
+
+def si(value, quantity, option):
+    """A command-line number with an optional unit, in SI; UsageError naming the option."""
+    from ..input.units import UnitError, to_si
+    try:
+        return to_si(value, quantity)
+    except UnitError as exc:
+        raise UsageError(f"{option}: {exc}") from None
+
+
+def positive(value, quantity, option):
+    v = si(value, quantity, option)
+    if not v > 0:
+        raise UsageError(f"{option}: must be positive, got {value!r}")
+    return v
+
+
+def load_model(path):
+    from .. import model
+    return model.load(path)
+
+
+def clean(x, scale):
+    """0 for values that are round-off next to `scale` (a fixed member's -4e-14 rad/s)."""
+    return 0.0 if abs(x) <= 1e-9 * max(scale, 1e-300) else x
+
+
+def g(x, digits=6):
+    return f"{x:.{digits}g}"
+
+
+def progress_bar(stream):
+    """A progress(fraction, elapsed_s) callback drawing one self-overwriting line on `stream`."""
+    width = 30
+
+    def progress(fraction, elapsed):
+        fraction = min(max(fraction, 0.0), 1.0)
+        filled = int(round(width * fraction))
+        eta = elapsed * (1 - fraction) / fraction if fraction > 0 else float("nan")
+        eta_txt = f"{eta:6.1f} s left" if math.isfinite(eta) else ""
+        stream.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {100 * fraction:5.1f}%  "
+                     f"{elapsed:6.1f} s  {eta_txt:<14}")
+        stream.flush()
+
+    return progress

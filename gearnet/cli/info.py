@@ -1,0 +1,107 @@
+"""`gearnet info FILE [--json]`: DOFs, nominal speeds, mesh frequencies and loads of a model."""
+from __future__ import annotations
+
+import json
+import math
+
+from ..report.text import table
+from .common import clean, g, load_model
+
+
+def add_parser(sub):
+    s = sub.add_parser("info", help="DOFs, nominal speeds, mesh frequencies and loads of a model")
+    s.add_argument("file", help="drivetrain YAML")
+    s.add_argument("--json", action="store_true", help="print one JSON object")
+    s.set_defaults(func=run)
+
+
+def _speeds(m):
+    scale = max((abs(w) for w in m.speeds.values()), default=0.0)
+    return {b: clean(w, scale) for b, w in m.speeds.items()}
+
+
+def info_data(m, path):
+    speeds = _speeds(m)
+    cm = m.compiled
+    bodies = m.spec.bodies
+    dofs = []
+    for name in m.dof_names:
+        body, d = name.rsplit(".", 1)
+        i = len(dofs)
+        dofs.append({"index": i, "name": name, "body": body, "type": d,
+                     "mass" if d != "theta" else "inertia": float(cm.M[i, i]),
+                     "frame": bodies[body].frame or "inertial"})
+    cf = m.characteristic_frequencies()
+    return {
+        "model": m.name,
+        "file": str(path),
+        "description": m.spec.description,
+        "n_dofs": m.n_dofs,
+        "dofs": list(m.dof_names),
+        "dof_table": dofs,
+        "input_speed": (None if m.spec.input_speed is None else
+                        {"body": m.spec.input_speed[0], "rpm": m.spec.input_speed[1] * 60 / (2 * math.pi)}),
+        "speeds_rpm": {b: w * 60 / (2 * math.pi) for b, w in speeds.items()},
+        "speeds_hz": {b: w / (2 * math.pi) for b, w in speeds.items()},
+        "meshes": {n: {"frequency_hz": float(f)} for n, f in zip(cm.meshes.names, cm.meshes.freq)},
+        "loads_nm": {n: float(t) for n, t in cm.torques.items()},
+        "characteristic_frequencies": cf,
+    }
+
+
+def run(args):
+    m = load_model(args.file)
+    data = info_data(m, args.file)
+    if args.json:
+        print(json.dumps(data, indent=2))
+        return 0
+    out = [f"{data['model']}  ({args.file})"]
+    if data["description"]:
+        out.append(data["description"])
+    out += ["", f"Degrees of freedom: {data['n_dofs']}"]
+    rows = []
+    for d in data["dof_table"]:
+        if d["type"] == "theta":
+            value, unit = d["inertia"], "kg m^2"
+        else:
+            value, unit = d["mass"], "kg"
+        rows.append([d["index"], d["name"], g(value), unit, d["frame"]])
+    out.append(table(["#", "DOF", "mass/inertia", "unit", "frame"], rows, "rlrll"))
+
+    out.append("")
+    if data["input_speed"] is None:
+        out.append("Nominal speeds: at rest (no input speed given)")
+    else:
+        sp = data["input_speed"]
+        out.append(f"Nominal speeds (input: {sp['body']} at {g(sp['rpm'])} rpm)")
+        rows = [[b, f"{data['speeds_rpm'][b]:.4f}", f"{data['speeds_hz'][b]:.4f}"] for b in data["speeds_rpm"]]
+        out.append(table(["body", "rpm", "Hz"], rows))
+
+    out.append("")
+    if data["meshes"]:
+        out.append("Mesh frequencies")
+        rows, no_teeth = [], False
+        for n, v in data["meshes"].items():
+            gear = m.spec.bodies[m.spec.connectors[n].gear_i]
+            if data["input_speed"] is not None and not getattr(gear, "teeth", 0):
+                rows.append([n, "n/a *"])
+                no_teeth = True
+            else:
+                rows.append([n, f"{v['frequency_hz']:.4f}"])
+        out.append(table(["mesh", "Hz"], rows))
+        if data["input_speed"] is None:
+            out.append("(0 Hz at rest)")
+        if no_teeth:
+            out.append("* tooth count not given (base_radius only): no mesh frequency")
+    else:
+        out.append("Mesh frequencies: no meshes")
+
+    out.append("")
+    if data["loads_nm"]:
+        out.append("Loads")
+        rows = [[n, m.spec.loads[n].body, g(t)] for n, t in data["loads_nm"].items()]
+        out.append(table(["load", "body", "N m"], rows, "llr"))
+    else:
+        out.append("Loads: none")
+    print("\n".join(out))
+    return 0

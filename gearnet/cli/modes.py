@@ -1,0 +1,42 @@
+"""`gearnet modes FILE [--json] [--count N]`: natural frequencies and modal energy."""
+from __future__ import annotations
+
+import json
+
+from ..report.text import table
+from .common import UsageError, load_model
+
+
+def add_parser(sub):
+    s = sub.add_parser("modes", help="natural frequencies and modal energy")
+    s.add_argument("file", help="drivetrain YAML")
+    s.add_argument("--json", action="store_true", help="print one JSON object")
+    s.add_argument("--count", type=int, default=None, metavar="N", help="show the first N modes")
+    s.set_defaults(func=run)
+
+
+def run(args):
+    if args.count is not None and args.count < 1:
+        raise UsageError("--count: must be at least 1")
+    m = load_model(args.file)
+    modes = m.modes()
+    data = modes.to_json()
+    data = {"model": m.name, **data}
+    if args.count is not None:
+        data["modes"] = data["modes"][:args.count]
+    if args.json:
+        print(json.dumps(data, indent=2))
+        return 0
+    rows = []
+    for mode in data["modes"]:
+        e = mode["energy_by_dof_type"]
+        dom = mode["dominant_body"]
+        rows.append([mode["index"], f"{mode['frequency_hz']:.2f}", dom,
+                     f"{100 * mode['energy_by_body'][dom]:.0f}",
+                     *(f"{100 * e[k]:.1f}" for k in ("x", "y", "z", "theta"))])
+    total = len(modes.frequency_hz)
+    shown = len(rows)
+    print(f"{m.name}: {shown} of {total} modes (linearised at the static operating point)")
+    print(table(["#", "f (Hz)", "dominant body", "body %", "x %", "y %", "z %", "theta %"], rows,
+                 "rrlrrrrr"))
+    return 0

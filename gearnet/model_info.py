@@ -1,0 +1,200 @@
+"""What a run's consumers need to know about its model, apart from the model itself.
+
+`ModelInfo.from_model(model)` reads it once from the assembled model; `Results.info` carries it,
+so that a sink (gearnet.sinks) or a later reader takes Results alone. Plain data, frozen and JSON
+round-trippable (`to_dict()` / `from_dict()`): `Results.save` stores it in the .npz.
+
+Read from the model through duck-typed attributes only (`kind`, `type_name`, `ports`, `stage`,
+`frame`, `axis_angle`, `pitch_radius`, `base_radius`, `radius`, `internal`, `teeth`), never by
+component class. Lengths m, angles rad, speeds rad/s, frequencies Hz.
+"""
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field, fields
+from functools import cached_property
+
+STAGELESS_GROUP = "shafts"  # display group of a body of no planetary stage
+MESH_GROUP = "parallel"  # display group of a mesh between gears of no stage
+SHAFT_GROUP = "shafts"  # display group of a shaft (and of bodies of no stage)
+BEARING_GROUP = "bearings"  # display group of a support of no stage
+DOF_UNITS = {"x": "m", "y": "m", "z": "m", "theta": "rad"}
+
+
+def _short(name: str, stage: str | None) -> str:
+    """The name without its "<stage>." prefix."""
+    return name[len(stage) + 1:] if stage and name.startswith(stage + ".") else name
+
+
+def _float_or_none(x):
+    return None if x is None else float(x)
+
+
+@dataclass(frozen=True)
+class BodyInfo:
+    name: str
+    kind: str  # Gear, Sun, Planet, Ring, Carrier, Inertia
+    stage: str | None  # planetary stage, or None
+    group: str  # display group: the stage, else "shafts"
+    short: str  # display name in its group (no "<stage>." prefix)
+    frame: str | None  # carrier whose rotating frame holds x, y; None: inertial
+    position: tuple  # nominal centre (x, y) in the inertial plane at t = 0, m
+    axis_angle: float  # angle of the body's x axis in its frame, rad
+    speed: float  # nominal speed, rad/s
+    dofs: tuple  # its DOF names, in results order ("stage1.sun.x", ...)
+    pitch_radius: float | None = None  # gears only
+    base_radius: float | None = None  # gears only
+    radius: float | None = None  # carriers: planet centre radius
+    internal: bool = False  # ring gear
+    teeth: int | None = None
+
+    @property
+    def is_gear(self) -> bool:
+        return self.pitch_radius is not None
+
+
+@dataclass(frozen=True)
+class DofInfo:
+    name: str  # "stage1.sun.x"
+    body: str
+    type: str  # x, y, z, theta
+    unit: str  # SI: "m" or "rad"
+
+
+@dataclass(frozen=True)
+class ConnectorInfo:
+    name: str
+    type: str  # Mesh, Bearing, Shaft, RollingBearing
+    ports: tuple  # (body, body or "ground")
+    group: str  # display group: the stage of its bodies, else "parallel" (meshes), "shafts", "bearings"
+    short: str  # display name in its group
+
+
+@dataclass(frozen=True)
+class ModelInfo:
+    name: str
+    file: str
+    bodies: tuple = ()  # BodyInfo, in spec order
+    dofs: tuple = ()  # DofInfo, in results order
+    connectors: tuple = ()  # ConnectorInfo, in spec order
+    characteristic_frequencies: dict = field(default_factory=dict)  # "<body>.shaft", "<mesh>.mesh", ... -> Hz
+    run: dict = field(default_factory=dict)  # t_end, dt, output_dt, spectrum_skip (s or None)
+    graph_nodes: tuple = ()  # (name, kind) of the component graph, ground included
+    graph_edges: tuple = ()  # (body, body, connector, type)
+
+    # --- lookups ----------------------------------------------------------------------------
+    @cached_property
+    def _bodies(self) -> dict:
+        return {b.name: b for b in self.bodies}
+
+    @cached_property
+    def _connectors(self) -> dict:
+        return {c.name: c for c in self.connectors}
+
+    def body(self, name: str) -> BodyInfo | None:
+        return self._bodies.get(name)
+
+    def connector(self, name: str) -> ConnectorInfo | None:
+        return self._connectors.get(name)
+
+    @property
+    def dof_names(self) -> list:
+        return [d.name for d in self.dofs]
+
+    # --- from a model -----------------------------------------------------------------------
+    @classmethod
+    def from_model(cls, model) -> "ModelInfo":
+        spec = model.spec
+        positions = model.body_positions()
+        speeds = model.speeds
+        by_body = {}
+        dofs = []
+        for name in model.dof_names:
+            body, dof = name.rsplit(".", 1)
+            by_body.setdefault(body, []).append(name)
+            dofs.append(DofInfo(name, body, dof, DOF_UNITS.get(dof, "")))
+        bodies = []
+        for name, b in spec.bodies.items():
+            stage = getattr(b, "stage", None) or None
+            pitch = getattr(b, "pitch_radius", None)
+            base = getattr(b, "base_radius", None)
+            teeth = getattr(b, "teeth", None)
+            bodies.append(BodyInfo(
+                name=name, kind=b.kind, stage=stage, group=stage or STAGELESS_GROUP, short=_short(name, stage),
+                frame=b.frame, position=tuple(float(c) for c in positions.get(name, (0.0, 0.0))),
+                axis_angle=float(getattr(b, "axis_angle", 0.0) or 0.0), speed=float(speeds.get(name, 0.0)),
+                dofs=tuple(by_body.get(name, ())), pitch_radius=_float_or_none(pitch),
+                base_radius=_float_or_none(base), radius=_float_or_none(getattr(b, "radius", None)),
+                internal=bool(getattr(b, "internal", False)), teeth=None if teeth is None else int(teeth)))
+        stage_of = {b.name: b.stage for b in bodies}
+        connectors = []
+        for name, con in spec.connectors.items():
+            ports = tuple(str(p) for p in con.ports)
+            group, short = _connector_place(name, con.type_name, ports, stage_of)
+            connectors.append(ConnectorInfo(name, con.type_name, ports, group, short))
+        g = model.graph
+        nodes = tuple((str(n), str(d.get("kind", "Body"))) for n, d in g.nodes(data=True))
+        edges = tuple((str(a), str(b), str(k), str(d.get("kind", "Connector")))
+                      for a, b, k, d in g.edges(keys=True, data=True))
+        run = {k: _float_or_none(v) for k, v in dict(spec.run).items()}
+        return cls(name=model.name, file=str(spec.file or ""), bodies=tuple(bodies), dofs=tuple(dofs),
+                   connectors=tuple(connectors),
+                   characteristic_frequencies={k: float(v) for k, v in model.characteristic_frequencies().items()},
+                   run=run, graph_nodes=nodes, graph_edges=edges)
+
+    # --- JSON -------------------------------------------------------------------------------
+    def to_dict(self) -> dict:
+        """Plain lists, dicts, strings and numbers (json.dumps-able; nan and inf as floats)."""
+        out = {f.name: getattr(self, f.name) for f in fields(self)}
+        out["bodies"] = [_plain(asdict(b)) for b in self.bodies]
+        out["dofs"] = [asdict(d) for d in self.dofs]
+        out["connectors"] = [_plain(asdict(c)) for c in self.connectors]
+        out["characteristic_frequencies"] = dict(self.characteristic_frequencies)
+        out["run"] = dict(self.run)
+        out["graph_nodes"] = [list(n) for n in self.graph_nodes]
+        out["graph_edges"] = [list(e) for e in self.graph_edges]
+        return out
+
+    @classmethod
+    def from_dict(cls, data: dict) -> "ModelInfo":
+        def body(d):
+            d = dict(d)
+            d["position"] = tuple(float(c) for c in d["position"])
+            d["dofs"] = tuple(d["dofs"])
+            return BodyInfo(**d)
+
+        def connector(d):
+            d = dict(d)
+            d["ports"] = tuple(d["ports"])
+            return ConnectorInfo(**d)
+
+        return cls(name=data["name"], file=data.get("file", ""),
+                   bodies=tuple(body(b) for b in data.get("bodies", ())),
+                   dofs=tuple(DofInfo(**d) for d in data.get("dofs", ())),
+                   connectors=tuple(connector(c) for c in data.get("connectors", ())),
+                   characteristic_frequencies={k: float(v) for k, v in
+                                               data.get("characteristic_frequencies", {}).items()},
+                   run={k: _float_or_none(v) for k, v in data.get("run", {}).items()},
+                   graph_nodes=tuple(tuple(n) for n in data.get("graph_nodes", ())),
+                   graph_edges=tuple(tuple(e) for e in data.get("graph_edges", ())))
+
+
+def _plain(d: dict) -> dict:
+    return {k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}
+
+
+def _connector_place(name, type_name, ports, stage_of) -> tuple:
+    """(group, short name) of a connector, as the recording shows it: a mesh in the stage of its
+    first gear, else "parallel"; a shaft in "shafts"; a support in the stage of its first staged
+    body, else "bearings"."""
+    if type_name == "Mesh":
+        stage = stage_of.get(ports[0]) if ports else None
+        return stage or MESH_GROUP, _short(name, stage)
+    if type_name == "Shaft":
+        return SHAFT_GROUP, name
+    stage = next((stage_of[p] for p in ports if stage_of.get(p)), None)
+    if stage:
+        return stage, _short(name, stage)
+    return BEARING_GROUP, name
+
+
+__all__ = ["BodyInfo", "ConnectorInfo", "DofInfo", "ModelInfo"]

@@ -1,0 +1,123 @@
+"""The sink contract: how a run's output reaches a file, in chunks.
+
+    sink = sink_for("run.rrd")              # gearnet.sinks: the registered class of the suffix
+    sink.open(results.info, results.meta)   # the run's model metadata (ModelInfo) and run metadata
+    sink.write(chunk)                       # Results of consecutive output samples, as many times as needed
+    sink.close(results.status)              # the file appears at its path, whole (atomically)
+
+`abort()` instead of `close()` removes whatever was written and leaves an older file at the path
+untouched; so does a `close()` that fails. Every chunk holds the same channels (DOFs, meshes,
+supports, other channels) as the first one.
+
+A sink class registers itself for its file suffix when it is defined (`suffix = ".rrd"`).
+"""
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+from ..files import temporary_path
+from ..results import Results
+
+REGISTRY: dict = {}  # suffix (".rrd") -> Sink subclass
+
+
+class Sink(ABC):
+    """Write one run to one file: open, write chunks, close (or abort)."""
+
+    suffix: str | None = None  # file suffix the class registers for, lower case with the dot
+
+    def __init_subclass__(cls, **kwargs):
+        super().__init_subclass__(**kwargs)
+        suffix = cls.__dict__.get("suffix")
+        if suffix:
+            REGISTRY[suffix.lower()] = cls
+
+    def __init__(self, path, **options):
+        self.path = Path(path)
+        if options:
+            raise TypeError(f"{type(self).__name__}: unknown option(s) {', '.join(sorted(options))}")
+
+    @abstractmethod
+    def open(self, info, meta: dict) -> None:
+        """Start the output for a run of the model `info` (gearnet.model_info.ModelInfo)."""
+
+    @abstractmethod
+    def write(self, chunk: Results) -> None:
+        """Add consecutive output samples (the first chunk fixes the channels)."""
+
+    @abstractmethod
+    def close(self, status: str) -> Path:
+        """Finish the file and move it to `path` atomically; return the path."""
+
+    @abstractmethod
+    def abort(self) -> None:
+        """Drop the output: remove the temporary file; `path` stays as it was. Safe to repeat."""
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, exc_type, exc, tb):
+        if exc_type is not None:
+            self.abort()
+        return False
+
+    def temporary(self) -> Path:
+        """A fresh temporary path beside `path` (gearnet.files), for a sink that streams into it."""
+        return temporary_path(self.path)
+
+
+class Chunks:
+    """The chunks written so far, checked for consistent channels, joined on demand."""
+
+    def __init__(self):
+        self.items: list = []
+        self.n = 0
+
+    def add(self, chunk: Results) -> None:
+        t = np.asarray(chunk.time)
+        if t.ndim != 1 or np.shape(chunk.q) != (t.size, len(chunk.dof_names)) or np.shape(chunk.v) != np.shape(chunk.q):
+            raise ValueError("sink: a chunk's time, q and v do not match")
+        if self.items:
+            first = self.items[0]
+            if _layout(chunk) != _layout(first):
+                raise ValueError("sink: a chunk's channels differ from the first chunk's")
+        self.items.append(chunk)
+        self.n += t.size
+
+    def joined(self, info=None, meta=None, status="ok") -> Results:
+        """One Results of every sample written (the chunk itself when there was one)."""
+        if not self.items:
+            raise ValueError("sink: no samples were written")
+        first = self.items[0]
+        extra = {"status": status, "meta": dict(first.meta if meta is None else meta),
+                 "info": first.info if info is None else info}
+        if len(self.items) == 1:
+            return replace(first, **extra)
+        cat = lambda key: np.concatenate([getattr(c, key) for c in self.items])  # noqa: E731
+        return replace(
+            first, time=cat("time"), q=cat("q"), v=cat("v"),
+            mesh_force=None if first.mesh_force is None else cat("mesh_force"),
+            mesh_dte=None if first.mesh_dte is None else cat("mesh_dte"),
+            support_force={k: np.concatenate([c.support_force[k] for c in self.items]) for k in first.support_force},
+            channels={k: np.concatenate([c.channels[k] for c in self.items]) for k in first.channels},
+            **extra)
+
+
+def _layout(r: Results) -> tuple:
+    return (list(r.dof_names), list(r.mesh_names), r.mesh_force is None, r.mesh_dte is None,
+            {k: list(v) for k, v in r.support_dofs.items()}, list(r.support_force), list(r.channels))
+
+
+def write_all(sink: Sink, results: Results) -> Path:
+    """Whole Results through one sink: open, write, close; abort on any failure."""
+    try:
+        sink.open(results.info, results.meta)
+        sink.write(results)
+        return sink.close(results.status)
+    except BaseException:
+        sink.abort()
+        raise

@@ -1,0 +1,141 @@
+"""The .rrd sink: a run as a Rerun recording with an arranged layout (blueprint).
+
+    from gearnet.sinks.rrd import write_recording
+    write_recording(results, "run.rrd")        # then: rerun run.rrd
+
+or chunk by chunk through the sink contract (gearnet.sinks.base): `RrdSink(path).open(info,
+meta)`, `.write(chunk)` ..., `.close(status)`. Everything beyond the samples comes from
+`results.info` (gearnet.model_info.ModelInfo).
+
+Entity layout (<g> is a body's planetary stage or "shafts" for the bodies of no stage; a body's
+short name drops its "<stage>." prefix; all time data on the duration timeline "time"):
+
+    info                    TextDocument: run summary (static)
+    dofs/, meshes/, supports/, channels/
+                            time series, logged as each chunk comes (series.py)
+    spectra/                spectra and peak tables (spectra.py)
+    orbits/                 gear-centre orbits (orbits.py)
+    schematic/              animated pitch circles (schematic.py)
+    graph                   the component graph (graph.py)
+
+Spectra, orbits and the schematic need the whole signal: the chunks are kept and those are
+computed at close. 2D views are y-down: every 2D entity is logged with y negated.
+"""
+from __future__ import annotations
+
+import math
+import os
+import uuid
+from pathlib import Path
+
+import rerun as rr
+
+from ..base import Chunks, Sink, write_all
+from .blueprint import blueprint
+from .context import Context
+from .graph import log_graph
+from .orbits import log_orbits
+from .schematic import log_schematic
+from .series import SeriesWriter
+from .spectra import log_spectra
+from .style import APPLICATION_ID, markdown
+
+
+def write_recording(results, path, spectra_skip=None, schematic_scale=None) -> Path:
+    """Write `results` as a Rerun recording to `path` (.rrd) and return the path.
+
+    spectra_skip: start-up seconds left out of spectra, orbit steady paths and the schematic's
+    mean positions (default: gearnet.analysis.window.startup_skip of the model's
+    run.spectrum_skip, the window the report uses). schematic_scale: magnification of the
+    vibration in the schematic (default: the largest vibration drawn at a fifth of the smallest
+    pitch radius, rounded down to 1, 2 or 5 x 10^k).
+
+    Written atomically: into a temporary file in the same folder, renamed once the stream is
+    flushed and closed; on any exception (KeyboardInterrupt included) the temporary file is
+    removed and `path` is left as it was.
+    """
+    return write_all(RrdSink(path, spectra_skip=spectra_skip, schematic_scale=schematic_scale), results)
+
+
+class RrdSink(Sink):
+    suffix = ".rrd"
+
+    def __init__(self, path, spectra_skip=None, schematic_scale=None):
+        super().__init__(path)
+        if spectra_skip is not None and not (float(spectra_skip) >= 0 and math.isfinite(float(spectra_skip))):
+            raise ValueError(f"write_recording: spectra_skip must be >= 0 s, got {spectra_skip!r}")
+        self.spectra_skip, self.schematic_scale = spectra_skip, schematic_scale
+        self.rec = self.tmp = None
+
+    def open(self, info, meta: dict) -> None:
+        if info is None:
+            raise ValueError("write_recording: the results carry no model metadata (results.info); "
+                             "use Results from Model.simulate, or an .npz saved with them")
+        self.info, self.meta, self.chunks = info, dict(meta or {}), Chunks()
+        self.tmp = self.temporary()
+        self.rec = rr.RecordingStream(APPLICATION_ID, recording_id=f"{info.name}-{uuid.uuid4()}")
+        try:
+            self.rec.save(self.tmp)
+            self.rec.send_recording_name(info.name)
+        except BaseException:
+            self.abort()
+            raise
+        self.series = SeriesWriter(self.rec, info)
+
+    def write(self, chunk) -> None:
+        self.chunks.add(chunk)
+        if len(chunk.time):
+            self.series.write(chunk)
+
+    def close(self, status: str) -> Path:
+        rec = self.rec
+        try:
+            ctx = Context(self.info, self.chunks.joined(self.info, self.meta, status), self.spectra_skip)
+            sections = dict(self.series.sections)
+            sections["spectra"] = log_spectra(rec, ctx)
+            sections["orbits"] = log_orbits(rec, ctx)
+            sections["schematic"] = log_schematic(rec, ctx, self.schematic_scale)
+            log_graph(rec, self.info)
+            log_info(rec, ctx, sections["schematic"])
+            rec.send_blueprint(blueprint(sections))
+            rec.flush()
+            rec.disconnect()
+            self.rec = None
+            os.replace(self.tmp, self.path)
+            self.tmp = None
+        except BaseException:
+            self.abort()
+            raise
+        self.chunks = Chunks()
+        return self.path
+
+    def abort(self) -> None:
+        rec, tmp = self.rec, self.tmp
+        self.rec = self.tmp = None
+        try:
+            if rec is not None:
+                rec.disconnect()
+        finally:
+            if tmp is not None:
+                tmp.unlink(missing_ok=True)
+
+
+def log_info(rec, ctx, schematic):
+    """info: the run summary (Markdown)."""
+    r, info = ctx.r, ctx.info
+    meta = r.meta or {}
+    lines = [f"# {info.name}", "",
+             f"- file: `{meta.get('file', info.file)}`",
+             f"- status: **{r.status}**",
+             f"- time: {ctx.t[0]:.6g} .. {ctx.t[-1]:.6g} s, {ctx.n} samples"
+             + (f" every {ctx.dt:.6g} s" if ctx.uniform else " (non-uniform)"),
+             f"- method: {meta.get('method', '?')}, dt {meta.get('dt', '?')}",
+             f"- DOFs: {len(r.dof_names)}, meshes: {len(r.mesh_names)}, supports: {len(r.support_force)}, "
+             f"channels: {len(r.channels)}",
+             f"- spectra and steady orbits skip the first {ctx.skip:.6g} s ({ctx.skip_source}){ctx.skip_note}",
+             f"- schematic: vibration about the mean position magnified x{schematic['scale']:g}, "
+             f"{schematic['frames']} frames",
+             "- units: translations um, rotations urad/mrad (in the series names), forces kN, torques kN m",
+             "", "| characteristic frequency | Hz |", "|:---|---:|"]
+    lines += [f"| {k} | {v:.6g} |" for k, v in sorted(ctx.characteristic.items(), key=lambda kv: kv[1])]
+    rec.log("info", markdown("\n".join(lines)), static=True)

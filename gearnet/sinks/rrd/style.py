@@ -1,0 +1,71 @@
+"""How the recording shows values: display units and their factors, colours, entity names.
+
+Rerun draws no axis units, so the units are in the series, view and document names: a series
+named "... [um]" holds the SI value times `unit_factor("... [um]")`.
+"""
+from __future__ import annotations
+
+import numpy as np
+import rerun as rr
+
+APPLICATION_ID = "gearnet"
+TIMELINE = "time"
+UNIT_FACTORS = {"um": 1e6, "urad": 1e6, "mrad": 1e3, "kN": 1e-3, "kN m": 1e-3}
+MRAD_ABOVE = 1e-3  # rad: a body whose |theta| reaches this shows theta in mrad, else urad
+
+DOF_COLORS = {"x": (228, 87, 61), "y": (62, 160, 85), "z": (66, 118, 220), "theta": (166, 92, 204)}
+PALETTE = [(31, 119, 180), (255, 127, 14), (44, 160, 44), (214, 39, 40), (148, 103, 189),
+           (140, 86, 75), (227, 119, 194), (127, 127, 127), (188, 189, 34), (23, 190, 207)]
+KIND_COLORS = {"Sun": (240, 150, 30), "Planet": (50, 130, 210), "Ring": (150, 150, 150),
+               "Carrier": (185, 175, 140), "Gear": (60, 170, 90), "Inertia": (200, 80, 160),
+               "Ground": (60, 60, 60), "Mesh": (220, 60, 60), "Bearing": (120, 120, 220),
+               "Shaft": (200, 160, 40)}
+GREY = (150, 150, 150)
+SHAFT_COLOR = KIND_COLORS["Shaft"]
+
+
+def unit_factor(name: str) -> float:
+    """Display factor of a series named "... [unit]" (value shown = SI value * factor)."""
+    unit = name.rsplit("[", 1)[1].rstrip("]") if "[" in name else ""
+    return UNIT_FACTORS.get(unit, 1.0)
+
+
+def theta_unit(values) -> str:
+    """urad, or mrad for a rotation whose |theta| reaches MRAD_ABOVE."""
+    return "mrad" if absmax(values) >= MRAD_ABOVE else "urad"
+
+
+def shade(color, i):
+    """The i-th shade of a colour: itself, lighter, darker, much lighter, ..."""
+    mix = (0.0, 0.45, -0.4, 0.7)[i % 4]
+    target = 255.0 if mix > 0 else 0.0
+    return tuple(int(round(c + abs(mix) * (target - c))) for c in color)
+
+
+def part(s) -> str:
+    """One entity path part, escaped."""
+    return rr.escape_entity_path_part(str(s))
+
+
+def entity(*parts) -> str:
+    """An entity path from unescaped parts: entity("dofs", "stage1", "planet1")."""
+    return "/".join(part(p) for p in parts)
+
+
+def absmax(x) -> float:
+    x = np.abs(np.asarray(x, dtype=float))
+    x = x[np.isfinite(x)]
+    return float(x.max()) if x.size else 0.0
+
+
+def ns_times(t) -> np.ndarray:
+    """Exact integer-nanosecond time stamps (float seconds would be truncated, some 1 ns low)."""
+    return np.rint(np.asarray(t, dtype=float) * 1e9).astype(np.int64).astype("timedelta64[ns]")
+
+
+def time_index(times_ns):
+    return [rr.TimeColumn(TIMELINE, duration=times_ns)]
+
+
+def markdown(text: str):
+    return rr.TextDocument(text, media_type=rr.MediaType.MARKDOWN)

@@ -5,8 +5,8 @@ so that a sink (gearnet.sinks) or a later reader takes Results alone. Plain data
 round-trippable (`to_dict()` / `from_dict()`): `Results.save` stores it in the .npz.
 
 Read from the model through duck-typed attributes only (`kind`, `type_name`, `ports`, `stage`,
-`frame`, `axis_angle`, `pitch_radius`, `base_radius`, `radius`, `internal`, `teeth`), never by
-component class. Lengths m, angles rad, speeds rad/s, frequencies Hz.
+`frame`, `axis_angle`, `pitch_radius`, `base_radius`, `radius`, `internal`, `teeth`) and each
+type's `sink` hint (gearnet.components.base.SinkHint), never by component class. Lengths m, angles rad, speeds rad/s, frequencies Hz.
 """
 from __future__ import annotations
 
@@ -14,9 +14,7 @@ from dataclasses import asdict, dataclass, field, fields
 from functools import cached_property
 
 STAGELESS_GROUP = "shafts"  # display group of a body of no planetary stage
-MESH_GROUP = "parallel"  # display group of a mesh between gears of no stage
-SHAFT_GROUP = "shafts"  # display group of a shaft (and of bodies of no stage)
-BEARING_GROUP = "bearings"  # display group of a support of no stage
+BEARING_GROUP = "bearings"  # display group of a connector whose type names none
 DOF_UNITS = {"x": "m", "y": "m", "z": "m", "theta": "rad"}
 
 
@@ -63,10 +61,12 @@ class DofInfo:
 @dataclass(frozen=True)
 class ConnectorInfo:
     name: str
-    type: str  # Mesh, Bearing, Shaft, RollingBearing
+    type: str  # its registered type name: Mesh, Bearing, Shaft, RollingBearing, ...
     ports: tuple  # (body, body or "ground")
-    group: str  # display group: the stage of its bodies, else "parallel" (meshes), "shafts", "bearings"
+    group: str  # display group: the stage of its bodies (for staged types), else its type's group
     short: str  # display name in its group
+    unit: str = ""  # SI unit of its post-pass channels ("N", "N m")
+    schematic: str = "none"  # "mesh", "link" or "none" (SinkHint)
 
 
 @dataclass(frozen=True)
@@ -129,8 +129,9 @@ class ModelInfo:
         connectors = []
         for name, con in spec.connectors.items():
             ports = tuple(str(p) for p in con.ports)
-            group, short = _connector_place(name, con.type_name, ports, stage_of)
-            connectors.append(ConnectorInfo(name, con.type_name, ports, group, short))
+            group, short = _connector_place(name, con.sink, ports, stage_of)
+            connectors.append(ConnectorInfo(name, con.type_name, ports, group, short, con.sink.unit,
+                                            con.sink.schematic))
         g = model.graph
         nodes = tuple((str(n), str(d.get("kind", "Body"))) for n, d in g.nodes(data=True))
         edges = tuple((str(a), str(b), str(k), str(d.get("kind", "Connector")))
@@ -182,19 +183,13 @@ def _plain(d: dict) -> dict:
     return {k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}
 
 
-def _connector_place(name, type_name, ports, stage_of) -> tuple:
-    """(group, short name) of a connector, as the recording shows it: a mesh in the stage of its
-    first gear, else "parallel"; a shaft in "shafts"; a support in the stage of its first staged
-    body, else "bearings"."""
-    if type_name == "Mesh":
-        stage = stage_of.get(ports[0]) if ports else None
-        return stage or MESH_GROUP, _short(name, stage)
-    if type_name == "Shaft":
-        return SHAFT_GROUP, name
-    stage = next((stage_of[p] for p in ports if stage_of.get(p)), None)
+def _connector_place(name, hint, ports, stage_of) -> tuple:
+    """(group, short name) of a connector, as the recording shows it: a staged type in the stage
+    of its first staged port, else its type's group ("parallel" meshes, "shafts", "bearings")."""
+    stage = next((stage_of[p] for p in ports if stage_of.get(p)), None) if hint.staged else None
     if stage:
         return stage, _short(name, stage)
-    return BEARING_GROUP, name
+    return hint.group or BEARING_GROUP, name
 
 
 __all__ = ["BodyInfo", "ConnectorInfo", "DofInfo", "ModelInfo"]

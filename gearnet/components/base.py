@@ -31,12 +31,15 @@ _REGISTRY: dict = {role: {} for role in ROLES}
 
 @dataclass(frozen=True)
 class SinkHint:
-    """How a sink shows a component: its display group, the unit of its post-pass channels, and
-    how the schematic draws it ("gear", "ring", "carrier", "disc", "link" between its ports, "none")."""
+    """How a sink shows a component: its display group (`staged`: in its planetary stage's group
+    when it has one), the unit of its post-pass channels, and how the schematic draws it: a body as
+    "gear", "ring", "carrier" or "disc"; a connector as "mesh" (it places its gears), "link"
+    (a line between its ports, a torque channel) or "none"."""
 
     group: str = ""
     unit: str = ""
     schematic: str = "none"
+    staged: bool = True
 
 
 def registry(role: str) -> dict:

@@ -131,7 +131,7 @@ class Gear(Body):
     summary = "external spur or helical gear"
     schema = GEAR_PARAMS
     internal = False
-    sink = SinkHint(group="gears", schematic="gear")
+    sink = SinkHint(schematic="gear")
 
     @property
     def transverse_pressure_angle(self):
@@ -195,7 +195,7 @@ class Ring(Gear):
     kind = type_name = "Ring"
     summary = "internal (ring) gear"
     internal = True
-    sink = SinkHint(group="gears", schematic="ring")
+    sink = SinkHint(schematic="ring")
 
 
 CARRIER_PARAMS = {
@@ -214,7 +214,7 @@ class Carrier(Body):
     kind = type_name = "Carrier"
     summary = "planet carrier of a planetary stage"
     schema = CARRIER_PARAMS
-    sink = SinkHint(group="gears", schematic="carrier")
+    sink = SinkHint(schematic="carrier")
 
     @classmethod
     def construct(cls, name, dofs, p, spec, errors):
@@ -246,7 +246,7 @@ class Inertia(Body):
     kind = type_name = "Inertia"
     summary = "rigid inertia, torsion only by default (rotor hub, generator rotor)"
     schema = INERTIA_PARAMS
-    sink = SinkHint(group="shafts", schematic="disc")
+    sink = SinkHint(schematic="disc")
 
     @classmethod
     def construct(cls, name, dofs, p, spec, errors):

@@ -78,7 +78,7 @@ class Mesh(Connector):
     schema = MESH_PARAMS
     kernel_block = "mesh"
     port_dofs = ("x", "y", "z", "theta")
-    sink = SinkHint(group="meshes", unit="N", schematic="none")
+    sink = SinkHint(group="parallel", unit="N", schematic="mesh")
 
     @classmethod
     def from_spec(cls, name, spec, errors, gears=None):

@@ -37,7 +37,7 @@ class Shaft(Connector):
     summary = "torsional shaft: spring-damper between the theta of two bodies at one nominal speed"
     schema = SHAFT_PARAMS
     port_dofs = ("theta",)
-    sink = SinkHint(group="shafts", unit="N m", schematic="link")
+    sink = SinkHint(group="shafts", unit="N m", schematic="link", staged=False)
 
     @classmethod
     def from_spec(cls, name, spec, errors):

@@ -53,7 +53,7 @@ def schematic_groups(info):
     g = nx.Graph()
     g.add_nodes_from(b.name for b in info.bodies if b.is_gear and not b.stage)
     for con in info.connectors:
-        if con.type == "Mesh" and len(con.ports) == 2 and con.ports[0] in g and con.ports[1] in g:
+        if con.schematic == "mesh" and len(con.ports) == 2 and con.ports[0] in g and con.ports[1] in g:
             g.add_edge(*con.ports)
     for comp in sorted(nx.connected_components(g), key=lambda c: min(order[n] for n in c)):
         groups.append(sorted(comp, key=order.get))
@@ -185,10 +185,10 @@ def _log_gear(rec, path, n, b, rad, color):
 
 
 def _log_links(rec, info, centre):
-    """Shafts joining bodies that are drawn apart."""
+    """Shafts and couplings (links) joining bodies that are drawn apart."""
     links, labels = [], []
     for con in info.connectors:
-        if con.type != "Shaft":
+        if con.schematic != "link":
             continue
         a, b = con.ports
         if a in centre and b in centre and np.hypot(*(centre[a] - centre[b])) > 1e-9:

@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 import rerun as rr
 
-from ...model_info import BEARING_GROUP, MESH_GROUP
+from ...model_info import BEARING_GROUP
 from .context import body_columns, place
 from .style import DOF_COLORS, PALETTE, UNIT_FACTORS, entity, ns_times, shade, theta_unit, time_index, unit_factor
 
@@ -62,7 +62,7 @@ class SeriesWriter:
             return groups
         for k, name in enumerate(chunk.mesh_names):
             con = self.info.connector(name)
-            group, short = (con.group, con.short) if con is not None else (MESH_GROUP, name)
+            group, short = (con.group, con.short) if con is not None else ("parallel", name)
             color = [PALETTE[k % len(PALETTE)]]
             self._add(entity("meshes", "force", group, short),
                       lambda c, k=k: c.mesh_force[:, k] * UNIT_FACTORS["kN"], [f"{name} force [kN]"], color)
@@ -80,7 +80,7 @@ class SeriesWriter:
             con = self.info.connector(name)
             group, short = (con.group, con.short) if con is not None else (BEARING_GROUP, name)
             dofs = list(chunk.support_dofs.get(name, [f"{i}" for i in range(width)]))
-            if con is not None and con.type == "Shaft" and dofs == ["theta"]:
+            if con is not None and con.schematic == "link" and dofs == ["theta"]:
                 names = [f"{name} torque [kN m]"]
             else:
                 names = [f"{name}.T [kN m]" if d == "theta" else f"{name}.F{d} [kN]" for d in dofs]

@@ -77,7 +77,7 @@ def log_spectra(rec, ctx):
     shafts = []
     for name, f in ctx.r.support_force.items():
         con = ctx.info.connector(name)
-        if con is not None and con.type == "Shaft" and list(ctx.r.support_dofs.get(name, ["theta"])) == ["theta"]:
+        if con is not None and con.schematic == "link" and list(ctx.r.support_dofs.get(name, ["theta"])) == ["theta"]:
             shafts.append((name, f))
     if shafts:
         charts, docs = [], []

@@ -47,6 +47,7 @@ CORE = (
 BLOCKS = tuple(importlib.import_module(f"{__package__}.{name}") for name in (
     "mesh",
     "rolling",
+    "coupling",
 ))
 
 ARRAYS = {a.name: a for a in CORE + tuple(a for block in BLOCKS for a in block.ARRAYS)}

@@ -26,7 +26,7 @@ Terms, each from its component:
   runout of either gear, backlash;
 - the dead-band law of backlash and free play is the kernel's own (gearnet.kernel.laws, unit-tested
   against its definition); the rest is written here again;
-- linear bearings and shafts from the relative displacement of their attachment points; a support
+- linear bearings, shafts and torsional couplings from the relative displacement of their attachment points; a support
   to ground of a body in a turning frame sees the body's inertial velocity;
 - rolling bearings: the element law of gearnet.physics.rolling_contact on the relative displacement of the races;
 - the geometric stiffness of the steady centrifugal load that a bearing holds for a body on a
@@ -43,6 +43,7 @@ from gearnet.physics.frames import J, cross_z, moment_z, rot
 from gearnet.physics import rolling_contact as rolling
 from gearnet.assembly.layout import GROUND
 from gearnet.components.bearing import Bearing
+from gearnet.components.coupling import TorsionalCoupling
 from gearnet.components.loads import GeneratorTorque, Torque, TorqueSeries, WindTorque
 from gearnet.components.mesh import Mesh
 from gearnet.components.rolling_bearing import RollingBearing
@@ -196,6 +197,17 @@ def _bearing_forces(model, io: _Bodies, bearing: Bearing, q, v, f):
     io.add_torque(f, bearing.body, F["theta"])
     io.add_force(f, bearing.other, -planar, offset, -F["z"])
     io.add_torque(f, bearing.other, -F["theta"])
+
+
+def _coupling_forces(model, io: _Bodies, coupling: TorsionalCoupling, q, v, f):
+    """T = k g(phi) + c phi' on b, -T on a, phi = theta_a - theta_b; nothing inside the free play."""
+    twist = io.theta(q, coupling.body_a) - io.theta(q, coupling.body_b)
+    rate = io.theta(v, coupling.body_a) - io.theta(v, coupling.body_b)
+    b = coupling.dead_band
+    torque = in_contact(twist, b) * (coupling.stiffness * dead_band(twist, b)
+                                     + coupling.damping_coefficient(model.layout) * rate)
+    io.add_torque(f, coupling.body_a, -torque)
+    io.add_torque(f, coupling.body_b, torque)
 
 
 def _shaft_forces(model, io: _Bodies, shaft: Shaft, q, v, f):
@@ -385,6 +397,8 @@ def reference_forces(model, t, q, v) -> np.ndarray:
             _rolling_forces(model, io, con, t, q, v, f)
         elif isinstance(con, Shaft):
             _shaft_forces(model, io, con, q, v, f)
+        elif isinstance(con, TorsionalCoupling):
+            _coupling_forces(model, io, con, q, v, f)
         else:
             raise TypeError(f"{name}: no reference force law for {type(con).__name__}")
         _preload_forces(model, io, con, q, f)

@@ -1,0 +1,131 @@
+"""`TorsionalCoupling`: a flexible coupling between the theta of two bodies, for example the
+gearbox output shaft and the generator rotor (docs/model.md section 8.6).
+
+    phi = theta_a - theta_b,  T = k g_b(phi) + c phi'  on b, -T on a
+
+g_b is the dead-band law of the mesh backlash (gearnet.kernel.laws): a free play of half-width b
+transmits nothing, damping included. Without free play it is a linear shaft; with it, its own
+kernel block (gearnet.kernel.coupling). Both bodies turn at one nominal speed.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..input.params import Param, nonnegative, positive
+from ..kernel.coupling import CP_NPAR, CP_PLAY, coupling_channels_series
+from ..kernel.laws import dead_band, in_contact
+from .base import Connector, Group, PostPass, SinkHint, between_ports
+from .shaft import torsional_damping
+
+COUPLING_PARAMS = {
+    "between": Param(kind="any", doc="[body_a, body_b], both with a theta DOF"),
+    "stiffness": Param("torsional_stiffness", check=positive, doc="torsional stiffness k, N m/rad"),
+    "damping": Param("torsional_damping", None, check=nonnegative, doc="N m s/rad; default from damping_ratio"),
+    "damping_ratio": Param("dimensionless", 0.02, check=nonnegative,
+                           doc="zeta of the two-inertia mode: c = 2 zeta sqrt(k J_a J_b / (J_a + J_b))"),
+    "dead_band": Param("angle", 0.0, check=nonnegative, doc="half-width b of the free play (total 2 b)"),
+}
+
+
+@dataclass
+class TorsionalCoupling(Connector):
+    name: str
+    body_a: str
+    body_b: str
+    stiffness: float  # N m/rad
+    damping: float | None = None  # N m s/rad; None: from damping_ratio
+    damping_ratio: float = 0.02
+    dead_band: float = 0.0  # rad
+
+    type_name = "TorsionalCoupling"
+    summary = "torsional flexible coupling: stiffness, damping and an optional free play (dead band)"
+    schema = COUPLING_PARAMS
+    port_dofs = ("theta",)
+    kernel_block = "coupling"
+    sink = SinkHint(group="shafts", unit="N m", schematic="link", staged=False)
+
+    @classmethod
+    def from_spec(cls, name, spec, errors):
+        pair = between_ports(spec, errors)
+        p = cls.read(spec, errors)
+        if pair is None or p is None:
+            return None
+        return cls(name=name, body_a=pair[0], body_b=pair[1], stiffness=p["stiffness"], damping=p["damping"],
+                   damping_ratio=p["damping_ratio"], dead_band=p["dead_band"])
+
+    @property
+    def ports(self):
+        return (self.body_a, self.body_b)
+
+    @property
+    def support_dofs(self):
+        return ["theta"]
+
+    def check(self, bodies) -> list:
+        return [("between", f"{b!r} has no theta DOF for a coupling") for b in self.ports
+                if "theta" not in bodies[b].dofs]
+
+    def speed_constraint(self, bodies):
+        return {self.body_a: 1.0, self.body_b: -1.0}
+
+    def centre_offset(self, bodies):
+        return np.zeros(2)  # coupled shafts share an axis
+
+    def damping_coefficient(self, layout) -> float:
+        if self.damping is not None:
+            return self.damping
+        return torsional_damping(self.stiffness, self.damping_ratio, layout.bodies[self.body_a].inertia,
+                                 layout.bodies[self.body_b].inertia)
+
+    # --- lowering and the kernel block ----------------------------------------------------------
+    @classmethod
+    def lower_block(cls, items, layout, choices):
+        dof = np.array([[layout.dof(c.body_a, "theta"), layout.dof(c.body_b, "theta")] for c in items], np.int64)
+        par = np.zeros((len(items), CP_NPAR))
+        par[:] = [[c.stiffness, c.damping_coefficient(layout), c.dead_band] for c in items]
+        rows = np.zeros((len(items), layout.n))
+        rows[np.arange(len(items)), dof[:, 0]] = 1.0
+        rows[np.arange(len(items)), dof[:, 1]] = -1.0
+        return {"cp_dof": dof, "cp_par": par}, Group(cls, [c.name for c in items], list(items), rows)
+
+    @classmethod
+    def _slopes(cls, cm, group, q):
+        """(twist, k g(twist), k g'(twist)) of each coupling at q."""
+        par = cm.kernel.cp_par
+        twist = group.rows @ q
+        k = np.array([c.stiffness for c in group.items])
+        g = np.array([dead_band(x, b) for x, b in zip(twist, par[:, CP_PLAY])])
+        slope = np.array([in_contact(x, b) for x, b in zip(twist, par[:, CP_PLAY])])
+        return twist, k * g, k * slope
+
+    @classmethod
+    def tangent(cls, cm, group, q, t=0.0):
+        _, _, kt = cls._slopes(cm, group, q)
+        return group.rows.T @ (kt[:, None] * group.rows)
+
+    @classmethod
+    def contact_stiffness(cls, cm, group):
+        k = np.array([c.stiffness for c in group.items])
+        return group.rows.T @ (k[:, None] * group.rows)
+
+    @classmethod
+    def open_floor(cls, cm, group, q, floor):
+        _, _, kt = cls._slopes(cm, group, q)
+        k = np.array([c.stiffness for c in group.items])
+        open_ = kt == 0.0
+        R = group.rows[open_]
+        return R.T @ (1e-3 * k[open_][:, None] * R)
+
+    @classmethod
+    def static_loads(cls, cm, group, q) -> dict:
+        _, T, _ = cls._slopes(cm, group, q)
+        return {"support_force": {name: np.array([-T[c]]) for c, name in enumerate(group.names)}}
+
+    @classmethod
+    def post_pass(cls, cm, group, times, Y) -> PostPass:
+        torque, twist = np.zeros((len(times), len(group.names))), np.zeros((len(times), len(group.names)))
+        coupling_channels_series(np.ascontiguousarray(Y), cm.kernel, torque, twist)
+        return PostPass(supports={name: (torque[:, [c]], ["theta"]) for c, name in enumerate(group.names)},
+                        channels={f"{name}.twist": twist[:, c] for c, name in enumerate(group.names)})

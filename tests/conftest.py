@@ -1,4 +1,17 @@
-"""Shared fixtures and helpers for the component and assembly tests."""
+"""Shared fixtures and helpers, and the test tiers.
+
+Every test belongs to one tier, the folder it is in, and carries that tier's marker, so that each
+tier runs alone (`python -m pytest -m unit`):
+
+- unit: one component, formula or input/output module against a hand calculation;
+- equivalence: the compiled kernel against the reference oracle (tests/oracle/reference.py),
+  integrators against each other, structural properties of the assembled matrices;
+- literature: the model against published values (Lin & Parker, Harris, IEC 61400-1, Ren et
+  al.), each with its source and the tolerance the source supports;
+- e2e: end to end (the command line, recordings, the real viewer, notebooks, the report).
+
+A test in one folder that checks what another tier checks says so with that tier's marker.
+"""
 from __future__ import annotations
 
 from pathlib import Path
@@ -9,6 +22,7 @@ import yaml
 import gearnet
 
 ROOT = Path(__file__).resolve().parents[1]
+TIERS = ("unit", "equivalence", "literature", "e2e")
 LIN_PARKER_YAML = ROOT / "assemblies" / "lin_parker_1999.yaml"
 MODELS = Path(__file__).resolve().parent / "models"
 SEED_YAML = MODELS / "seed_kinematics.yaml"
@@ -59,3 +73,13 @@ def seed_at_rest():
     doc = read_yaml(SEED_YAML)
     doc.pop("speed")
     return gearnet.load(doc)
+
+
+def pytest_collection_modifyitems(config, items):
+    """The folder's tier marker on each test that carries none of its own."""
+    for item in items:
+        if any(item.get_closest_marker(t) for t in TIERS):
+            continue
+        folder = Path(str(item.fspath)).parent.name
+        if folder in TIERS:
+            item.add_marker(getattr(pytest.mark, folder))

@@ -165,4 +165,4 @@ def test_format_si():
 
 def test_import_does_not_load_pint():
     code = "import sys, gearnet.input.units; assert 'pint' not in sys.modules"
-    subprocess.run([sys.executable, "-c", code], check=True, cwd=Path(__file__).parents[1])
+    subprocess.run([sys.executable, "-c", code], check=True, cwd=Path(__file__).parents[2])

@@ -114,6 +114,7 @@ def test_post_pass_channels():
     assert res.support_dofs["coupling"] == ["theta"]
 
 
+@pytest.mark.equivalence
 def test_compiled_kernel_equals_reference():
     """state_derivative against the oracle (tests/oracle/reference.py) on random states inside and
     outside the free play, in a geared train: relative 1e-9 (the two paths sum the same terms in

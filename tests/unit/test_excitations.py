@@ -11,7 +11,7 @@ import yaml
 import gearnet
 from gearnet.analysis.spectrum import amplitude_spectrum, find_peaks
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def disc_on_bearing(mass=50.0, k=1e7, c=2e3, rho=0.0, rpm=3000, gravity=False, dofs=("x", "y")):

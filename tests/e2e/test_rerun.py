@@ -22,7 +22,7 @@ import gearnet
 from gearnet.sinks.rrd import recording as rrd_recording
 from gearnet.sinks.rrd import unit_factor, write_recording
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 MODEL_YAML = ROOT / "assemblies" / "three_stage_linear.yaml"
 LVP_ICD = "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
 T_END, DT, OUTPUT_DT = 0.2, 1e-5, 1e-4

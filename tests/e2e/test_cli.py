@@ -8,7 +8,7 @@ import pytest
 
 from gearnet.cli import main
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 LIN_PARKER = ROOT / "assemblies" / "lin_parker_1999.yaml"
 
 

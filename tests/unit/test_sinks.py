@@ -16,7 +16,7 @@ from gearnet.results import Results
 from gearnet.sinks import SUFFIXES, sink_for, write_results
 from gearnet.sinks.npz import NpzSink
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 HELICAL = ROOT / "assemblies" / "helical_pair.yaml"
 THREE_STAGE = ROOT / "assemblies" / "three_stage_linear.yaml"
 

@@ -346,6 +346,7 @@ def test_static_deflection_with_clearance_and_angle():
 # ----------------------------------------------------------------------------- numba kernel
 
 
+@pytest.mark.equivalence
 def test_kernel_contact_force_equals_reference_on_random_states():
     """gearnet.kernel.rolling.contact_force (the compiled law the right-hand side calls) against
     gearnet.physics.rolling_contact.bearing_force and loaded_count: balls and rollers, clearance and preload,

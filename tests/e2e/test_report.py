@@ -17,7 +17,7 @@ from gearnet.report import (
     Signals, build_report, check_low_band, check_stage_order, check_torsion_dominates,
     check_vc_presence, label_set, main_report)
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 REN = ROOT / "assemblies" / "ren2015_wind_turbine.yaml"
 T_END, DT, OUTPUT_DT, SKIP = 2.0, 1e-5, 2e-4, 0.5
 

@@ -1,7 +1,7 @@
 """Smoke test of a .rrd in the real Rerun viewer, headless (software Vulkan is enough).
 
     VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json \
-        python tests/rerun_viewer_check.py run.rrd --screenshot overview.png [--shots DIR]
+        python tests/e2e/rerun_viewer_check.py run.rrd --screenshot overview.png [--shots DIR]
 
 Spawns its own viewer on a free port, opens the file, waits for loading, then shows every tab of
 the blueprint in turn (nested tabs included, by rewriting each Tabs container's active tab) so

@@ -13,10 +13,10 @@ from ..errors import SpecError, SpecErrors
 from ..input.suggest import did_you_mean
 from ..input.params import Param, read_params
 from ..input.yamlio import LocatedMap, deep_merge, load_yaml, located_from_python
+from .bundled import LIBRARY_DIR, resolve_assembly
 from .layout import GROUND
 from .planetary import expand_planetary
 
-LIBRARY_DIR = Path(__file__).resolve().parents[2] / "library"
 TOP_KEYS = {"name", "description", "library", "options", "speed", "bodies", "stages", "connectors", "loads", "run",
             "reference"}
 RUN_PARAMS = {
@@ -93,7 +93,7 @@ def load_spec(source, file: str | None = None, errors: list | None = None) -> Sp
     """
     collect = errors is not None
     if isinstance(source, (str, os.PathLike)):
-        file = str(source)
+        file = resolve_assembly(source)
         doc = load_yaml(file)
     else:
         file = file or "<dict>"

@@ -51,11 +51,11 @@ def info_data(m, path):
 
 def run(args):
     m = load_model(args.file)
-    data = info_data(m, args.file)
+    data = info_data(m, m.spec.file)
     if args.json:
         print(json.dumps(data, indent=2))
         return 0
-    out = [f"{data['model']}  ({args.file})"]
+    out = [f"{data['model']}  ({m.spec.file})"]
     if data["description"]:
         out.append(data["description"])
     out += ["", f"Degrees of freedom: {data['n_dofs']}"]

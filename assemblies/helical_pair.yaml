@@ -5,7 +5,7 @@ name: helical_pair
 description: One helical pair (gear 3 driving gear 4) on linear bearings, x y z theta each
 options:
   gravity: on
-speed: {body: gear3, value: 427.1 rpm}   # the seed's intermediate shaft speed (MODEL.md section 5)
+speed: {body: gear3, value: 427.1 rpm}   # the intermediate shaft speed of Ren et al. (2015) (docs/model.md section 5)
 bodies:
   gear3: {part: ren2015.gear3}
   gear4: {part: ren2015.gear4}
@@ -14,7 +14,7 @@ connectors:
     type: Mesh
     between: [gear3, gear4]
     center_line_angle: 0 deg        # gear 4 beside gear 3 on +x
-    damping_ratio: 0.05             # MODEL.md section 2: typically 0.03 - 0.1
+    damping_ratio: 0.05             # docs/model.md section 2: typically 0.03 - 0.1
     varying_stiffness: rectangular  # from the transverse contact ratio
     transmission_error: {mean: 0 um, amplitude: 5 um}
   bearing3: {part: supports.radial_axial_stiff, body: gear3}

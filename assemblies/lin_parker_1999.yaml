@@ -1,7 +1,7 @@
 # Lin & Parker (1999), "Analytical characterization of the unique properties of planetary gear
 # free vibration", J. Vib. Acoust. 121:316-321: the example planetary stage of their Table 1.
 # Planar (x, y, theta), coordinates in the carrier frame, carrier at rest (Omega_c = 0).
-# Natural frequencies published for 3 planets (MODEL.md section 7):
+# Natural frequencies published for 3 planets (docs/model.md section 7):
 #   rotational 0, 1475.7, 1930.3, 2658.3, 7462.8, 11775.3 Hz
 #   translational (double) 743.2, 1102.4, 1896.0, 2276.4, 6986.3, 9647.9 Hz
 #   planet modes (N - 3 times, N >= 4) 1808.2, 5963.8, 6981.7 Hz

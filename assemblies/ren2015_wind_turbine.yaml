@@ -1,6 +1,6 @@
 # The wind turbine gearbox of Ren, Zhou & Wen (2015), "Dynamic coupled vibration analysis of a
 # large wind turbine gearbox transmission system", J. Vibroengineering 17(4):1715-1728
-# (shared/seed_ren2015_wind_turbine_gearbox.md): one planetary stage (three planets, fixed ring,
+# (its model and data: docs/model.md): one planetary stage (three planets, fixed ring,
 # carrier driven by the rotor at 17 rpm, sun driving gear 1) and two helical stages (gears 2 and 3
 # on one intermediate shaft, gear 4 driving the generator), with AR wind load, time-varying mesh
 # stiffness, transmission error, gravity, unbalance and Hertzian rolling bearings.
@@ -11,10 +11,10 @@
 #   rotor speed is the paper's 17 rpm (the Vestas V80-2.0 MW: 80 m rotor, 16.7 rpm, 80 m hub).
 # - C_p = 0.376: derived, P = 1/2 rho pi R^2 V^3 C_p = 2 MW at the mean wind V = 12 m/s.
 # - wind: IEC 61400-1 class B turbulence (I_ref 0.14) at 12 m/s: assumed (a normal turbulence
-#   model near rated wind, MODEL.md section 4).
-# - generator torque T_in / i (seed eq. 19): the balance of the rotor torque's power.
-# - mesh stiffness ISO 6336-1 from the face widths (MODEL.md section 2), damping ratio 0.05
-#   (MODEL.md: typically 0.03 - 0.1), rectangular stiffness wave from the contact ratio,
+#   model near rated wind, docs/model.md section 4).
+# - generator torque T_in / i (Ren et al. (2015) eq. 19): the balance of the rotor torque's power.
+# - mesh stiffness ISO 6336-1 from the face widths (docs/model.md section 2), damping ratio 0.05
+#   (docs/model.md: typically 0.03 - 0.1), rectangular stiffness wave from the contact ratio,
 #   transmission error e_r = 10 um at the mesh frequency (assumed: ISO 1328 grade 6-7 gears).
 # - bearings: library/bearings.yaml (ren2015_*), K_c by Hertz from their geometry; the
 #   intermediate stage's bearings are sized so that their VC frequencies are the paper's
@@ -84,12 +84,12 @@ loads:
     rotor_radius: 40 m
     power_coefficient: 0.376
     wind: {mean: 12 m/s, class: B, hub_height: 80 m, duration: 120 s, dt: 0.05 s, seed: 2015}
-  generator_torque: {type: Torque, body: generator, value: balance}   # seed eq. 19: T_out = T_in / i
+  generator_torque: {type: Torque, body: generator, value: balance}   # Ren et al. (2015) eq. 19: T_out = T_in / i
 reference:
   source: Ren, Zhou & Wen (2015), J. Vibroengineering 17(4), sections 4.1-4.2 and Table 1
-  frequencies:                       # the paper's values, Hz (MODEL.md section 5)
+  frequencies:                       # the paper's values, Hz (docs/model.md section 5)
     hub.shaft: 0.2833                # rated 17 rpm
-    stage1.sun_planet1.mesh: 29.45   # printed f_m = f_c z_r = 29.45 Hz: inconsistent with 17 rpm (MODEL.md)
+    stage1.sun_planet1.mesh: 29.45   # printed f_m = f_c z_r = 29.45 Hz: inconsistent with 17 rpm (docs/model.md)
     gear1.shaft: 1.57
     mesh12.mesh: 163.6
     gear2.shaft: 7.13

@@ -7,7 +7,7 @@ name: two_stage_parallel
 description: Two helical stages, shafts, an input inertia and a generator inertia
 options:
   gravity: on
-speed: {body: input, value: 94.43 rpm}    # the seed's sun speed (MODEL.md section 5)
+speed: {body: input, value: 94.43 rpm}    # the sun speed of Ren et al. (2015) (docs/model.md section 5)
 bodies:
   input:     {type: Inertia, inertia: 2000 kg*m^2}     # assumed: low-speed coupling and shaft
   gear1:     {part: ren2015.gear1}

@@ -54,7 +54,7 @@ parts:
     damping: {x: 5.0e3 N*s/m, y: 5.0e3 N*s/m}
   ren2015_gear1:
     # The paper's f_b1 = 17.17 Hz on the intermediate stage's low-speed (gear 1) shaft:
-    # f_vc = Z f_cage = Z f_1 (1 - gamma) / 2 with f_1 = 1.574074 Hz (MODEL.md section 5) and
+    # f_vc = Z f_cage = Z f_1 (1 - gamma) / 2 with f_1 = 1.574074 Hz (docs/model.md section 5) and
     # Z = 24 gives gamma = D cos(alpha_0) / d_m = 1 - 2 * 17.17 / (24 * 1.574074) = 0.091000,
     # so d_m = 40 mm * cos(25 deg) / 0.091000 = 398.377 mm.
     type: RollingBearing

@@ -2,7 +2,7 @@
 
 A body's x, y live in its frame (inertial, or the rotating frame of its planetary stage's carrier),
 along axes turned by `axis_angle` in that frame (a planet's x is radial, y tangential).
-theta is the small deviation from the nominal rotation Omega t (MODEL.md section 1).
+theta is the small deviation from the nominal rotation Omega t (docs/model.md section 1).
 """
 from __future__ import annotations
 

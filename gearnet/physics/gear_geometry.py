@@ -1,4 +1,4 @@
-"""Involute gear geometry for the gear-mesh model (MODEL.md section 2).
+"""Involute gear geometry for the gear-mesh model (docs/model.md section 2).
 
 Pure functions of standard involute cylindrical gears: no profile shift, addendum 1 m_n,
 dedendum 1.25 m_n, working pressure angle equal to the transverse pressure angle alpha_t.
@@ -90,7 +90,7 @@ def base_radius(teeth, m_n, alpha_n, beta):
 def base_helix_angle(alpha_n, beta):
     """Base helix angle beta_b [rad]: tan beta_b = tan beta cos alpha_t.
 
-    Source: ISO 21771:2007; MODEL.md section 2.
+    Source: ISO 21771:2007; docs/model.md section 2.
     """
     return np.arctan(np.tan(beta) * np.cos(transverse_pressure_angle(alpha_n, beta)))
 
@@ -161,7 +161,7 @@ def iso6336_mesh_stiffness(face_width, eps_alpha, c_prime=C_PRIME_STEEL):
 
     c_gamma_alpha = c' (0.75 eps_alpha + 0.25), c' the single-pair stiffness per unit face
     width [N/m^2]; default c' = 14 N/(mm um) = 1.4e10 N/m^2, the ISO 6336-1 typical value for
-    solid steel gears. Source: ISO 6336-1:2019, mesh stiffness c_gamma_alpha; MODEL.md sec. 2.
+    solid steel gears. Source: ISO 6336-1:2019, mesh stiffness c_gamma_alpha; docs/model.md sec. 2.
     """
     return c_prime * (0.75 * eps_alpha + 0.25) * face_width
 
@@ -171,7 +171,7 @@ def mesh_damping(k, J_i, rb_i, J_j, rb_j, zeta):
 
     m_e is the equivalent mass of the two gears' torsion along the line of action. A fixed gear
     (J = inf, e.g. a ring held in the housing) contributes 0 to the sum.
-    Source: MODEL.md section 2.
+    Source: docs/model.md section 2.
     """
     if k < 0 or zeta < 0:
         raise ValueError(f"mesh_damping needs k >= 0 and zeta >= 0 (got k={k}, zeta={zeta})")
@@ -210,7 +210,7 @@ def planet_mesh_phases(z_sun, z_ring, psi):
 
     positive = the mesh of planet n lags that of planet 1 by that fraction of a mesh cycle.
     Source: Parker & Lin (2004) (their gamma_sn, gamma_rn). The sign of the lag depends on
-    the sense of rotation / planet numbering (MODEL.md section 2); here psi is measured
+    the sense of rotation / planet numbering (docs/model.md section 2); here psi is measured
     counter-clockwise (+z), and a caller whose meshes run the other way must flip the sign.
     """
     psi = np.atleast_1d(np.asarray(psi, dtype=float))
@@ -222,7 +222,7 @@ def planet_assembly_ok(z_sun, z_ring, psi, tol=1e-6):
     """True if planets can be assembled at angles psi: (z_s + z_r)(psi_n - psi_1) / 2 pi is an
     integer (within tol) for every planet n.
 
-    Source: Parker & Lin (2004), assembly condition; MODEL.md section 2.
+    Source: Parker & Lin (2004), assembly condition; docs/model.md section 2.
     """
     psi = np.atleast_1d(np.asarray(psi, dtype=float))
     x = (z_sun + z_ring) * (psi - psi[0]) / (2.0 * math.pi)
@@ -257,11 +257,11 @@ def stiffness_table(kind, n_points=2048, eps_alpha=None, double_to_single=2.0, e
       "constant"    ones.
       "rectangular" double-tooth contact for the fraction (eps_alpha - 1) of each cycle starting
                     at tau = 0, single contact for the rest, k_double / k_single = double_to_single
-                    (MODEL.md section 2). Before smoothing k_single = 1 / (1 + (eps - 1)(r - 1)), so
+                    (docs/model.md section 2). Before smoothing k_single = 1 / (1 + (eps - 1)(r - 1)), so
                     the mean is 1. Each switch (tau = 0 and tau = eps - 1) is smoothed by a
                     raised-cosine ramp of width ``edge_width`` cycles centred on it, so that the
                     kernel's fixed-step RK4 never sees a discontinuity (a step straddling a jump is
-                    only first-order accurate, MODEL.md section 2). The ramps are antisymmetric
+                    only first-order accurate, docs/model.md section 2). The ramps are antisymmetric
                     about the switch, so the double-contact fraction is unchanged; the sampled
                     table is then rescaled to mean exactly 1 and the plateaus keep the ratio
                     k_double / k_single exactly. edge_width = 0 gives the hard rectangular wave.
@@ -271,7 +271,7 @@ def stiffness_table(kind, n_points=2048, eps_alpha=None, double_to_single=2.0, e
                     harmonics must stay below the Nyquist order n_points / 2 and the table must be
                     positive everywhere.
 
-    Source: rectangular wave from eps_alpha as in MODEL.md section 2;
+    Source: rectangular wave from eps_alpha as in docs/model.md section 2;
     smoothing is gearnet's choice.
     """
     n_points = int(n_points)

@@ -3,20 +3,20 @@
 Reference implementation in plain numpy/math (the compiled kernel is gearnet.kernel.rolling and is
 checked against this module). SI units throughout: m, N, rad, s.
 
-Model (MODEL.md section 3; seed paper Ren et al. 2015, section 3.2.1, eqs. 20-31, tilt term dropped)
+Model (docs/model.md section 3; Ren et al. (2015) Ren et al. 2015, section 3.2.1, eqs. 20-31, tilt term dropped)
 -----------------------------------------------------------------------------------------------
 (x, y, z) is the displacement of the inner ring relative to the outer ring, in a common frame.
-Element j (j = 0 .. Z-1) sits at phi_j = cage_angle + 2 pi j / Z (seed eq. 23 with j = i - 1).
+Element j (j = 0 .. Z-1) sits at phi_j = cage_angle + 2 pi j / Z (Ren et al. (2015) eq. 23 with j = i - 1).
 With A the unloaded distance between the inner and outer raceway curvature centres,
 
     w_r = A cos a0 + x cos phi_j + y sin phi_j       (radial component of the centre line)
     w_a = A sin a0 + z                               (axial component)
-    S_j = sqrt(w_r^2 + w_a^2)                        (seed eq. 25)
-    delta_j = S_j - A - c_r                          (seed eq. 27, c_r the radial clearance)
-    f_j = K_c delta_j^n H(delta_j)                   (seed eq. 29; n = 3/2 ball, 10/9 roller)
-    tan a'_j = w_a / w_r                             (seed eq. 28, loaded contact angle)
+    S_j = sqrt(w_r^2 + w_a^2)                        (Ren et al. (2015) eq. 25)
+    delta_j = S_j - A - c_r                          (Ren et al. (2015) eq. 27, c_r the radial clearance)
+    f_j = K_c delta_j^n H(delta_j)                   (Ren et al. (2015) eq. 29; n = 3/2 ball, 10/9 roller)
+    tan a'_j = w_a / w_r                             (Ren et al. (2015) eq. 28, loaded contact angle)
 
-The force ON THE INNER RING is restoring (seed eq. 31 with the sign made explicit):
+The force ON THE INNER RING is restoring (Ren et al. (2015) eq. 31 with the sign made explicit):
 
     F = -sum_j f_j (cos a'_j cos phi_j, cos a'_j sin phi_j, sin a'_j) = -sum_j f_j grad S_j,
 

@@ -1,4 +1,4 @@
-"""Stochastic hub wind speed and the aerodynamic input torque (MODEL.md section 4, seed section 3.1).
+"""Stochastic hub wind speed and the aerodynamic input torque (docs/model.md section 4, Ren et al. (2015) section 3.1).
 
 The hub wind speed is v(t) = V + u(t), where u is an autoregressive AR(p) process whose spectrum is
 the IEC 61400-1 (ed. 3) Kaimal spectrum of the longitudinal component,
@@ -29,8 +29,8 @@ The process starts from its exact stationary distribution: the first p samples a
 normal distribution with the Toeplitz covariance R(0..p-1) (which the Yule-Walker AR(p) process
 reproduces exactly), so no burn-in is needed and the series is stationary from t = 0.
 
-Aerodynamics (MODEL.md section 4, correcting the seed's eq. 18): P = 1/2 rho pi R^2 v^3 C_p,
-T_in = P / omega, T_out = T_in / i (seed eq. 19).
+Aerodynamics (docs/model.md section 4, correcting Ren et al. (2015) eq. 18): P = 1/2 rho pi R^2 v^3 C_p,
+T_in = P / omega, T_out = T_in / i (Ren et al. (2015) eq. 19).
 
 All quantities are SI: m/s, m, s, Hz, W, N m, rad/s, kg/m^3.
 """
@@ -331,7 +331,7 @@ def check_series(t, v, what):
 def aerodynamic_power(v, rotor_radius, cp, air_density=1.225):
     """Rotor power P = 1/2 rho pi R^2 v^3 C_p (W) for wind speed v (m/s; scalar or array).
 
-    MODEL.md section 4 (the seed's eq. 18 prints R^3 v^2, a typo).  ``cp`` may be an array (e.g.
+    docs/model.md section 4 (Ren et al. (2015) eq. 18 prints R^3 v^2, a typo).  ``cp`` may be an array (e.g.
     C_p at each instant's tip-speed ratio); it must lie in [0, 16/27] (Betz limit).  Negative v
     gives negative P.
     """
@@ -355,7 +355,7 @@ def rotor_torque(v, omega, rotor_radius, cp, air_density=1.225):
 
 
 def generator_torque(t_in, ratio):
-    """Generator torque T_out = T_in / i (N m), i the gearbox speed-up ratio (seed eq. 19, lossless)."""
+    """Generator torque T_out = T_in / i (N m), i the gearbox speed-up ratio (Ren et al. (2015) eq. 19, lossless)."""
     ratio = _positive("ratio", ratio)
     t = np.asarray(t_in, dtype=float) / ratio
     return t if t.ndim else float(t)

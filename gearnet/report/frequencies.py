@@ -81,7 +81,7 @@ def _frequency_rows(model, reference, cf):
                     row["inconsistent"] = True
                     row["note"] = "INCONSISTENT in the paper"
                     row["detail"] += (f", not {paper:g} Hz; {paper:g} Hz would need {need:.4g} Hz = "
-                                      f"{60 * need:.4g} rpm (MODEL.md section 5); gearnet keeps the kinematics")
+                                      f"{60 * need:.4g} rpm (docs/model.md section 5); gearnet keeps the kinematics")
                 else:
                     row["note"] = f"paper's z*f {implied:.4g} Hz"
                 break

@@ -2,7 +2,7 @@
 hand-made signals.
 
 One short run of the ren2015 model (2 s, output every 0.2 ms, start-up 0.5 s skipped; ~5-10 s
-wall) is shared by the module. The gearnet frequencies are checked against MODEL.md section 5's
+wall) is shared by the module. The gearnet frequencies are checked against docs/model.md section 5's
 kinematics column to the digits printed there.
 """
 import json
@@ -21,7 +21,7 @@ ROOT = Path(__file__).resolve().parents[2]
 REN = ROOT / "assemblies" / "ren2015_wind_turbine.yaml"
 T_END, DT, OUTPUT_DT, SKIP = 2.0, 1e-5, 2e-4, 0.5
 
-# MODEL.md section 5, "from kinematics": value and the decimals printed there
+# docs/model.md section 5, "from kinematics": value and the decimals printed there
 KINEMATICS = {
     "hub.shaft": (0.2833, 4),
     "stage1.sun_planet1.mesh": (34.85, 2),

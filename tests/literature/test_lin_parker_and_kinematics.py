@@ -21,7 +21,7 @@ TWO_PI = 2 * math.pi
 
 # ----------------------------------------------------------------------------- Lin & Parker (1999)
 
-# MODEL.md section 7, published to 0.1 Hz; the test tolerance is 0.1 % (their rounding is 1e-4 at
+# docs/model.md section 7, published to 0.1 Hz; the test tolerance is 0.1 % (their rounding is 1e-4 at
 # 743 Hz; the rest of the margin covers their own numerical solution).
 LP_ROTATIONAL = [0.0, 1475.7, 1930.3, 2658.3, 7462.8, 11775.3]
 LP_TRANSLATIONAL = [743.2, 1102.4, 1896.0, 2276.4, 6986.3, 9647.9]
@@ -66,7 +66,7 @@ def assert_rounds_to(value: float, published: str):
 
 
 def test_seed_kinematics():
-    """MODEL.md section 5 table from Model.characteristic_frequencies and the nominal speeds, each to
+    """docs/model.md section 5 table from Model.characteristic_frequencies and the nominal speeds, each to
     the digits given (half a unit in the last digit)."""
     model = gearnet.load(SEED_YAML)
     freq = model.characteristic_frequencies()

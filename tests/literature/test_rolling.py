@@ -200,7 +200,7 @@ def test_cage_speed_and_vc_frequency():
     w = 2 * math.pi * 25.0
     # inner rotating, outer fixed: FTF = (w/2)(1 - D cos a / d_m)
     assert rb.cage_speed(w, 0.0, D6205, DM6205) == pytest.approx(0.5 * w * (1 - g), rel=1e-14)
-    # the seed's eq. (22): w_b = w r / (R + r), r = (d_m - D)/2, R = (d_m + D)/2 (same thing)
+    # Ren et al. (2015) eq. (22): w_b = w r / (R + r), r = (d_m - D)/2, R = (d_m + D)/2 (same thing)
     r, R = (DM6205 - D6205) / 2, (DM6205 + D6205) / 2
     assert rb.cage_speed(w, 0.0, D6205, DM6205) == pytest.approx(w * r / (R + r), rel=1e-14)
     # outer rotating, inner fixed

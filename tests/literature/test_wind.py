@@ -1,8 +1,8 @@
-"""Tests of gearnet.physics.wind: Kaimal AR wind speed (MODEL.md section 4, seed section 3.1).
+"""Tests of gearnet.physics.wind: Kaimal AR wind speed (docs/model.md section 4, Ren et al. (2015) section 3.1).
 
 Sources named in the tests: IEC 61400-1 ed. 3 (normal turbulence model, section 6.3.1.3; Kaimal
-spectrum and integral scale, annex B), MODEL.md section 4 (P = 1/2 rho pi R^2 v^3 C_p, correcting
-the seed's eq. 18), seed eq. 19 (T_in = P / omega, T_out = T_in / i).
+spectrum and integral scale, annex B), docs/model.md section 4 (P = 1/2 rho pi R^2 v^3 C_p, correcting
+Ren et al. (2015) eq. 18), Ren et al. (2015) eq. 19 (T_in = P / omega, T_out = T_in / i).
 """
 
 import math
@@ -207,7 +207,7 @@ def test_intensity_and_class_set_the_level():
 # --- aerodynamics ------------------------------------------------------------------------------
 
 def test_aerodynamic_power_hand_calculation():
-    # Source: MODEL.md section 4, P = 1/2 rho pi R^2 v^3 C_p; hand calculation for R = 60 m,
+    # Source: docs/model.md section 4, P = 1/2 rho pi R^2 v^3 C_p; hand calculation for R = 60 m,
     # v = 11 m/s, C_p = 0.45, rho = 1.225 kg/m^3: 0.5 * 1.225 * pi * 3600 * 1331 * 0.45
     # = 4 149 053.5 W.  Tolerance 1e-12 relative.
     expected = 0.5 * 1.225 * math.pi * 3600 * 1331 * 0.45

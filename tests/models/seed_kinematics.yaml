@@ -1,5 +1,5 @@
-# The seed gearbox (Ren et al. 2015, /work/shared/seed_ren2015_wind_turbine_gearbox.md) for its
-# kinematics (MODEL.md section 5): the carrier is driven at the rated 17 rpm, the ring is held,
+# The gearbox of Ren et al. (2015) (docs/model.md) for its
+# kinematics (docs/model.md section 5): the carrier is driven at the rated 17 rpm, the ring is held,
 # the sun drives gear 1 through a shaft, gear 2 and gear 3 sit on one shaft, gear 4 turns the
 # generator.
 # From the paper's Table 1: teeth, modules, pressure and helix angles.

@@ -1,7 +1,7 @@
 """Reference evaluation of the equations of motion, in plain numpy, from the component objects.
 
-This is the check on the compiled kernel (DESIGN.md lesson 8): it rebuilds M(q, t) q'' = f(t, q, q')
-from the physics of each component (MODEL.md sections 1-4), never from the lowered arrays
+This is the check on the compiled kernel (the equivalence tier): it rebuilds M(q, t) q'' = f(t, q, q')
+from the physics of each component (docs/model.md sections 1-4), never from the lowered arrays
 (no `Bearing.matrices`, no mesh rows `W`, no folded K, C, G, no kernel data). It is slow and is
 meant to be read.
 
@@ -13,16 +13,16 @@ with planet phasing (`Mesh.cycle_lag`).
 Why the mesh law is written here again: the reference must not share code with the lowering
 (`Mesh.row`), so it rebuilds delta from the vectors n, rho of `Mesh.vectors(layout, sigma)`.
 
-Coordinates (MODEL.md section 1): a body's (x, y) lie along its own axes, turned by `axis_angle` in
+Coordinates (docs/model.md section 1): a body's (x, y) lie along its own axes, turned by `axis_angle` in
 its frame; the frame is inertial or turns at its carrier's nominal speed W. The material point of a
 body at `offset` (frame coordinates, from its centre) moves by R(axis_angle) u + theta z x offset.
 
 Terms, each from its component:
 - bodies: gravity (turning with a rotating frame), and in a frame turning at W the move of
   m (q'' + 2 W J q' - W^2 r) to the right-hand side (r = the body's position in its frame);
-  unbalance (seed eqs. 14-17): a centroid at rho from the axis at the angle Omega t + theta + phase,
+  unbalance (Ren et al. (2015) eqs. 14-17): a centroid at rho from the axis at the angle Omega t + theta + phase,
   which couples x'', y'' and theta'' through the mass matrix;
-- meshes: the geometric law of MODEL.md section 2 with time-varying stiffness, transmission error,
+- meshes: the geometric law of docs/model.md section 2 with time-varying stiffness, transmission error,
   runout of either gear, backlash;
 - the dead-band law of backlash and free play is the kernel's own (gearnet.kernel.laws, unit-tested
   against its definition); the rest is written here again;
@@ -284,7 +284,7 @@ def _runout(model, gear, t):
 
 
 def mesh_state(model, mesh: Mesh, sigma: int, t, q, v, io: _Bodies | None = None):
-    """(delta, delta', k(t), vectors) of one mesh by the geometric law of MODEL.md section 2:
+    """(delta, delta', k(t), vectors) of one mesh by the geometric law of docs/model.md section 2:
 
         delta = n . [(u_i + e_i + theta_i z x rho_i) - (u_j + e_j + theta_j z x rho_j)]
                 + s_h tan(beta_b) (z_i - z_j) - e(t)

@@ -108,7 +108,7 @@ def test_ring_carrier_and_inertia_bodies():
 
 
 def test_iso_mesh_stiffness_and_damping_ratio():
-    # k = c' (0.75 eps_alpha + 0.25) b (ISO 6336-1, MODEL.md), c = 2 zeta sqrt(k m_e),
+    # k = c' (0.75 eps_alpha + 0.25) b (ISO 6336-1, docs/model.md), c = 2 zeta sqrt(k m_e),
     # m_e = 1 / (r_b1^2 / J1 + r_b2^2 / J2). Tolerance 1e-12: the same closed forms.
     from gearnet.physics import gear_geometry as geo
     model = gearnet.load(pair(mesh={"damping_ratio": 0.07}))
@@ -144,7 +144,7 @@ def test_rectangular_stiffness_wave_in_the_kernel():
 
 
 def test_planet_phasing_applied_automatically():
-    # Parker & Lin (2004), MODEL.md section 2: relative to planet 1, the sun mesh of planet n lags
+    # Parker & Lin (2004), docs/model.md section 2: relative to planet 1, the sun mesh of planet n lags
     # frac(z_s psi_n / 2 pi) cycles and the ring mesh frac(-z_r psi_n / 2 pi) (ring fixed, carrier
     # input: the sun turns forwards, the ring backwards relative to the carrier). 4 planets,
     # z_s = 26, z_r = 70: lags 0, 0.5, 0, 0.5 (sun) and 0, 0.5, 0, 0.5 (ring). Exact.

@@ -63,7 +63,7 @@ def test_unbalance_steady_response_matches_the_analytic_amplitude():
 
 
 def test_unbalance_couples_theta():
-    # With a theta DOF, the centroid offset couples x'' into theta'' (seed eq. 14): a disc free to
+    # With a theta DOF, the centroid offset couples x'' into theta'' (Ren et al. (2015) eq. 14): a disc free to
     # turn gets a once-per-revolution torsional response. Checked against zero without unbalance.
     spec = disc_on_bearing(rho=1e-4, dofs=("x", "y", "theta"))
     r = gearnet.load(spec).simulate(0.1, dt=2e-5, output_dt=2e-4)
@@ -131,7 +131,7 @@ def test_torque_series_from_file(tmp_path):
     r = model.simulate(0.02, dt=1e-5, output_dt=1e-4)
     expected = np.interp(r.time, t, 1e4 + 1e3 * np.sin(300 * t))
     np.testing.assert_allclose(r.channels["loads.input"], expected, rtol=1e-12)
-    # the balancing generator follows the power instantaneously (seed eq. 19)
+    # the balancing generator follows the power instantaneously (Ren et al. (2015) eq. 19)
     ratio = model.speeds["gear3"] / model.speeds["gear4"]
     np.testing.assert_allclose(r.channels["loads.generator"], -expected * ratio, rtol=1e-9)
 

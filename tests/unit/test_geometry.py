@@ -1,6 +1,6 @@
 """Unit tests of gearnet.physics.gear_geometry against hand calculations.
 
-Gear data: seed paper (Ren et al. 2015) Table 1:
+Gear data: Ren et al. (2015) (Ren et al. 2015) Table 1:
   planetary (spur): ring 123, sun 27, planet 48 teeth, m = 12 mm, alpha = 22.5 deg
   intermediate (helical): gear 1 104, gear 2 23, m_n = 10 mm, beta = 13.5 deg, alpha_n = 22.5 deg
   high speed (helical): gear 3 98, gear 4 25, m_n = 6.5 mm, beta = 15 deg, alpha_n = 20 deg

@@ -5,7 +5,8 @@ gearbox output shaft and the generator rotor (docs/model.md section 8.6).
 
 g_b is the dead-band law of the mesh backlash (gearnet.kernel.laws): a free play of half-width b
 transmits nothing, damping included. Without free play it is a linear shaft; with it, its own
-kernel block (gearnet.kernel.coupling). Both bodies turn at one nominal speed.
+kernel block (gearnet.kernel.coupling). Both bodies turn at one nominal speed (as a Shaft's: it is one
+with free play, and shares the shaft's ports, checks, speed constraint and damping law).
 """
 from __future__ import annotations
 
@@ -13,36 +14,27 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..input.params import Param, nonnegative, positive
+from ..input.params import Param, nonnegative
 from ..kernel.coupling import CP_NPAR, CP_PLAY, coupling_channels_series
 from ..kernel.laws import dead_band, in_contact
-from .base import Connector, Group, PostPass, SinkHint, between_ports
-from .shaft import torsional_damping
+from .base import Group, PostPass, SinkHint, between_ports
+from .shaft import SHAFT_PARAMS, Shaft
 
 COUPLING_PARAMS = {
-    "between": Param(kind="any", doc="[body_a, body_b], both with a theta DOF"),
-    "stiffness": Param("torsional_stiffness", check=positive, doc="torsional stiffness k, N m/rad"),
-    "damping": Param("torsional_damping", None, check=nonnegative, doc="N m s/rad; default from damping_ratio"),
-    "damping_ratio": Param("dimensionless", 0.02, check=nonnegative,
-                           doc="zeta of the two-inertia mode: c = 2 zeta sqrt(k J_a J_b / (J_a + J_b))"),
+    **SHAFT_PARAMS,
     "dead_band": Param("angle", 0.0, check=nonnegative, doc="half-width b of the free play (total 2 b)"),
 }
 
 
 @dataclass
-class TorsionalCoupling(Connector):
-    name: str
-    body_a: str
-    body_b: str
-    stiffness: float  # N m/rad
-    damping: float | None = None  # N m s/rad; None: from damping_ratio
-    damping_ratio: float = 0.02
+class TorsionalCoupling(Shaft):
+    """A Shaft with free play, evaluated by its own kernel block instead of being folded into K."""
+
     dead_band: float = 0.0  # rad
 
     type_name = "TorsionalCoupling"
     summary = "torsional flexible coupling: stiffness, damping and an optional free play (dead band)"
     schema = COUPLING_PARAMS
-    port_dofs = ("theta",)
     kernel_block = "coupling"
     sink = SinkHint(group="shafts", unit="N m", schematic="link", staged=False)
 
@@ -55,29 +47,8 @@ class TorsionalCoupling(Connector):
         return cls(name=name, body_a=pair[0], body_b=pair[1], stiffness=p["stiffness"], damping=p["damping"],
                    damping_ratio=p["damping_ratio"], dead_band=p["dead_band"])
 
-    @property
-    def ports(self):
-        return (self.body_a, self.body_b)
-
-    @property
-    def support_dofs(self):
-        return ["theta"]
-
-    def check(self, bodies) -> list:
-        return [("between", f"{b!r} has no theta DOF for a coupling") for b in self.ports
-                if "theta" not in bodies[b].dofs]
-
-    def speed_constraint(self, bodies):
-        return {self.body_a: 1.0, self.body_b: -1.0}
-
-    def centre_offset(self, bodies):
-        return np.zeros(2)  # coupled shafts share an axis
-
-    def damping_coefficient(self, layout) -> float:
-        if self.damping is not None:
-            return self.damping
-        return torsional_damping(self.stiffness, self.damping_ratio, layout.bodies[self.body_a].inertia,
-                                 layout.bodies[self.body_b].inertia)
+    def matrices(self, layout):
+        return None  # nonlinear: its kernel block, not K and C
 
     # --- lowering and the kernel block ----------------------------------------------------------
     @classmethod

@@ -12,10 +12,11 @@ from ..input.params import Param, nonnegative, positive
 from .base import Connector, SinkHint, between_ports
 
 SHAFT_PARAMS = {
-    "between": Param(kind="any"),
-    "stiffness": Param("torsional_stiffness", check=positive),
-    "damping": Param("torsional_damping", None, check=nonnegative),
-    "damping_ratio": Param("dimensionless", 0.02, check=nonnegative),
+    "between": Param(kind="any", doc="[body_a, body_b], both with a theta DOF"),
+    "stiffness": Param("torsional_stiffness", check=positive, doc="torsional stiffness k, N m/rad"),
+    "damping": Param("torsional_damping", None, check=nonnegative, doc="N m s/rad; default from damping_ratio"),
+    "damping_ratio": Param("dimensionless", 0.02, check=nonnegative,
+                           doc="zeta of the two-inertia mode: c = 2 zeta sqrt(k J_a J_b / (J_a + J_b))"),
 }
 
 
@@ -57,7 +58,7 @@ class Shaft(Connector):
         return ["theta"]
 
     def check(self, bodies) -> list:
-        return [("between", f"{b!r} has no theta DOF for a shaft") for b in self.ports
+        return [("between", f"{b!r} has no theta DOF for a {self.type_name}") for b in self.ports
                 if "theta" not in bodies[b].dofs]
 
     def speed_constraint(self, bodies):

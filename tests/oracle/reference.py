@@ -395,10 +395,10 @@ def reference_forces(model, t, q, v) -> np.ndarray:
             _bearing_forces(model, io, con, q, v, f)
         elif isinstance(con, RollingBearing):
             _rolling_forces(model, io, con, t, q, v, f)
+        elif isinstance(con, TorsionalCoupling):  # a Shaft with free play: before Shaft
+            _coupling_forces(model, io, con, q, v, f)
         elif isinstance(con, Shaft):
             _shaft_forces(model, io, con, q, v, f)
-        elif isinstance(con, TorsionalCoupling):
-            _coupling_forces(model, io, con, q, v, f)
         else:
             raise TypeError(f"{name}: no reference force law for {type(con).__name__}")
         _preload_forces(model, io, con, q, f)

@@ -17,7 +17,7 @@ import numpy as np
 from ..input.params import Param, nonnegative
 from ..kernel.coupling import CP_NPAR, CP_PLAY, coupling_channels_series
 from ..kernel.laws import dead_band, in_contact
-from .base import Group, PostPass, SinkHint, between_ports
+from .base import Group, PostPass, SinkHint
 from .shaft import SHAFT_PARAMS, Shaft
 
 COUPLING_PARAMS = {
@@ -37,15 +37,6 @@ class TorsionalCoupling(Shaft):
     schema = COUPLING_PARAMS
     kernel_block = "coupling"
     sink = SinkHint(group="shafts", unit="N m", schematic="link", staged=False)
-
-    @classmethod
-    def from_spec(cls, name, spec, errors):
-        pair = between_ports(spec, errors)
-        p = cls.read(spec, errors)
-        if pair is None or p is None:
-            return None
-        return cls(name=name, body_a=pair[0], body_b=pair[1], stiffness=p["stiffness"], damping=p["damping"],
-                   damping_ratio=p["damping_ratio"], dead_band=p["dead_band"])
 
     def matrices(self, layout):
         return None  # nonlinear: its kernel block, not K and C

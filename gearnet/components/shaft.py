@@ -42,12 +42,12 @@ class Shaft(Connector):
 
     @classmethod
     def from_spec(cls, name, spec, errors):
+        """The shaft (or a subclass: every schema key but `between` is a field of the same name)."""
         pair = between_ports(spec, errors)
         p = cls.read(spec, errors)
         if pair is None or p is None:
             return None
-        return cls(name=name, body_a=pair[0], body_b=pair[1], stiffness=p["stiffness"], damping=p["damping"],
-                   damping_ratio=p["damping_ratio"])
+        return cls(name=name, body_a=pair[0], body_b=pair[1], **{k: v for k, v in p.items() if k != "between"})
 
     @property
     def ports(self):

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/assembly.schema.json
 # One helical pair on linear bearings: the high-speed stage geometry of Ren et al. (2015),
 # gear 3 (98 teeth) driving gear 4 (25 teeth), m_n 6.5 mm, helix 15 deg, alpha_n 20 deg.
 # Torque, speed and bearing values are assumed round numbers of a multi-megawatt high-speed stage.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/assembly.schema.json
 # Lin & Parker (1999), "Analytical characterization of the unique properties of planetary gear
 # free vibration", J. Vib. Acoust. 121:316-321: the example planetary stage of their Table 1.
 # Planar (x, y, theta), coordinates in the carrier frame, carrier at rest (Omega_c = 0).

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/assembly.schema.json
 # The wind turbine gearbox of Ren, Zhou & Wen (2015), "Dynamic coupled vibration analysis of a
 # large wind turbine gearbox transmission system", J. Vibroengineering 17(4):1715-1728
 # (shared/seed_ren2015_wind_turbine_gearbox.md): one planetary stage (three planets, fixed ring,

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/assembly.schema.json
 # The classic varying-compliance (VC) case: a rigid rotor (x, y, theta) on two deep-groove ball
 # bearings of the geometry of a 6205 bearing (9 balls of 7.938 mm on a 39.04 mm pitch diameter,
 # groove conformities 0.52 / 0.52; Harris, Rolling Bearing Analysis), with radial clearance,

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/assembly.schema.json
 # A three-stage wind turbine drivetrain on linear bearings (42 DOF): the gear geometry of
 # Ren et al. (2015) Table 1 (one planetary stage with three planets, two helical stages),
 # rotor hub and generator rotor as torsional inertias. The linear-bearing counterpart of

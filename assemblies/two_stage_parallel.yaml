@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/assembly.schema.json
 # Two helical stages with shafts and inertias at both ends: the intermediate and high-speed
 # stages of Ren et al. (2015) (gears 1-4, Table 1), driven by an input inertia through a
 # torsional shaft and loaded by a generator rotor at the other end. Gears 2 and 3 sit on one

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/library.schema.json
 # Rolling-element bearing parts (RollingBearing connectors). Give `body` (and `other`) where used.
 parts:
   deep_groove_6205:

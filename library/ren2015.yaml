@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/library.schema.json
 # Gears of Ren, Zhou & Wen (2015), Table 1 (teeth, modules, pressure and helix angles).
 # The paper gives only this tooth geometry. Face widths and helix hands are assumed here:
 # face width about 0.2 - 0.35 of the pitch diameter of the pinion, a usual proportion for

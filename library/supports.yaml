@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/library.schema.json
 # Linear support parts (Bearing connectors). Give `body` (and `other`) where they are used.
 # Stiffnesses are typical of large cylindrical / tapered roller bearings of a multi-megawatt
 # gearbox (order 1e9 N/m radial, a few 1e8 N/m axial; assumed), damping about 1e-5 s times

@@ -23,6 +23,22 @@ STAGE_PARAMS = {
 }
 MEMBERS = {"sun": "Sun", "ring": "Ring", "carrier": "Carrier", "planet": "Planet"}
 SUB_SPECS = ("sun_mesh", "ring_mesh", "planet_bearing", "sun_support", "ring_support", "carrier_support")
+REQUIRED_SUBS = tuple(MEMBERS) + ("sun_mesh", "ring_mesh", "planet_bearing")
+SUPPORT_TYPES = ("Bearing", "RollingBearing")  # the first is the default
+SUB_TYPES = {"sun_mesh": ("Mesh",), "ring_mesh": ("Mesh",),
+             **{key: SUPPORT_TYPES for key in ("planet_bearing", "sun_support", "ring_support", "carrier_support")}}
+SUB_DOCS = {  # for docs/components.md and the JSON Schema
+    "sun": "the sun gear",
+    "ring": "the ring gear",
+    "carrier": "the planet carrier",
+    "planet": "the planet gear, one spec for every planet",
+    "sun_mesh": "every sun-planet mesh (the stage names its gears)",
+    "ring_mesh": "every ring-planet mesh (the stage names its gears)",
+    "planet_bearing": "every planet's bearing on its carrier pin (the stage names its bodies)",
+    "sun_support": "the sun's support to ground",
+    "ring_support": "the ring's support to ground",
+    "carrier_support": "the carrier's support to ground",
+}
 
 
 @dataclass
@@ -42,7 +58,7 @@ def expand_planetary(stage, raw: LocatedMap, library, errors, default_dofs):
     for key in tuple(MEMBERS) + SUB_SPECS:
         value = raw.get(key)
         if value is None:
-            if key in MEMBERS or key in ("sun_mesh", "ring_mesh", "planet_bearing"):
+            if key in REQUIRED_SUBS:
                 errors.append(raw.error_here(f"missing key {key!r}"))
             continue
         if not isinstance(value, LocatedMap):
@@ -142,13 +158,10 @@ def expand_planetary(stage, raw: LocatedMap, library, errors, default_dofs):
     return info, bodies, connectors
 
 
-SUPPORT_TYPES = ("Bearing", "RollingBearing")
-
-
 def _support(name, spec, errors, body, other):
     """A linear Bearing, or a RollingBearing (`type: RollingBearing`; a planet's inner race is on
     the carrier pin, its outer race in the planet)."""
-    type_name = spec.get("type", "Bearing")
+    type_name = spec.get("type", SUPPORT_TYPES[0])
     if type_name not in SUPPORT_TYPES:
         errors.append(spec.error("type", f"a stage support is one of {', '.join(SUPPORT_TYPES)}"))
         return None

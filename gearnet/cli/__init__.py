@@ -1,4 +1,4 @@
-"""Command line: `gearnet info|modes|run|report|wind`, one module per command.
+"""Command line: `gearnet info|modes|run|report|wind|schema`, one module per command.
 
 Each command module adds its own subparser (`add_parser(sub)`) and runs it (`run(args)`);
 the commands import the model, numpy and the unit registry inside `run` so that `gearnet --help`
@@ -12,10 +12,10 @@ from __future__ import annotations
 import argparse
 import sys
 
-from . import info, modes, report, run, wind
+from . import info, modes, report, run, schema, wind
 from .common import UsageError
 
-COMMANDS = (info, modes, run, report, wind)
+COMMANDS = (info, modes, run, report, wind, schema)
 
 __all__ = ["UsageError", "build_parser", "main"]
 

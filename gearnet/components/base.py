@@ -2,7 +2,8 @@
 
 A concrete type declares, on its class:
 - `type_name` (the YAML `type:`), `summary` (one line for docs/components.md) and `schema`
-  (every YAML key as an input.params.Param: quantity and unit, default, check);
+  (every YAML key as an input.params.Param: quantity and unit, default, check); `nested` gives
+  the schema of a key whose value is a mapping of its own (a mesh's `transmission_error`);
 - `from_spec(name, spec, errors, **given)`: the object from its located YAML mapping, every
   problem appended to `errors` (None if it cannot be built);
 - what the assembly asks of it (see Body, Connector and Load below): ports and the DOFs it needs,
@@ -54,6 +55,7 @@ class Component:
     type_name: ClassVar[str] = ""
     summary: ClassVar[str] = ""
     schema: ClassVar[dict] = {}
+    nested: ClassVar[dict] = {}  # {key: schema} of keys whose value is a mapping of its own (docs, JSON Schema)
     sink: ClassVar[SinkHint] = SinkHint()
     name: str
 

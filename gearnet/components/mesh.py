@@ -76,6 +76,7 @@ class Mesh(Connector):
     type_name = "Mesh"
     summary = "gear mesh: spur or helical, external or internal, time-varying stiffness, transmission error, backlash"
     schema = MESH_PARAMS
+    nested = {"transmission_error": TE_PARAMS}
     kernel_block = "mesh"
     port_dofs = ("x", "y", "z", "theta")
     sink = SinkHint(group="parallel", unit="N", schematic="mesh")

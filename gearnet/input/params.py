@@ -25,15 +25,29 @@ class Param:
     doc: str = ""
 
 
+def described(text: str, **bounds):
+    """Mark a check function with what it requires, for docs/components.md and the JSON Schema:
+    `text` (e.g. "must be > 0") and JSON Schema bounds of a bare (SI) number (`minimum`,
+    `exclusiveMinimum`, `maximum`). The check itself is unchanged; see describe_check."""
+    def mark(check):
+        check.text = text
+        check.bounds = bounds
+        return check
+    return mark
+
+
+@described("must be > 0", exclusiveMinimum=0)
 def positive(x):
     return None if x > 0 else "must be positive"
 
 
+@described("must be >= 0", minimum=0)
 def nonnegative(x):
     return None if x >= 0 else "must not be negative"
 
 
 def angle_between(lo_deg, hi_deg):
+    @described(f"must be within {lo_deg}..{hi_deg} deg", minimum=math.radians(lo_deg), maximum=math.radians(hi_deg))
     def check(x):
         if not (math.radians(lo_deg) <= x <= math.radians(hi_deg)):
             hint = " (a bare number is radians: write e.g. '20 deg')" if abs(x) > math.pi else ""
@@ -42,8 +56,32 @@ def angle_between(lo_deg, hi_deg):
     return check
 
 
+@described("must be an integer > 0", minimum=1)
 def positive_int(x):
     return None if x > 0 else "must be a positive integer"
+
+
+_PROBES = (0.0, -1.0, 1e12, 0.5, 3.0)
+
+
+def describe_check(check) -> str:
+    """What a Param's check requires, in words ("" for no check): the text of a `described` check;
+    otherwise the message the check gives on probe values, when every failing probe gives the same
+    one (a lambda's fixed "must exceed 0.5"); else a generic note."""
+    if check is None:
+        return ""
+    text = getattr(check, "text", None)
+    if text:
+        return text
+    messages = set()
+    for value in _PROBES:
+        try:
+            msg = check(value)
+        except Exception:  # a probe of the wrong type for this check: no information
+            continue
+        if msg:
+            messages.add(str(msg))
+    return messages.pop() if len(messages) == 1 else "checked when read"
 
 
 def _convert_one(value, p: Param, where):

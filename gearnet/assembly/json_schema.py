@@ -1,0 +1,463 @@
+"""The JSON Schema (draft-07) of assembly and library files, generated from the component registry
+and the parse and planetary tables: `gearnet schema` prints it, docs/assembly.schema.json and
+docs/library.schema.json hold it, and a `# yaml-language-server: $schema=...` first line in a YAML
+file lets an editor complete and check its keys.
+
+The assembly schema:
+- the top level has the keys of parse.TOP_KEYS and no others;
+- `bodies` and `connectors` map names to components. A component is dispatched on its `type`
+  (one if/then branch per registered type: that type's keys and no others, plus `type` and `part`);
+  without a `type` it is a `part: <file>.<name>` reference, whose overrides may be any key of a
+  type of that role (the part's type is not known to the schema);
+- `loads` map names to loads, dispatched on `type` (loads take no parts);
+- `stages` map names to planetary stages: parse's STAGE_PARAMS, the members (sun, ring, carrier,
+  planet) and the sub-specs (meshes, planet bearings, supports), each dispatched as a component
+  whose `type` defaults to the member's (planetary.MEMBERS, planetary.SUB_TYPES);
+- `run`, `options` and `speed` follow their Param tables; `reference` is free-form.
+A key's value follows its Param: a quantity is a number (SI) or a string with units, a `choice` an
+enum, `dofs` a list of x, y, z, theta (or one of them), `per_dof` a value (x and y) or a mapping
+{x, y, z, theta}, a `bool` true/false or on/off/yes/no; the description gives the SI unit, the
+default and the check. An optional key also takes null (the parser reads it as absent).
+The required keys are required only without a `part` (the part may give them).
+
+The library schema: `parts: {name: spec}`, a spec being any body or connector mapping, none of
+its keys required (a part may be a template completed where it is used).
+"""
+from __future__ import annotations
+
+import json
+
+from ..components import registry
+from ..input.params import DOF_TYPES, REQUIRED, Param, describe_check
+from ..input.units import QUANTITIES, format_si
+from .layout import GROUND
+from .parse import OPTION_PARAMS, RUN_PARAMS, SPEED_PARAMS, TOP_KEYS
+from .planetary import MEMBERS, REQUIRED_SUBS, STAGE_PARAMS, SUB_DOCS, SUB_SPECS, SUB_TYPES
+
+DRAFT = "http://json-schema.org/draft-07/schema#"
+GENERATED = "generated from the component registry by `gearnet schema`; do not edit"
+BOOL_WORDS = ("on", "off", "yes", "no", "true", "false")
+# The strings the parser reads as booleans (it lower-cases them); an editor reading YAML 1.2 sees
+# `gravity: on` as the string "on".
+BOOL_STRINGS = tuple(w for word in BOOL_WORDS for w in (word, word.capitalize(), word.upper()))
+# A number with units always holds a digit (units.to_si); a bare number is SI.
+QUANTITY_PATTERN = "[0-9]"
+TORSIONAL = {"stiffness": "torsional_stiffness", "damping": "torsional_damping"}  # the theta of a per_dof value
+
+ROLES = (("body", "Bodies", "bodies"), ("connector", "Connectors", "connectors"), ("load", "Loads", "loads"))
+# The top-level keys of an assembly (parse.TOP_KEYS), in the order docs and schema show them.
+TOP_DOCS = {
+    "name": "the model's name (default: the file's name)",
+    "description": "one line about the model (shown by `gearnet info`)",
+    "library": "more folders of library parts, relative to this file (one, or a list); library/ is always read",
+    "options": "model-wide options: gravity and the default DOFs of a body",
+    "speed": "the input speed: one body's nominal speed; the others follow from the kinematics",
+    "bodies": "{name: body}: gears, carriers, inertias",
+    "stages": "{name: planetary stage}: a stage block expands into its members, meshes and bearings",
+    "connectors": "{name: connector}: meshes, bearings, shafts, couplings",
+    "loads": "{name: load}: external torques",
+    "run": "default settings of `gearnet run` (the command line overrides them)",
+    "reference": "published values to compare with (`gearnet report`): free-form",
+}
+SECTIONS = {"options": OPTION_PARAMS, "speed": SPEED_PARAMS, "run": RUN_PARAMS}  # sections read by a Param table
+NULLABLE_SECTIONS = ("options", "run")  # an empty `options:` is no options; an empty `speed:` lacks its keys
+PART_DOC = ("a library part, `<file>.<name>` (library/<file>.yaml, or a folder named by `library:`); "
+            "the other keys here override the part's")
+
+
+def check_tables():
+    """The tables this module describes agree with the parser's (a new top-level key needs a doc)."""
+    if set(TOP_DOCS) != set(TOP_KEYS):
+        raise RuntimeError(f"json_schema.TOP_DOCS {sorted(TOP_DOCS)} and parse.TOP_KEYS {sorted(TOP_KEYS)} differ")
+    for role, _, _ in ROLES:
+        for name, cls in registry(role).items():
+            clash = {"type", "part"} & set(cls.schema)
+            if clash:
+                raise RuntimeError(f"{role} type {name}: keys {sorted(clash)} are taken by the dispatch")
+            stray = set(getattr(cls, "nested", {})) - set(cls.schema)
+            if stray:
+                raise RuntimeError(f"{role} type {name}: nested keys {sorted(stray)} are not in its schema")
+    both = set(registry("body")) & set(registry("connector"))
+    if both:
+        raise RuntimeError(f"types {sorted(both)} are both bodies and connectors: library parts cannot tell them apart")
+
+
+# --- what a Param means, in words (shared with components_doc) ---------------------------------
+
+def unit_of(quantity) -> str:
+    """The SI unit of a quantity ("1" for dimensionless ones)."""
+    return QUANTITIES[quantity or "dimensionless"] or "1"
+
+
+def param_unit(p: Param) -> str:
+    """The SI unit of a quantity key, else its kind (per_dof and list name their unit too)."""
+    if p.kind == "float":
+        return unit_of(p.quantity)
+    if p.kind == "per_dof":
+        return f"{unit_of(p.quantity)} (theta: {unit_of(TORSIONAL.get(p.quantity, p.quantity))})"
+    if p.kind == "list":
+        return f"list of {unit_of(p.quantity)}"
+    return p.kind
+
+
+def _plain_value(v):
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (tuple, list)):
+        return "[" + ", ".join(_plain_value(x) for x in v) + "]"
+    return str(v)
+
+
+def param_default(p: Param) -> str:
+    """The default with its unit; "required" for a required key, "-" for none."""
+    if p.default is REQUIRED:
+        return "required"
+    if p.default is None:
+        return "-"
+    if p.kind == "float" and isinstance(p.default, (int, float)) and not isinstance(p.default, bool):
+        return format_si(p.default, p.quantity or "dimensionless")
+    return _plain_value(p.default)
+
+
+def param_values(p: Param) -> str:
+    """What a key's value may be written as, beyond its unit (choices, DOFs, booleans)."""
+    if p.kind == "choice":
+        return "one of " + ", ".join(_plain_value(c) for c in p.choices)
+    if p.kind == "dofs":
+        return "a list of x, y, z, theta (or one of them)"
+    if p.kind == "per_dof":
+        return "a value (x and y), or a mapping {x, y, z, theta}, each >= 0"
+    if p.kind == "bool":
+        return "true/false, on/off, yes/no"
+    if p.kind == "list":
+        return 'a list, or a string such as "[0, 120, 240] deg"'
+    return ""
+
+
+def _sentence(text: str) -> str:
+    text = text.strip()
+    if not text:
+        return ""
+    text = text[0].upper() + text[1:]
+    return text if text.endswith((".", "!", "?")) else text + "."
+
+
+def param_description(p: Param) -> str:
+    """One property's description in the JSON Schema: doc, unit, values, default, check."""
+    parts = [_sentence(p.doc)]
+    unit = unit_of(p.quantity)
+    if p.kind == "float":
+        parts.append("Dimensionless (a number, or a string such as '5 %')." if unit == "1" else
+                     f"In {unit} (a bare number), or a string with units.")
+    elif p.kind == "per_dof":
+        parts.append(f"Per DOF, in {param_unit(p)}: a value (x and y), or a mapping {{x, y, z, theta}}, each >= 0; "
+                     f"a bare number is SI, a string may carry units.")
+    elif p.kind == "list":
+        parts.append(f"A list, each in {unit} (a bare number) or with units, or a string such as "
+                     f'"[0, 120, 240] deg".')
+    else:
+        parts.append(_sentence(param_values(p)))
+    if p.default is REQUIRED:
+        parts.append("Required.")
+    elif p.default is None:
+        parts.append("Optional.")
+    else:
+        parts.append(f"Default: {param_default(p)}.")
+    parts.append(_sentence(describe_check(p.check)))
+    return " ".join(x for x in parts if x)
+
+
+# --- JSON Schema of a value -------------------------------------------------------------------
+
+def _json_default(p: Param):
+    if p.default is REQUIRED or p.default is None:
+        return None
+    return list(p.default) if isinstance(p.default, tuple) else p.default
+
+
+def _bounds(p: Param) -> dict:
+    return dict(getattr(p.check, "bounds", None) or {})
+
+
+def _quantity(bounds=None) -> dict:
+    return {"type": ["number", "string"], "pattern": QUANTITY_PATTERN, **(bounds or {})}
+
+
+def _nullable(schema: dict) -> dict:
+    """The schema, also accepting null (an optional key left empty)."""
+    if not schema:
+        return schema
+    if "enum" in schema:
+        return {**schema, "enum": [*schema["enum"], None]}
+    if "type" in schema and "anyOf" not in schema:
+        types = schema["type"] if isinstance(schema["type"], list) else [schema["type"]]
+        return {**schema, "type": [*types, "null"]}
+    return {**schema, "anyOf": [*schema["anyOf"], {"type": "null"}]}
+
+
+def value_schema(p: Param, nested: dict | None = None) -> dict:
+    """The JSON Schema of one key's value (without description)."""
+    kind = p.kind
+    if kind == "float":
+        s = _quantity(_bounds(p))
+    elif kind == "int":
+        s = {"type": "integer", **_bounds(p)}
+    elif kind == "str":
+        s = {"type": "string"}
+    elif kind == "bool":
+        s = {"anyOf": [{"type": "boolean"}, {"enum": list(BOOL_STRINGS)}]}
+    elif kind == "choice":
+        s = {"enum": list(p.choices)}
+    elif kind == "dofs":
+        s = {"anyOf": [{"enum": list(DOF_TYPES)},
+                       {"type": "array", "items": {"enum": list(DOF_TYPES)}, "minItems": 1, "uniqueItems": True}]}
+    elif kind == "per_dof":
+        theta = TORSIONAL.get(p.quantity, p.quantity)
+        per = {d: {"description": f"{d}: {unit_of(theta if d == 'theta' else p.quantity)}",
+                   **_quantity({"minimum": 0})} for d in DOF_TYPES}
+        s = {"anyOf": [_quantity({"minimum": 0}),
+                       {"type": "object", "properties": per, "additionalProperties": False}]}
+    elif kind == "list":
+        s = {"anyOf": [{"type": "array", "items": _quantity()}, {"type": "string"}]}
+    elif kind == "map":
+        if nested is None:
+            s = {"type": "object"}
+        else:
+            s = {"type": "object", "properties": params_properties(nested), "additionalProperties": False}
+    elif kind == "any":
+        s = {}
+    else:
+        raise AssertionError(f"unknown parameter kind {kind}")
+    return s if p.default is REQUIRED else _nullable(s)
+
+
+def property_schema(p: Param, nested: dict | None = None) -> dict:
+    out = {"description": param_description(p), **value_schema(p, nested)}
+    default = _json_default(p)
+    if default is not None:
+        out["default"] = default
+    return out
+
+
+def params_properties(params: dict) -> dict:
+    return {key: property_schema(p) for key, p in params.items()}
+
+
+def required_keys(params: dict) -> list:
+    return [key for key, p in params.items() if p.default is REQUIRED]
+
+
+def section_schema(params: dict, description: str, nullable: bool) -> dict:
+    out = {"description": description, "type": ["object", "null"] if nullable else "object",
+           "properties": params_properties(params), "additionalProperties": False}
+    required = required_keys(params)
+    if required:
+        out["required"] = required
+    return out
+
+
+# --- components ----------------------------------------------------------------------------------
+
+def _ref(name: str, description: str = "", nullable: bool = False) -> dict:
+    """A reference to a definition, with a description an editor shows (draft-07 ignores the
+    siblings of $ref, hence allOf)."""
+    out = {"description": description} if description else {}
+    if nullable:
+        out["anyOf"] = [{"$ref": f"#/definitions/{name}"}, {"type": "null"}]
+    else:
+        out["type"] = "object"
+        out["allOf"] = [{"$ref": f"#/definitions/{name}"}]
+    return out
+
+
+PART_REF = {"description": _sentence(PART_DOC), "type": "string", "pattern": "^[^.]+[.].+$"}
+
+
+class _Builder:
+    """Collects the definitions a schema refers to."""
+
+    def __init__(self):
+        self.defs: dict = {}
+
+    def type_def(self, cls) -> str:
+        """The definition of one type: its keys and no others (plus `type` and, but for loads, `part`)."""
+        name = f"{cls.role}.{cls.type_name}"
+        if name not in self.defs:
+            props = {"type": {"description": _sentence(cls.summary), "const": cls.type_name}}
+            if cls.role != "load":
+                props["part"] = PART_REF
+            nested = getattr(cls, "nested", {})
+            props.update({key: property_schema(p, nested.get(key)) for key, p in cls.schema.items()})
+            self.defs[name] = {"title": cls.type_name, "description": _sentence(cls.summary), "type": "object",
+                               "properties": props, "additionalProperties": False}
+        return name
+
+    def union_def(self, name: str, types: list) -> str:
+        """Keys of any of `types`: the overrides of a part whose type the schema does not know."""
+        if len(types) == 1:
+            return self.type_def(types[0])
+        if name in self.defs:
+            return name
+        names = [c.type_name for c in types]
+        props = {"type": {"description": "The component type.", "enum": names}, "part": PART_REF}
+        variants: dict = {}
+        for cls in types:
+            nested = getattr(cls, "nested", {})
+            for key, p in cls.schema.items():
+                variants.setdefault(key, []).append((cls.type_name, property_schema(p, nested.get(key))))
+        for key, found in variants.items():
+            distinct = {}
+            for type_name, s in found:
+                body = {k: v for k, v in s.items() if k not in ("description", "default")}
+                distinct.setdefault(json.dumps(body, sort_keys=True), (body, []))[1].append((type_name, s))
+            descriptions = list(dict.fromkeys(s["description"] for _, s in found))
+            if len(distinct) == 1:
+                body, _ = next(iter(distinct.values()))
+                desc = descriptions[0] if len(descriptions) == 1 else " ".join(
+                    f"{t}: {s['description']}" for t, s in found)
+                props[key] = {"description": desc, **body}
+            else:
+                desc = " ".join(f"{', '.join(t for t, _ in users)}: {users[0][1]['description']}"
+                                for _, users in distinct.values())
+                alternatives = []
+                for body, _ in distinct.values():
+                    alternatives += body["anyOf"] if list(body) == ["anyOf"] else [body]
+                props[key] = {"description": desc, "anyOf": alternatives}
+        self.defs[name] = {"title": f"a part of type {' | '.join(names)}",
+                           "description": f"A part reference without `type`: its overrides may be any key of "
+                                          f"{', '.join(names)}.",
+                           "type": "object", "properties": props, "additionalProperties": False}
+        return name
+
+    def checked(self, cls, parts: bool, require: bool) -> dict:
+        """The type's definition, with its required keys (unless a part may give them)."""
+        ref = {"$ref": f"#/definitions/{self.type_def(cls)}"}
+        need = {}
+        if require:
+            need = {"required": required_keys(cls.schema)} if required_keys(cls.schema) else {}
+            nested_need = {key: {"required": required_keys(sub)} for key, sub in getattr(cls, "nested", {}).items()
+                           if required_keys(sub)}
+            if nested_need:
+                need["properties"] = nested_need
+        if not need:
+            return ref
+        return {"allOf": [ref, {"if": {"required": ["part"]}, "else": need} if parts else need]}
+
+    def dispatch_def(self, name: str, types: list, description: str, default=None, parts: bool = True,
+                     require: bool = True, union_name: str = "", untyped_ok: bool = False) -> str:
+        """A component mapping dispatched on `type` over `types`. Without a `type`: the `default`
+        type, or with a `part` (or `untyped_ok`) any key of the types; else `type` is required."""
+        names = [c.type_name for c in types]
+        props = {"type": {"description": f"The component type: {', '.join(names)}"
+                                         + (f" (default {default.type_name})." if default else "."),
+                          "enum": names}}
+        if parts:
+            props["part"] = PART_REF
+        branches = [{"if": {"type": "object", "properties": {"type": {"const": c.type_name}}, "required": ["type"]},
+                     "then": self.checked(c, parts, require)} for c in types]
+        union = None
+        if parts or untyped_ok:
+            union = {"$ref": f"#/definitions/{self.union_def(union_name or name + '.any', types)}"}
+        if untyped_ok:
+            no_type = union
+        else:
+            no_type = self.checked(default, parts, require) if default is not None else {"required": ["type"]}
+            if parts:
+                no_type = {"if": {"required": ["part"]}, "then": union, "else": no_type}
+        branches.append({"if": {"type": "object", "not": {"required": ["type"]}}, "then": no_type})
+        self.defs[name] = {"description": description, "type": "object", "properties": props, "allOf": branches}
+        return name
+
+    def role_def(self, role: str) -> str:
+        types = list(registry(role).values())
+        if role == "load":
+            return self.dispatch_def("load", types, "A load: `type` names it.", parts=False)
+        return self.dispatch_def(role, types, f"A {role}: `type` names it, or `part` names a library part "
+                                              f"(with overrides).", union_name=f"{role}.any")
+
+    def stage_def(self) -> str:
+        """The planetary stage block."""
+        props = {}
+        for key, p in STAGE_PARAMS.items():
+            props[key] = property_schema(p)
+            if key == "type":
+                props[key] = {"description": "The stage type (only Planetary).", "enum": [p.default],
+                              "default": p.default}
+        for member, type_name in MEMBERS.items():
+            cls = registry("body")[type_name]
+            d = self.dispatch_def(f"stage.{member}", [cls], f"{_sentence(SUB_DOCS[member])} A {type_name}.",
+                                  default=cls)
+            props[member] = _ref(d, f"{_sentence(SUB_DOCS[member])} A {type_name} (`type` may be left out).",
+                                 nullable=member not in REQUIRED_SUBS)
+        for key in SUB_SPECS:
+            types = [registry("connector")[t] for t in SUB_TYPES[key]]
+            names = "/".join(c.type_name for c in types)
+            d = self.dispatch_def(f"stage.{'_'.join(c.type_name for c in types)}", types,
+                                  f"A stage's {names}.", default=types[0])
+            default = f", default {types[0].type_name}" if len(types) > 1 else ""
+            props[key] = _ref(d, f"{_sentence(SUB_DOCS[key])} A {' or '.join(c.type_name for c in types)}"
+                                 f" (`type` may be left out{default}).", nullable=key not in REQUIRED_SUBS)
+        self.defs["stage.Planetary"] = {
+            "title": "Planetary", "type": "object",
+            "description": "A planetary stage: `planets: N` expands into sun, ring, carrier, N planets, 2N meshes "
+                           "and N planet bearings (and the optional supports).",
+            "properties": props, "additionalProperties": False,
+            "required": required_keys({k: p for k, p in STAGE_PARAMS.items()}) + list(REQUIRED_SUBS)}
+        return "stage.Planetary"
+
+
+def _names_map(description: str, value: dict, reserved: bool = True) -> dict:
+    out = {"description": description, "type": ["object", "null"], "additionalProperties": value}
+    if reserved:
+        out["propertyNames"] = {"not": {"const": GROUND}}
+    return out
+
+
+def assembly_schema() -> dict:
+    """The JSON Schema of an assembly file."""
+    check_tables()
+    b = _Builder()
+    comps = {role: b.role_def(role) for role, _, _ in ROLES}
+    stage = b.stage_def()
+    props = {
+        "name": {"description": _sentence(TOP_DOCS["name"]), "type": "string"},
+        "description": {"description": _sentence(TOP_DOCS["description"]), "type": "string"},
+        "library": {"description": _sentence(TOP_DOCS["library"]),
+                    "anyOf": [{"type": "string"}, {"type": "array", "items": {"type": "string"}}, {"type": "null"}]},
+        "options": section_schema(OPTION_PARAMS, _sentence(TOP_DOCS["options"]), "options" in NULLABLE_SECTIONS),
+        "speed": section_schema(SPEED_PARAMS, _sentence(TOP_DOCS["speed"]), "speed" in NULLABLE_SECTIONS),
+        "bodies": _names_map(_sentence(TOP_DOCS["bodies"]), _ref(comps["body"])),
+        "stages": _names_map(_sentence(TOP_DOCS["stages"]), _ref(stage), reserved=False),
+        "connectors": _names_map(_sentence(TOP_DOCS["connectors"]), _ref(comps["connector"])),
+        "loads": _names_map(_sentence(TOP_DOCS["loads"]), _ref(comps["load"])),
+        "run": section_schema(RUN_PARAMS, _sentence(TOP_DOCS["run"]), "run" in NULLABLE_SECTIONS),
+        "reference": {"description": _sentence(TOP_DOCS["reference"]), "type": ["object", "null"]},
+    }
+    props = {key: props[key] for key in TOP_DOCS}
+    return {"$schema": DRAFT, "$comment": GENERATED, "title": "gearnet assembly",
+            "description": "A geared drivetrain composed of bodies, stages, connectors and loads "
+                           "(docs/components.md lists every type and key).",
+            "type": "object", "properties": props, "additionalProperties": False,
+            "definitions": dict(sorted(b.defs.items()))}
+
+
+def library_schema() -> dict:
+    """The JSON Schema of a library file: `parts: {name: any body or connector mapping}`."""
+    check_tables()
+    b = _Builder()
+    types = list(registry("body").values()) + list(registry("connector").values())
+    part = b.dispatch_def("part", types, "A library part: a body or connector mapping (`type`, or a `part` it "
+                                         "extends), completed by the keys given where it is used.",
+                          require=False, union_name="part.any", untyped_ok=True)
+    return {"$schema": DRAFT, "$comment": GENERATED, "title": "gearnet library",
+            "description": "Reusable parts, referenced from an assembly as `part: <file>.<name>`.",
+            "type": "object",
+            "properties": {"parts": {"description": "{name: part}.", "type": "object",
+                                     "additionalProperties": _ref(part)}},
+            "required": ["parts"], "additionalProperties": False,
+            "definitions": dict(sorted(b.defs.items()))}
+
+
+def schema_text(schema: dict) -> str:
+    """The schema as the files docs/*.schema.json hold it (and `gearnet schema` prints it)."""
+    return json.dumps(schema, indent=2) + "\n"

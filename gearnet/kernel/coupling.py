@@ -27,8 +27,9 @@ def coupling_torque(d, c, q, v):
     ib = d.cp_dof[c, CP_B]
     phi = q[ia] - q[ib]
     b = d.cp_par[c, CP_PLAY]
-    T = in_contact(phi, b) * (d.cp_par[c, CP_K] * dead_band(phi, b) + d.cp_par[c, CP_C] * (v[ia] - v[ib]))
-    return T, phi
+    if in_contact(phi, b) == 0.0:
+        return 0.0, phi
+    return d.cp_par[c, CP_K] * dead_band(phi, b) + d.cp_par[c, CP_C] * (v[ia] - v[ib]), phi
 
 
 @nb.njit(cache=True, inline="always", _nrt=False)

@@ -77,7 +77,9 @@ def mesh_state(d, m, t, q, v):
 def mesh_force(d, m, delta, ddelta, k):
     """F = k g(delta) + c delta'; no force (and no damping) while the teeth are apart."""
     b = d.mesh_backlash[m]
-    return in_contact(delta, b) * (k * dead_band(delta, b) + d.mesh_c[m] * ddelta)
+    if in_contact(delta, b) == 0.0:
+        return 0.0
+    return k * dead_band(delta, b) + d.mesh_c[m] * ddelta
 
 
 @nb.njit(cache=True, inline="always", _nrt=False)

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
-from .static import rigid_body_modes, tangent_stiffness
+from .static import damping_matrix, rigid_body_modes, tangent_stiffness
 
 
 @dataclass(frozen=True)
@@ -19,6 +19,7 @@ class Modes:
     frequency_hz: np.ndarray  # (m,)
     shapes: np.ndarray  # (n, m), real for undamped non-gyroscopic systems, complex otherwise
     dof_names: list
+    damping_ratio: np.ndarray | None = None  # (m,) modal estimate; nan for rigid-body modes
 
     def energy_share(self, k: int) -> np.ndarray:
         """Kinetic-energy share of each DOF in mode k (sums to 1); M is diagonal."""
@@ -48,6 +49,8 @@ class Modes:
             modes.append({
                 "index": k + 1,
                 "frequency_hz": float(f),
+                "damping_ratio": None if self.damping_ratio is None or not np.isfinite(self.damping_ratio[k])
+                else float(self.damping_ratio[k]),
                 "dominant_body": max(by_body, key=by_body.get),
                 "energy_by_dof_type": self.energy_by_dof_type(k),
                 "energy_by_body": by_body,
@@ -74,9 +77,20 @@ def modal_analysis(cm, q_static) -> Modes:
         shapes = phi / np.abs(phi).max(axis=0)
     else:
         freq, shapes = _gyroscopic(M, G, K, n_rigid)
-    m = Modes(freq, shapes, list(cm.dof_names))
+    m = Modes(freq, shapes, list(cm.dof_names), modal_damping(M, damping_matrix(cm), freq, shapes))
     object.__setattr__(m, "_mass", mass)
     return m
+
+
+def modal_damping(M, C, freq, shapes) -> np.ndarray:
+    """Damping ratio of each undamped mode, zeta_k = Re(phi^H C phi) / (2 omega phi^H M phi): the
+    modal (light-damping) estimate, which neglects the coupling of modes through C. nan at 0 Hz."""
+    zeta = np.full(len(freq), np.nan)
+    for k, f in enumerate(freq):
+        if f > 0:
+            phi = shapes[:, k]
+            zeta[k] = float(np.real(np.conj(phi) @ C @ phi) / (2 * 2 * np.pi * f * np.real(np.conj(phi) @ M @ phi)))
+    return zeta
 
 
 def _gyroscopic(M, G, K, n_rigid):

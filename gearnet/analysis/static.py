@@ -59,6 +59,15 @@ def tangent_stiffness(cm, q, t=0.0) -> np.ndarray:
     return K
 
 
+def damping_matrix(cm) -> np.ndarray:
+    """The viscous damping of every connector (n x n): C of the linear ones plus each nonlinear
+    type's, linearised with its contacts closed."""
+    C = cm.C.copy()
+    for group in cm.groups.values():
+        C += group.cls.damping(cm, group)
+    return C
+
+
 def static_loads(cm, q) -> dict:
     """{'mesh_force': {...}, 'support_force': {...}} of every connector at the static state q."""
     out = {"mesh_force": {}, "support_force": {name: -(Kb @ (B @ q)) for name, (B, Kb, Cb) in cm.supports.items()}}

@@ -31,12 +31,14 @@ def run(args):
     for mode in data["modes"]:
         e = mode["energy_by_dof_type"]
         dom = mode["dominant_body"]
-        rows.append([mode["index"], f"{mode['frequency_hz']:.2f}", dom,
+        zeta = mode["damping_ratio"]
+        rows.append([mode["index"], f"{mode['frequency_hz']:.2f}", "-" if zeta is None else f"{zeta:.4f}", dom,
                      f"{100 * mode['energy_by_body'][dom]:.0f}",
                      *(f"{100 * e[k]:.1f}" for k in ("x", "y", "z", "theta"))])
     total = len(modes.frequency_hz)
     shown = len(rows)
     print(f"{m.name}: {shown} of {total} modes (linearised at the static operating point)")
-    print(table(["#", "f (Hz)", "dominant body", "body %", "x %", "y %", "z %", "theta %"], rows,
-                 "rrlrrrrr"))
+    print(table(["#", "f (Hz)", "zeta", "dominant body", "body %", "x %", "y %", "z %", "theta %"], rows,
+                 "rrrlrrrrr"))
+    print("zeta: modal damping ratio, phi' C phi / (2 omega phi' M phi) with every connector's damping")
     return 0

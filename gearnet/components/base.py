@@ -195,6 +195,11 @@ class Connector(Component):
         raise NotImplementedError
 
     @classmethod
+    def damping(cls, cm, group: Group):
+        """The items' viscous damping (n x n) linearised with every contact closed (modal damping)."""
+        return 0.0
+
+    @classmethod
     def contact_stiffness(cls, cm, group: Group):
         """Stiffness (n x n) with every contact closed: what the loaded drivetrain resists with."""
         return 0.0

@@ -68,6 +68,11 @@ class TorsionalCoupling(Shaft):
         return group.rows.T @ (kt[:, None] * group.rows)
 
     @classmethod
+    def damping(cls, cm, group):
+        c = cm.kernel.cp_par[:, 1]
+        return group.rows.T @ (c[:, None] * group.rows)
+
+    @classmethod
     def contact_stiffness(cls, cm, group):
         k = np.array([c.stiffness for c in group.items])
         return group.rows.T @ (k[:, None] * group.rows)

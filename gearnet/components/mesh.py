@@ -307,6 +307,10 @@ class Mesh(Connector):
         return group.rows.T @ (kt[:, None] * group.rows)
 
     @classmethod
+    def damping(cls, cm, group):
+        return group.rows.T @ (cm.kernel.mesh_c[:, None] * group.rows)
+
+    @classmethod
     def contact_stiffness(cls, cm, group):
         return group.rows.T @ (cm.kernel.mesh_k[:, None] * group.rows)
 

@@ -220,6 +220,11 @@ class RollingBearing(Connector):
         return K
 
     @classmethod
+    def damping(cls, cm, group):
+        c = np.array([[rb.damping_radial, rb.damping_radial, rb.damping_axial] for rb in group.items]).ravel()
+        return group.rows.T @ (c[:, None] * group.rows)
+
+    @classmethod
     def open_floor(cls, cm, group, q, floor):
         out = np.zeros((len(q), len(q)))
         for b, (_, Kb) in enumerate(cls.contacts(cm, group, q).values()):

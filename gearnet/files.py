@@ -3,11 +3,14 @@
 The data go to a uniquely named temporary file in the destination folder (so that two writers
 of one path never share a temporary), which replaces the target once complete (os.replace is
 atomic on one file system). On any exception, KeyboardInterrupt included, the temporary file is
-removed and an older file at the target survives intact.
+removed and an older file at the target survives intact. A writer killed outright (kill -9, power
+loss) cannot clean up: its temporary carries its process id, and the next write to the same path
+removes the temporaries of writers that are no longer running.
 """
 from __future__ import annotations
 
 import os
+import re
 import uuid
 from contextlib import contextmanager
 from pathlib import Path
@@ -16,10 +19,43 @@ TMP_TAG = ".tmp"
 
 
 def temporary_path(path) -> Path:
-    """A fresh hidden temporary path beside `path`, ending in the same suffix (numpy's savez
-    appends `.npz` to a name without it)."""
+    """A fresh hidden temporary path beside `path`, `.<name>.<pid>.<hex>.tmp<suffix>` (numpy's
+    savez appends `.npz` to a name without it). Stale temporaries of `path` are removed first."""
     path = Path(path)
-    return path.with_name(f".{path.name}.{uuid.uuid4().hex[:12]}{TMP_TAG}{path.suffix}")
+    remove_stale_temporaries(path)
+    return path.with_name(f".{path.name}.{os.getpid()}.{uuid.uuid4().hex[:12]}{TMP_TAG}{path.suffix}")
+
+
+def remove_stale_temporaries(path) -> list:
+    """Remove the temporaries of `path` left by writers that no longer run; return their paths."""
+    path = Path(path)
+    pattern = re.compile(re.escape(f".{path.name}.") + r"(\d+)\.[0-9a-f]{12}" + re.escape(TMP_TAG + path.suffix) + "$")
+    removed = []
+    try:
+        siblings = list(path.parent.iterdir())
+    except OSError:
+        return removed
+    for p in siblings:
+        m = pattern.match(p.name)
+        if m and not _running(int(m.group(1))):
+            try:
+                p.unlink()
+                removed.append(p)
+            except OSError:
+                pass
+    return removed
+
+
+def _running(pid: int) -> bool:
+    if pid == os.getpid():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True  # another user's process
+    return True
 
 
 @contextmanager
@@ -37,4 +73,3 @@ def atomic_path(path):
     except BaseException:
         tmp.unlink(missing_ok=True)
         raise
-

@@ -3,7 +3,8 @@ notebooks/ren2015_wind_turbine.ipynb and notebooks/compose_a_drivetrain.ipynb.
 
 Each is executed once per test session with the notebooks folder as its working folder, this
 tree first on the kernel's PYTHONPATH and TMPDIR pointed at a pytest temporary folder, so the
-YAML and .rrd files the notebooks write to `tempfile` folders land there, not in the repository.
+YAML and .rrd files the notebooks write to `tempfile` folders land there, not in the repository;
+the notebooks remove them in their last cell.
 """
 from __future__ import annotations
 
@@ -69,10 +70,9 @@ def test_notebook_runs_without_errors(executed, name):
     assert not _errors(nb), _errors(nb)
     code = [c for c in nb.cells if c.cell_type == "code"]
     assert code and all(c.execution_count is not None for c in code), "a code cell did not run"
-    recordings = list(tmp.rglob("*.rrd"))
-    assert len(recordings) == 1 and recordings[0].stat().st_size > 0, recordings
-    for p in recordings:  # tens of MB: not kept in pytest's retained temporary folders
-        p.unlink()
+    text = "\n".join(_stdout(c) for c in code)
+    assert re.search(r"wrote \S+\.rrd \([0-9.]+ MB\)", text), "no recording was written"
+    assert re.search(r"removed \S+", text) and list(tmp.rglob("*")) == [], "the notebook left temporary files"
 
 
 def test_ren2015_notebook_prints_tables_and_report(executed):

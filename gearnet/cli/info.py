@@ -8,8 +8,8 @@ from ..report.text import table
 from .common import clean, g, load_model
 
 
-def add_parser(sub):
-    s = sub.add_parser("info", help="DOFs, nominal speeds, mesh frequencies and loads of a model")
+def add_parser(sub, common):
+    s = sub.add_parser("info", parents=[common], help="DOFs, nominal speeds, mesh frequencies and loads of a model")
     s.add_argument("file", help="drivetrain YAML")
     s.add_argument("--json", action="store_true", help="print one JSON object")
     s.set_defaults(func=run)

@@ -7,8 +7,8 @@ from ..report.text import table
 from .common import UsageError, load_model
 
 
-def add_parser(sub):
-    s = sub.add_parser("modes", help="natural frequencies and modal energy")
+def add_parser(sub, common):
+    s = sub.add_parser("modes", parents=[common], help="natural frequencies and modal energy")
     s.add_argument("file", help="drivetrain YAML")
     s.add_argument("--json", action="store_true", help="print one JSON object")
     s.add_argument("--count", type=int, default=None, metavar="N", help="show the first N modes")

@@ -5,8 +5,8 @@ from __future__ import annotations
 from .common import positive
 
 
-def add_parser(sub):
-    s = sub.add_parser("report", help="compare a model's run with its published reference values and findings")
+def add_parser(sub, common):
+    s = sub.add_parser("report", parents=[common], help="compare a model's run with its published reference values and findings")
     s.add_argument("file", help="drivetrain YAML with a `reference:` section")
     s.add_argument("--results", default=None, metavar="NPZ", help="use saved results instead of simulating")
     s.add_argument("--t-end", default=None, metavar="T", help="simulated time (default: the assembly's run.t_end)")

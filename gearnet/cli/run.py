@@ -1,21 +1,29 @@
-"""`gearnet run FILE [--t-end T] [--dt DT] [--output-dt DT] [--method M] [-o PATH]`: simulate from
-the static equilibrium and write the results through the sink of the output's suffix
-(gearnet.sinks: .rrd Rerun recording, .npz arrays)."""
+"""`gearnet run FILE [--t-end T] [--dt DT] [--output-dt DT] [--method M] [-o PATH]
+[--check-step | --no-check-step] [--velocities]`: simulate from the static equilibrium and write
+the results through the sink of the output's suffix (gearnet.sinks: .rrd Rerun recording, .npz
+arrays, .csv and .parquet tables).
+
+Before integrating with rk4, the step is checked (gearnet.analysis.step_check: a short window at
+dt, dt/2 and dt/4) when that costs at most 15 % of the run; a step whose estimated error
+exceeds 1 % gets a warning with the step to use. --check-step prints the estimate and exits
+without the run; --no-check-step skips it.
+"""
 from __future__ import annotations
 
-import sys
-import time
 from pathlib import Path
 
-from .common import UsageError, load_model, positive, progress_bar
+from .common import UsageError, positive
+from . import stages
+from .console import seconds
 
 METHODS = ("rk4", "DOP853", "Radau", "RK45", "LSODA")
 DEFAULT_SUFFIX = ".rrd"
+TABLE_SUFFIXES = (".csv", ".parquet")
 
 
-def add_parser(sub):
+def add_parser(sub, common):
     from ..sinks import SUFFIXES
-    s = sub.add_parser("run", help="simulate from the static equilibrium and save the results")
+    s = sub.add_parser("run", parents=[common], help="simulate from the static equilibrium and save the results")
     s.add_argument("file", help="drivetrain YAML")
     s.add_argument("--t-end", default=None, metavar="T",
                    help="end time (default: the assembly's run.t_end, else 1 s; units allowed: '50 ms')")
@@ -25,18 +33,32 @@ def add_parser(sub):
     s.add_argument("--method", choices=METHODS, default="rk4",
                    help="rk4 (compiled fixed step) or a scipy solve_ivp method")
     s.add_argument("-o", "--output", default=None, metavar="PATH",
-                   help=f"results file, its format by suffix: {' or '.join(SUFFIXES)} (.rrd: Rerun recording, "
-                        f"the default <yaml stem>{DEFAULT_SUFFIX} in the current folder; .npz: arrays)")
+                   help=f"results file, its format by suffix: {', '.join(SUFFIXES)} (.rrd: Rerun recording, "
+                        f"the default <yaml stem>{DEFAULT_SUFFIX} in the current folder; .npz: arrays; "
+                        f".csv, .parquet: one column per channel, with gearnet[export])")
+    check = s.add_mutually_exclusive_group()
+    check.add_argument("--check-step", action="store_true",
+                       help="estimate the error of the rk4 step (a short window at dt, dt/2, dt/4), print it and "
+                            "exit without the run")
+    check.add_argument("--no-check-step", action="store_true",
+                       help="skip the step check (by default it runs when it costs at most 15 %% of the run)")
+    s.add_argument("--velocities", action="store_true",
+                   help="also write each DOF's velocity (.csv and .parquet; .npz and .rrd always hold them)")
     s.set_defaults(func=run)
 
 
 def _output_sink(args):
-    """The sink of -o, checked (suffix, folder) before any work."""
+    """The sink of -o, checked (suffix, folder, its libraries) before any work."""
     from ..sinks import sink_for
     out = Path(args.output) if args.output else Path.cwd() / (Path(args.file).stem + DEFAULT_SUFFIX)
+    options = {}
+    if args.velocities:
+        if out.suffix.lower() not in TABLE_SUFFIXES:
+            raise UsageError(f"--velocities: for {' and '.join(TABLE_SUFFIXES)} outputs (-o {out})")
+        options["velocities"] = True
     try:
-        sink = sink_for(out)
-    except ValueError as exc:
+        sink = sink_for(out, **options)
+    except (ValueError, ImportError) as exc:
         raise UsageError(f"-o {out}: {exc}") from None
     if not out.parent.is_dir():
         raise UsageError(f"-o {out}: folder {out.parent} does not exist")
@@ -61,35 +83,65 @@ def _settings(args, defaults):
     return t_end, dt, output_dt
 
 
-def run(args):
-    from ..sinks.base import write_all
-    sink = _output_sink(args)
-    out = sink.path
-    m = load_model(args.file)
-    t_end, dt, output_dt = _settings(args, m.spec.run)
-    progress = progress_bar(sys.stderr) if (args.method == "rk4" and sys.stderr.isatty()) else None
-    start = time.perf_counter()
-    m.simulate(10 * dt, dt=dt, output_dt=dt, method="rk4")  # compile (or load) the kernels first
-    compile_time = time.perf_counter() - start
-    start = time.perf_counter()
+def step_check(con, m, t_end, dt, output_dt, explicit):
+    """The step check (gearnet.analysis.step_check), or None when it is not cheap and not asked for."""
+    from ..analysis import step_check as sc
+    window = sc.window_for(m.compiled.meshes.freq, None if explicit else t_end)
+    cost = sc.relative_cost(window, t_end)
+    if not explicit and cost > sc.CHEAP:
+        con.detail(f"step check skipped: it would cost {100 * cost:.0f} % of this short run (--check-step runs it)")
+        return None
+    with con.stage("step check") as st:
+        y0 = m.initial_state()
+        check = sc.check_step(m.compiled, y0, dt, output_dt, window, follow=False)
+        if check.diverged:  # the stability limit of the highest natural frequency, and (if asked) an estimate there
+            omega = _omega_max(m)
+            check = sc.check_step(m.compiled, y0, dt, output_dt, window, omega_max=omega, follow=explicit)
+        st.update(note=f"dt {dt:g} s diverges" if check.diverged else
+                  f"estimated error {sc.percent(check.error)} at dt {dt:g} s")
+    for line in check.lines():
+        con.detail(line)
+    return check
+
+
+def _omega_max(m):
+    """The highest natural frequency, rad/s (None if the modal analysis fails)."""
+    import math
     try:
-        res = m.simulate(t_end, dt=dt, output_dt=output_dt, method=args.method, progress=progress)
-    finally:
-        if progress is not None:
-            sys.stderr.write("\n")
-            sys.stderr.flush()
-    wall = time.perf_counter() - start
-    write_all(sink, res)
+        return 2 * math.pi * float(max(m.modes().frequency_hz))
+    except (ValueError, ArithmeticError):
+        return None
+
+
+def run(args):
+    con = stages.console_of(args)
+    sink = None if args.check_step else _output_sink(args)
+    m = stages.load(con, args.file)
+    t_end, dt, output_dt = _settings(args, m.spec.run)
+    if args.check_step and args.method != "rk4":
+        raise UsageError(f"--check-step: checks the rk4 step, not --method {args.method}")
+    stages.static_solve(con, m)
+    compile_time = stages.compile_kernels(con, m, dt)
+    if args.method == "rk4" and not args.no_check_step:
+        check = step_check(con, m, t_end, dt, output_dt, args.check_step)
+        if args.check_step:
+            print("\n".join(check.lines()))
+            return 0
+        if check is not None and not check.ok:
+            con.warn(f"the step is too coarse for this model: {check.summary()}")
+    res, wall = stages.simulate(con, m, t_end, dt, output_dt, args.method)
+    out = stages.write(con, sink, res)
     simulated = float(res.time[-1] - res.time[0]) if len(res.time) else 0.0
     rtf = simulated / wall if wall > 0 else float("inf")
-    print(f"model:            {m.name} ({m.n_dofs} DOFs)")
-    print(f"method:           {args.method}" + (f", dt {dt:g} s" if args.method == "rk4" else ""))
-    print(f"simulated time:   {simulated:.6g} s of {t_end:.6g} s")
-    print(f"wall time:        {wall:.3f} s (and {compile_time:.2f} s to compile or load the kernels)")
-    print(f"real-time factor: {rtf:.3g} (simulated s per wall s)")
-    print(f"output samples:   {len(res.time)} (every {output_dt:g} s)")
-    print(f"status:           {res.status}")
-    print(f"saved:            {out}")
+    if not con.quiet:
+        print(f"model:            {m.name} ({m.n_dofs} DOFs)")
+        print(f"method:           {args.method}" + (f", dt {dt:g} s" if args.method == "rk4" else ""))
+        print(f"simulated time:   {simulated:.6g} s of {t_end:.6g} s")
+        print(f"wall time:        {seconds(wall)} (and {compile_time:.2f} s to compile or load the kernels)")
+        print(f"real-time factor: {rtf:.3g} (simulated s per wall s)")
+        print(f"output samples:   {len(res.time)} (every {output_dt:g} s)")
+        print(f"status:           {res.status}")
+        print(f"saved:            {out}")
     if res.status != "ok":
-        print(f"gearnet run: {res.status}; the results up to then are saved in {out}", file=sys.stderr)
+        con.line(f"gearnet run: {res.status}; the results up to then are saved in {out}")
     return 0 if res.status == "ok" else 1

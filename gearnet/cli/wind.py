@@ -7,8 +7,8 @@ from pathlib import Path
 from .common import UsageError, positive, si
 
 
-def add_parser(sub):
-    s = sub.add_parser("wind", help="turbulent wind speed time series to CSV")
+def add_parser(sub, common):
+    s = sub.add_parser("wind", parents=[common], help="turbulent wind speed time series to CSV")
     s.add_argument("--mean", required=True, metavar="V", help="mean wind speed at hub height ('11 m/s')")
     s.add_argument("--class", dest="turbulence_class", required=True, choices=("A", "B", "C"),
                    help="IEC 61400-1 turbulence class")

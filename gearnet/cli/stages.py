@@ -1,0 +1,145 @@
+"""The stages that `run` and `report` share, each shown on the console (gearnet.cli.console):
+load, static solve, compile, step check, integrate, post-pass, write.
+
+Compiling on first use is announced ("compiling kernels, first run only, about 20 s") when numba
+starts to compile, whatever the command (the load compiles the tables' helpers, the first run the
+right-hand side and the RK4 loop): `announce_compiles` listens to numba's "numba:compile" event,
+which numba raises only on a cache miss, after it has looked up its own index (the signature,
+the source file's stamp, the CPU). That is more robust than guessing from the cache files
+(their names and index format are numba's, gearnet.kernel drops stale ones, and a read-only
+install caches in a user folder instead). Where that event API is missing, the warm-up is timed
+instead and announced after COMPILE_NOTICE seconds. A warm start (cached kernels) stays silent.
+"""
+from __future__ import annotations
+
+import math
+import threading
+import time
+from contextlib import contextmanager
+
+from .console import Console, seconds
+
+COMPILE_NOTICE = 1.0  # s of warm-up after which the compile is announced
+COMPILE_MESSAGE = "compiling kernels, first run only, about 20 s"
+WRITE_PARTS = 20  # chunks a sink is fed in, for its progress
+
+
+def console_of(args) -> Console:
+    """The command's console (set by gearnet.cli.main), or a default one."""
+    con = getattr(args, "console", None)
+    return con if con is not None else Console()
+
+
+def load(con: Console, path, shown=True):
+    from .common import load_model
+    with con.stage("load", shown=shown) as st:
+        model = load_model(path)
+        st.update(note=f"{model.name}, {model.n_dofs} DOFs")
+    con.detail(f"model file: {model.spec.file}")
+    return model
+
+
+def static_solve(con: Console, model):
+    with con.stage("static solve") as st:
+        result = model.static()
+        imbalance = getattr(result, "load_imbalance", 0.0)
+        if con.verbose or imbalance > 1e-3:
+            st.update(note=f"load imbalance {imbalance:.2g}")
+    return result
+
+
+@contextmanager
+def announce_compiles(con: Console):
+    """While inside: the first numba compile prints COMPILE_MESSAGE (once). Sets con.compile_events
+    to whether numba's event API is there."""
+    try:
+        from numba.core import event
+    except ImportError:
+        event = None
+    if event is None or not hasattr(event, "Listener"):
+        con.compile_events = False
+        yield
+        return
+
+    class Announce(event.Listener):
+        said = False
+
+        def on_start(self, ev):
+            if not self.said:
+                self.said = True
+                con.info(COMPILE_MESSAGE)
+
+        def on_end(self, ev):
+            pass
+
+    con.compile_events = True
+    listener = Announce()
+    event.register("numba:compile", listener)
+    try:
+        yield
+    finally:
+        event.unregister("numba:compile", listener)
+
+
+def compile_kernels(con: Console, model, dt: float) -> float:
+    """Warm the compiled kernels up (compile, or load numba's cache) with a 10-step run; seconds."""
+    start = time.perf_counter()
+    timer = None
+    if not getattr(con, "compile_events", False):  # no numba event API: announce a slow warm-up
+        timer = threading.Timer(COMPILE_NOTICE, lambda: con.info(COMPILE_MESSAGE))
+        timer.daemon = True
+    with con.stage("compile", shown=False):
+        if timer is not None:
+            timer.start()
+        try:
+            model.simulate(10 * dt, dt=dt, output_dt=dt, method="rk4")
+        finally:
+            if timer is not None:
+                timer.cancel()
+    took = time.perf_counter() - start
+    con.detail(f"kernels ready in {seconds(took)} (compiled by numba on first use, then cached in "
+               f"gearnet/kernel/__pycache__)")
+    return took
+
+
+def simulate(con: Console, model, t_end, dt, output_dt, method="rk4"):
+    """model.simulate in two stages: integrate (with its fraction), then the post-pass channels."""
+    integrate = con.stage("integrate").__enter__()
+    current = [integrate]
+
+    def progress(fraction, elapsed):
+        integrate.update(fraction)
+        if fraction >= 1 and current[0] is integrate:  # integration done: the post-pass follows
+            integrate.__exit__(None, None, None)
+            current[0] = con.stage("post-pass").__enter__()
+
+    try:
+        results = model.simulate(t_end, dt=dt, output_dt=output_dt, method=method,
+                                 progress=progress if method == "rk4" else None)
+    except BaseException as exc:
+        current[0].__exit__(type(exc), exc, exc.__traceback__)
+        raise
+    simulated = float(results.time[-1] - results.time[0]) if len(results.time) else 0.0
+    current[0].update(note=f"{simulated:.6g} s simulated" + ("" if results.status == "ok" else ", stopped early"))
+    current[0].__exit__(None, None, None)
+    return results, integrate.elapsed
+
+
+def write(con: Console, sink, results, label=None):
+    """Results through a sink in WRITE_PARTS chunks (open, write, close; abort on failure)."""
+    n = len(results.time)
+    step = max(1, math.ceil(n / WRITE_PARTS))
+    label = label or ("write recording" if sink.path.suffix.lower() == ".rrd" else f"write {sink.path.suffix.lstrip('.')}")
+    with con.stage(label) as st:
+        try:
+            sink.open(results.info, results.meta)
+            for start in range(0, max(n, 1), step):
+                sink.write(results.samples(start, start + step))
+                st.update(note=f"{100 * min(start + step, n) / max(n, 1):.0f} % of the samples")
+            st.update(note="closing")
+            path = sink.close(results.status)
+        except BaseException:
+            sink.abort()
+            raise
+        st.update(note=str(path) if con.verbose else "")
+    return path

@@ -1,8 +1,6 @@
 """What the commands share: the usage error, option values with units, the model loader, number
-formatting and the progress bar. Light at import (no numpy, no model)."""
+formatting. Light at import (no numpy, no model)."""
 from __future__ import annotations
-
-import math
 
 
 class UsageError(Exception):
@@ -37,19 +35,3 @@ def clean(x, scale):
 
 def g(x, digits=6):
     return f"{x:.{digits}g}"
-
-
-def progress_bar(stream):
-    """A progress(fraction, elapsed_s) callback drawing one self-overwriting line on `stream`."""
-    width = 30
-
-    def progress(fraction, elapsed):
-        fraction = min(max(fraction, 0.0), 1.0)
-        filled = int(round(width * fraction))
-        eta = elapsed * (1 - fraction) / fraction if fraction > 0 else float("nan")
-        eta_txt = f"{eta:6.1f} s left" if math.isfinite(eta) else ""
-        stream.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {100 * fraction:5.1f}%  "
-                     f"{elapsed:6.1f} s  {eta_txt:<14}")
-        stream.flush()
-
-    return progress

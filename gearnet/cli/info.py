@@ -1,11 +1,17 @@
-"""`gearnet info FILE [--json]`: DOFs, nominal speeds, mesh frequencies and loads of a model."""
+"""`gearnet info FILE [--json]`: DOFs, nominal speeds, mesh frequencies, the other
+characteristic frequencies (bearing cage and varying compliance, ...) and loads of a model."""
 from __future__ import annotations
 
 import json
 import math
 
 from ..report.text import table
-from .common import clean, g, load_model
+from .common import clean, g
+from .stages import console_of, load
+
+# what the suffix of a characteristic frequency `<connector>.<suffix>` is, where it is known
+MEANINGS = {"cage": "cage (rolling-element set) speed",
+            "vc": "varying compliance, Z |f_cage - f_load|"}
 
 
 def add_parser(sub, common):
@@ -49,8 +55,34 @@ def info_data(m, path):
     }
 
 
+def connector_frequencies(m) -> list:
+    """[(connector, type, suffix, Hz)] of every characteristic frequency that is neither a shaft
+    speed (`<body>.shaft`) nor a mesh frequency (`<mesh>.mesh`), in connector order."""
+    rows = []
+    for name, con in m.spec.connectors.items():
+        for key, f in con.frequencies(m.layout).items():
+            if key != "mesh":
+                rows.append((name, con.type_name, key, float(f)))
+    return rows
+
+
+def _frequency_table(m, at_rest) -> list:
+    rows, last = [], None
+    for name, kind, key, f in connector_frequencies(m):
+        rows.append([name if name != last else "", kind if name != last else "", key, f"{f:.4f}",
+                     MEANINGS.get(key, "")])
+        last = name
+    if not rows:
+        return ["Other characteristic frequencies: none (no bearing or other connector has any)"]
+    out = ["Other characteristic frequencies (by connector)",
+           table(["connector", "type", "frequency", "Hz", "meaning"], rows, "lllrl")]
+    if at_rest:
+        out.append("(0 Hz at rest)")
+    return out
+
+
 def run(args):
-    m = load_model(args.file)
+    m = load(console_of(args), args.file, shown=False)
     data = info_data(m, m.spec.file)
     if args.json:
         print(json.dumps(data, indent=2))
@@ -95,6 +127,9 @@ def run(args):
             out.append("* tooth count not given (base_radius only): no mesh frequency")
     else:
         out.append("Mesh frequencies: no meshes")
+
+    out.append("")
+    out += _frequency_table(m, data["input_speed"] is None)
 
     out.append("")
     if data["loads_nm"]:

@@ -4,7 +4,8 @@ from __future__ import annotations
 import json
 
 from ..report.text import table
-from .common import UsageError, load_model
+from .common import UsageError
+from .stages import console_of, load
 
 
 def add_parser(sub, common):
@@ -18,8 +19,10 @@ def add_parser(sub, common):
 def run(args):
     if args.count is not None and args.count < 1:
         raise UsageError("--count: must be at least 1")
-    m = load_model(args.file)
-    modes = m.modes()
+    con = console_of(args)
+    m = load(con, args.file, shown=False)
+    with con.stage("modal analysis", shown=False):
+        modes = m.modes()
     data = modes.to_json()
     data = {"model": m.name, **data}
     if args.count is not None:

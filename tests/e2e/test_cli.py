@@ -80,6 +80,35 @@ def test_info_spinning_and_loaded(capsys, star_yaml):
     assert power == pytest.approx(0, abs=1e-6)
 
 
+def test_info_text_lists_the_bearing_frequencies(capsys):
+    """Every characteristic frequency that is not a shaft or mesh one is in the text, by connector,
+    with the value --json gives (README: `gearnet info` shows the bearing frequencies)."""
+    code, out, err = run_cli(capsys, "info", ROOT / "assemblies" / "ren2015_wind_turbine.yaml")
+    assert code == 0, err
+    _, js, _ = run_cli(capsys, "info", ROOT / "assemblies" / "ren2015_wind_turbine.yaml", "--json")
+    cf = json.loads(js)["characteristic_frequencies"]
+    others = {k: v for k, v in cf.items() if not k.endswith((".shaft", ".mesh"))}
+    assert len(others) == 18  # 9 rolling bearings: cage and vc each
+    section = out.split("Other characteristic frequencies (by connector)", 1)[1].split("\n\n", 1)[0]
+    rows = [ln.split() for ln in section.splitlines()[2:]]
+    connector = None
+    seen = {}
+    for r in rows:
+        if r[0].endswith(("_bearing", "_support")):
+            connector, r = r[0], r[2:]  # connector, type, then the frequency
+        seen[f"{connector}.{r[0]}"] = float(r[1])
+    assert set(seen) == set(others)
+    for k, v in others.items():
+        assert seen[k] == pytest.approx(v, abs=5e-5), k
+    assert seen["gear1_bearing.vc"] == pytest.approx(17.17, abs=1e-4)
+
+
+def test_info_text_without_bearing_frequencies(capsys):
+    code, out, err = run_cli(capsys, "info", LIN_PARKER)
+    assert code == 0, err
+    assert "Other characteristic frequencies: none" in out
+
+
 # --- modes ---------------------------------------------------------------------------------------
 
 def test_modes_text(capsys):

@@ -90,7 +90,7 @@ def test_info_text_lists_the_bearing_frequencies(capsys):
     others = {k: v for k, v in cf.items() if not k.endswith((".shaft", ".mesh"))}
     assert len(others) == 18  # 9 rolling bearings: cage and vc each
     section = out.split("Other characteristic frequencies (by connector)", 1)[1].split("\n\n", 1)[0]
-    rows = [ln.split() for ln in section.splitlines()[2:]]
+    rows = [ln.split() for ln in section.strip().splitlines()[2:]]
     connector = None
     seen = {}
     for r in rows:

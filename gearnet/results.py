@@ -2,7 +2,8 @@
 (mesh forces, dynamic transmission errors, support forces) by connector name, with the model's
 metadata (`info`, gearnet.model_info.ModelInfo) that sinks need to present them.
 
-Saved as .npz holding at least `time` (n), `dof_names` (m), `q` (n x m) and `v` (n x m); the
+`to_pandas()` gives a DataFrame (channels as columns, time as the index; pandas from the export
+extra). Saved as .npz holding at least `time` (n), `dof_names` (m), `q` (n x m) and `v` (n x m); the
 writer is the .npz sink (gearnet.sinks.npz), `Results.load` the reader.
 """
 from __future__ import annotations
@@ -13,6 +14,10 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from .model_info import ModelInfo
+
+
+class ResultsMismatch(ValueError):
+    """Results used with a model they are not of (another model's name or DOFs)."""
 
 
 @dataclass
@@ -52,6 +57,32 @@ class Results:
         return replace(self, time=self.time[s], q=self.q[s], v=self.v[s], mesh_force=cut(self.mesh_force),
                        mesh_dte=cut(self.mesh_dte), support_force={k: f[s] for k, f in self.support_force.items()},
                        channels={k: c[s] for k, c in self.channels.items()})
+
+    @property
+    def model_name(self) -> str | None:
+        """The name of the model the results are of (from `info`, else `meta["model"]`)."""
+        return self.info.name if self.info is not None else (self.meta or {}).get("model")
+
+    def check_model(self, name: str, dof_names, source="results") -> None:
+        """ResultsMismatch (one line naming `source` and both models) unless these are results of
+        the model `name` with exactly these DOFs, in this order."""
+        mine, theirs = list(dof_names), list(self.dof_names)
+        other = self.model_name
+        if other is not None and other != name:
+            raise ResultsMismatch(f"{source}: results of model {other!r}, not of {name!r} "
+                                  f"({len(theirs)} DOFs, the model has {len(mine)})")
+        if theirs != mine:
+            first = next((f"{a!r} where the model has {b!r}" for a, b in zip(theirs, mine) if a != b),
+                         f"{len(theirs)} DOFs where the model has {len(mine)}")
+            raise ResultsMismatch(f"{source}: results of model {other or '(unnamed)'!r} with other DOFs than "
+                                  f"model {name!r}: {first}")
+
+    def to_pandas(self, velocities: bool = False):
+        """A pandas DataFrame, one row per output sample and one column per channel (the columns of
+        the .csv and .parquet outputs, gearnet.sinks.table), indexed by time in s; the units in
+        `df.attrs["units"]`. Needs pandas (`pip install gearnet[export]`)."""
+        from .sinks.table import to_pandas
+        return to_pandas(self, velocities)
 
     def save(self, path) -> None:
         """Write .npz atomically (gearnet.sinks.npz, through gearnet.files)."""

@@ -1,20 +1,67 @@
 """`gearnet report FILE [--results NPZ] [--t-end T]`: a run against the model's published
-reference values and findings."""
+reference values and findings. Saved results must be of the model itself (its name and DOFs);
+each stage (load, static solve, compile, integrate, post-pass, report analysis) shows on stderr,
+the report goes to stdout."""
 from __future__ import annotations
 
-from .common import positive
+from pathlib import Path
+
+from . import stages
+from .common import UsageError, positive
 
 
 def add_parser(sub, common):
-    s = sub.add_parser("report", parents=[common], help="compare a model's run with its published reference values and findings")
+    s = sub.add_parser("report", parents=[common],
+                       help="compare a model's run with its published reference values and findings")
     s.add_argument("file", help="drivetrain YAML with a `reference:` section")
-    s.add_argument("--results", default=None, metavar="NPZ", help="use saved results instead of simulating")
+    s.add_argument("--results", default=None, metavar="NPZ",
+                   help="use saved results (.npz of this model) instead of simulating")
     s.add_argument("--t-end", default=None, metavar="T", help="simulated time (default: the assembly's run.t_end)")
     s.set_defaults(func=run)
 
 
+def read_results(path):
+    """Results from an .npz; UsageError (one line) for a missing or foreign file."""
+    from ..results import Results
+    p = Path(path)
+    if not p.is_file():
+        raise UsageError(f"--results {path}: no such file")
+    try:
+        return Results.load(p)
+    except Exception as exc:  # noqa: BLE001 - numpy, zipfile, json and key errors alike
+        raise UsageError(f"--results {path}: not a gearnet results file ({type(exc).__name__}: "
+                         f"{' '.join(str(exc).split())[:200]})") from None
+
+
 def run(args):
-    from ..report import main_report
+    from ..report import build_report
+    from ..results import ResultsMismatch
+    con = stages.console_of(args)
     t_end = positive(args.t_end, "time", "--t-end") if args.t_end else None
-    print(main_report(args.file, results_path=args.results, t_end=t_end))
+    if args.results and t_end is not None:
+        raise UsageError("--t-end: not with --results (the saved results have their own length)")
+    if args.results:  # a missing or foreign file is found before any work
+        with con.stage("read results", shown=False):
+            results = read_results(args.results)
+    m = stages.load(con, args.file)
+    if not (getattr(m.spec, "reference", None) or {}):
+        raise UsageError(f"{args.file}: model {m.name!r} has no `reference:` section to report against")
+    if args.results:
+        try:
+            results.check_model(m.name, m.dof_names, args.results)
+        except ResultsMismatch as exc:
+            raise UsageError(f"--results {exc}") from None
+    else:
+        run_defaults = dict(getattr(m.spec, "run", None) or {})
+        t_end = t_end or run_defaults.get("t_end")
+        if not t_end:
+            raise UsageError(f"{args.file}: no t_end (give --t-end, or set run.t_end in the model)")
+        dt = run_defaults.get("dt") or 1e-5
+        output_dt = run_defaults.get("output_dt") or dt
+        stages.static_solve(con, m)
+        stages.compile_kernels(con, m, dt)
+        results, _ = stages.simulate(con, m, t_end, dt, output_dt)
+    with con.stage("report analysis"):
+        text = build_report(m, results).to_text()
+    print(text)
     return 0

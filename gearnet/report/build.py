@@ -144,6 +144,7 @@ def main_report(path, results_path=None, t_end=None) -> str:
     model = load(path)
     if results_path is not None:
         results = Results.load(results_path)
+        results.check_model(model.name, model.dof_names, results_path)  # ResultsMismatch: another model's
     else:
         run = dict(getattr(model.spec, "run", None) or {})
         if t_end is not None:

@@ -166,11 +166,40 @@ def test_run_output_path_and_adaptive(capsys, tmp_path):
 
 
 def test_run_rejects_other_suffix(capsys, tmp_path):
-    target = tmp_path / "r.csv"
+    target = tmp_path / "r.xlsx"
     code, out, err = run_cli(capsys, "run", LIN_PARKER, "--t-end", 2e-3, "-o", target)
     assert code == 2
-    assert ".csv" in err and ".rrd" in err and len(err.strip().splitlines()) == 1
+    assert ".xlsx" in err and ".rrd" in err and ".csv" in err and len(err.strip().splitlines()) == 1
     assert not target.exists()
+
+
+@pytest.mark.parametrize("suffix", [".csv", ".parquet"])
+def test_run_writes_tables(capsys, tmp_path, suffix):
+    pd = pytest.importorskip("pandas")
+    pytest.importorskip("pyarrow")
+    target = tmp_path / f"r{suffix}"
+    code, out, err = run_cli(capsys, "run", LIN_PARKER, "--t-end", "2 ms", "-o", target, "--velocities")
+    assert code == 0, err
+    df = pd.read_csv(target) if suffix == ".csv" else pd.read_parquet(target)
+    time = "time [s]" if suffix == ".csv" else "time"
+    assert len(df) == 21 and df[time].iloc[-1] == pytest.approx(2e-3)
+    names = ["stage1.sun.x", "stage1.sun.x.velocity", "stage1.sun_planet1.force", "stage1.sun_planet1.dte"]
+    units = ["m", "m/s", "N", "m"]
+    want = [f"{n} [{u}]" for n, u in zip(names, units)] if suffix == ".csv" else names
+    assert set(want) <= set(df.columns)
+    assert f"write {suffix[1:]} ... done" in err
+
+
+def test_run_table_without_its_library(capsys, tmp_path, monkeypatch):
+    import sys
+    monkeypatch.setitem(sys.modules, "pyarrow", None)
+    target = tmp_path / "r.parquet"
+    code, out, err = run_cli(capsys, "run", LIN_PARKER, "--t-end", "2 ms", "-o", target)
+    assert code == 2 and not target.exists()
+    assert err.strip().splitlines() == [f"gearnet run: error: -o {target}: install gearnet[export] for .parquet "
+                                        f"(pyarrow is missing)"]
+    code, out, err = run_cli(capsys, "run", LIN_PARKER, "--t-end", "2 ms", "-o", tmp_path / "r.npz", "--velocities")
+    assert code == 2 and "--velocities" in err
 
 
 def test_run_default_is_a_recording_with_the_assembly_run_defaults(capsys, tmp_path, monkeypatch):

@@ -86,11 +86,12 @@ def test_npz_keeps_info_and_older_files_load(three_stage, tmp_path):
 # --- registry --------------------------------------------------------------------------------
 
 def test_registry_by_suffix(tmp_path):
-    assert set(SUFFIXES) >= {".rrd", ".npz"}
+    assert set(SUFFIXES) >= {".rrd", ".npz", ".csv", ".parquet"}
     assert isinstance(sink_for(tmp_path / "a.npz"), NpzSink)
     assert type(sink_for(tmp_path / "a.RRD")).__name__ == "RrdSink"
-    with pytest.raises(ValueError, match=r"'\.csv'.*\.rrd.*\.npz"):
-        sink_for(tmp_path / "a.csv")
+    assert type(sink_for(tmp_path / "a.csv")).__name__ == "CsvSink"
+    with pytest.raises(ValueError, match=r"'\.xlsx'.*\.rrd.*\.npz.*\.csv"):
+        sink_for(tmp_path / "a.xlsx")
 
 
 def test_import_gearnet_does_not_import_rerun():

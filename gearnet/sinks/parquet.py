@@ -1,0 +1,81 @@
+"""The .parquet sink (pyarrow, of the export extra): one row per output sample, one float64 column
+per channel with its plain name (gearnet.sinks.table), the unit in each field's metadata
+(`unit`), and in the file's metadata `gearnet.units` ({column: unit}), `gearnet.info` (the
+ModelInfo as JSON), `gearnet.meta` (the run's metadata) and `gearnet.status`.
+
+    import pyarrow.parquet as pq
+    table = pq.read_table("run.parquet")               # or pandas.read_parquet
+    table.schema.field("mesh12.force").metadata        # {b"unit": b"N"}
+
+Each chunk is a row group, streamed into a temporary file beside the target; close writes the
+footer (with the status) and renames it onto the target (atomic), abort removes it.
+"""
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+from .base import Sink
+from .table import columns, require
+
+
+class ParquetSink(Sink):
+    suffix = ".parquet"
+
+    def __init__(self, path, velocities: bool = False):
+        super().__init__(path)
+        self.pa = require("pyarrow", ".parquet")  # before any work: a one-line error without it
+        self.pq = require("pyarrow.parquet", ".parquet")
+        self.velocities = bool(velocities)
+        self.writer = self.tmp = self.schema = None
+
+    def open(self, info, meta: dict) -> None:
+        self.info, self.meta = info, dict(meta or {})
+        self.tmp = self.temporary()
+        self.writer = self.schema = None
+
+    def _start(self, cols) -> None:
+        pa = self.pa
+        fields = [pa.field(name, pa.float64(), metadata={"unit": unit}) for name, unit, _ in cols]
+        metadata = {"gearnet.units": json.dumps({name: unit for name, unit, _ in cols}),
+                    "gearnet.meta": json.dumps(self.meta, default=str)}
+        if self.info is not None:
+            metadata["gearnet.info"] = json.dumps(self.info.to_dict())
+        self.schema = pa.schema(fields, metadata=metadata)
+        self.writer = self.pq.ParquetWriter(self.tmp, self.schema)
+
+    def write(self, chunk) -> None:
+        cols = columns(chunk, self.velocities)
+        if self.writer is None:
+            self._start(cols)
+        elif [c[0] for c in cols] != self.schema.names:
+            raise ValueError("sink: a chunk's channels differ from the first chunk's")
+        pa = self.pa
+        self.writer.write_table(pa.Table.from_arrays([pa.array(v, type=pa.float64()) for _, _, v in cols],
+                                                     schema=self.schema))
+
+    def close(self, status: str) -> Path:
+        try:
+            if self.writer is None:
+                raise ValueError("sink: no samples were written")
+            if hasattr(self.writer, "add_key_value_metadata"):
+                self.writer.add_key_value_metadata({"gearnet.status": str(status)})
+            self.writer.close()
+            self.writer = None
+            os.replace(self.tmp, self.path)
+            self.tmp = None
+        except BaseException:
+            self.abort()
+            raise
+        return self.path
+
+    def abort(self) -> None:
+        writer, tmp = self.writer, self.tmp
+        self.writer = self.tmp = None
+        try:
+            if writer is not None:
+                writer.close()
+        finally:
+            if tmp is not None:
+                Path(tmp).unlink(missing_ok=True)

@@ -39,5 +39,6 @@ def run(args):
     from ..files import atomic_path
     with atomic_path(out) as tmp:
         tmp.write_text(text, encoding="utf-8")
-    print(f"wrote {out}", file=sys.stderr)
+    from .stages import console_of
+    console_of(args).info(f"wrote {out}")
     return 0

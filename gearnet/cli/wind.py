@@ -39,10 +39,15 @@ def run(args):
         from ..physics import wind
     except ImportError as exc:
         raise UsageError(f"wind generation is not available in this build ({exc})") from None
-    t, v = wind.generate_wind(mean, duration, dt, turbulence_class=args.turbulence_class, intensity=intensity,
-                              hub_height=hub, order=args.order, seed=args.seed)
+    from .stages import console_of
+    con = console_of(args)
+    with con.stage("generate wind", shown=False):
+        t, v = wind.generate_wind(mean, duration, dt, turbulence_class=args.turbulence_class, intensity=intensity,
+                                  hub_height=hub, order=args.order, seed=args.seed)
     from ..input.series import write_wind_csv
     write_wind_csv(out, t, v)
+    if con.quiet:
+        return 0
     import numpy as np
     v = np.asarray(v, dtype=float)
     print(f"wrote {out}: {len(v)} samples over {duration:g} s (dt {dt:g} s), "

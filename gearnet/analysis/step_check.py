@@ -83,6 +83,10 @@ class StepCheck:
                 f"{percent(self.recommended_error)})")
 
     @property
+    def _worst(self) -> str:
+        return f"worst DOF {self.worst_dof}" if self.worst_dof else "no DOF vibrates in the window"
+
+    @property
     def k(self) -> int:
         return int(round(self.output_dt / self.recommended_dt))
 
@@ -100,7 +104,7 @@ class StepCheck:
                 f"worst DOF)",
                 f"difference dt/2 vs dt/4: {percent(d2)}",
                 f"observed order:          {order}",
-                f"estimated error at dt:   {percent(self.error_checked)} (worst DOF {self.worst_dof}; Richardson)"
+                f"estimated error at dt:   {percent(self.error_checked)} ({self._worst}; Richardson)"
                 + (f"; at {self.dt:g} s: diverges" if self.diverged else ""),
                 f"target:                  {percent(self.target)}: {'met' if self.ok else 'NOT met'}",
                 f"recommended dt:          {self.recommended_dt:.6g} s (output_dt / {self.k}; "
@@ -134,7 +138,8 @@ def relative_cost(window: float, t_end: float) -> float:
 
 
 def vibration_error(a: np.ndarray, ref: np.ndarray, dof_names) -> tuple:
-    """(worst relative RMS of a's vibration about its mean against ref's, that DOF's index)."""
+    """(worst relative RMS of a's vibration about its mean against ref's, that DOF's index; -1
+    when no DOF vibrates)."""
     x = a - a.mean(axis=0)
     r = ref - ref.mean(axis=0)
     size = np.sqrt(np.mean(r * r, axis=0))
@@ -144,6 +149,8 @@ def vibration_error(a: np.ndarray, ref: np.ndarray, dof_names) -> tuple:
     for kind in (rotation, ~rotation):
         if kind.any():
             judged |= kind & (size > FLOOR * size[kind].max()) & (size > 0)
+    if not judged.any():
+        return 0.0, -1  # nothing vibrates: nothing to judge
     rel = np.zeros(len(size))
     rel[judged] = diff[judged] / size[judged]
     j = int(np.argmax(rel))
@@ -216,6 +223,6 @@ def check_step(cm, y0, dt, output_dt, window, target=TARGET, omega_max=None, fol
     diverged = h != dt
     rec, rec_error = recommend(h, error_h, order, output_dt, target)
     return StepCheck(dt=dt, output_dt=output_dt, window=steps * h, error=math.inf if diverged else error_h,
-                     worst_dof=names[j], order=order, order_measured=measured, recommended_dt=rec,
+                     worst_dof=names[j] if j >= 0 else "", order=order, order_measured=measured, recommended_dt=rec,
                      recommended_error=rec_error, differences=(d1, d2), diverged=diverged, checked_dt=h,
                      target=target)

@@ -223,6 +223,6 @@ def check_step(cm, y0, dt, output_dt, window, target=TARGET, omega_max=None, fol
     diverged = h != dt
     rec, rec_error = recommend(h, error_h, order, output_dt, target)
     return StepCheck(dt=dt, output_dt=output_dt, window=steps * h, error=math.inf if diverged else error_h,
-                     worst_dof=names[j] if j >= 0 else "", order=order, order_measured=measured, recommended_dt=rec,
-                     recommended_error=rec_error, differences=(d1, d2), diverged=diverged, checked_dt=h,
-                     target=target)
+                     worst_dof=names[j] if j >= 0 else "", order=order, order_measured=measured,
+                     recommended_dt=rec, recommended_error=rec_error, differences=(d1, d2), diverged=diverged,
+                     checked_dt=h, target=target)

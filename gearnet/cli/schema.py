@@ -11,7 +11,8 @@ from .common import UsageError
 
 
 def add_parser(sub, common):
-    s = sub.add_parser("schema", parents=[common], help="JSON Schema of the assembly YAML (editor completion), or docs/components.md")
+    s = sub.add_parser("schema", parents=[common],
+                       help="JSON Schema of the assembly YAML (editor completion), or docs/components.md")
     what = s.add_mutually_exclusive_group()
     what.add_argument("--library", action="store_true", help="the schema of a library file (parts: {name: spec})")
     what.add_argument("--markdown", action="store_true", help="the components document (docs/components.md)")

@@ -129,7 +129,8 @@ def write(con: Console, sink, results, label=None):
     """Results through a sink in WRITE_PARTS chunks (open, write, close; abort on failure)."""
     n = len(results.time)
     step = max(1, math.ceil(n / WRITE_PARTS))
-    label = label or ("write recording" if sink.path.suffix.lower() == ".rrd" else f"write {sink.path.suffix.lstrip('.')}")
+    suffix = sink.path.suffix.lower()
+    label = label or ("write recording" if suffix == ".rrd" else f"write {suffix.lstrip('.')}")
     with con.stage(label) as st:
         try:
             sink.open(results.info, results.meta)

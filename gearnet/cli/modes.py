@@ -4,11 +4,12 @@ from __future__ import annotations
 import json
 
 from ..report.text import table
-from .common import UsageError, load_model
+from .common import UsageError
+from .stages import console_of, load
 
 
-def add_parser(sub):
-    s = sub.add_parser("modes", help="natural frequencies and modal energy")
+def add_parser(sub, common):
+    s = sub.add_parser("modes", parents=[common], help="natural frequencies and modal energy")
     s.add_argument("file", help="drivetrain YAML")
     s.add_argument("--json", action="store_true", help="print one JSON object")
     s.add_argument("--count", type=int, default=None, metavar="N", help="show the first N modes")
@@ -18,8 +19,10 @@ def add_parser(sub):
 def run(args):
     if args.count is not None and args.count < 1:
         raise UsageError("--count: must be at least 1")
-    m = load_model(args.file)
-    modes = m.modes()
+    con = console_of(args)
+    m = load(con, args.file, shown=False)
+    with con.stage("modal analysis", shown=False):
+        modes = m.modes()
     data = modes.to_json()
     data = {"model": m.name, **data}
     if args.count is not None:

@@ -10,8 +10,9 @@ from pathlib import Path
 from .common import UsageError
 
 
-def add_parser(sub):
-    s = sub.add_parser("schema", help="JSON Schema of the assembly YAML (editor completion), or docs/components.md")
+def add_parser(sub, common):
+    s = sub.add_parser("schema", parents=[common],
+                       help="JSON Schema of the assembly YAML (editor completion), or docs/components.md")
     what = s.add_mutually_exclusive_group()
     what.add_argument("--library", action="store_true", help="the schema of a library file (parts: {name: spec})")
     what.add_argument("--markdown", action="store_true", help="the components document (docs/components.md)")
@@ -39,5 +40,6 @@ def run(args):
     from ..files import atomic_path
     with atomic_path(out) as tmp:
         tmp.write_text(text, encoding="utf-8")
-    print(f"wrote {out}", file=sys.stderr)
+    from .stages import console_of
+    console_of(args).info(f"wrote {out}")
     return 0

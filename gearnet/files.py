@@ -5,12 +5,14 @@ of one path never share a temporary), which replaces the target once complete (o
 atomic on one file system). On any exception, KeyboardInterrupt included, the temporary file is
 removed and an older file at the target survives intact. A writer killed outright (kill -9, power
 loss) cannot clean up: its temporary carries its process id, and the next write to the same path
-removes the temporaries of writers that are no longer running.
+removes the temporaries of writers that are no longer running (files, or directories such as a
+Zarr store's, gearnet.sinks.zarr).
 """
 from __future__ import annotations
 
 import os
 import re
+import shutil
 import uuid
 from contextlib import contextmanager
 from pathlib import Path
@@ -39,11 +41,25 @@ def remove_stale_temporaries(path) -> list:
         m = pattern.match(p.name)
         if m and not _running(int(m.group(1))):
             try:
-                p.unlink()
+                remove_path(p)
                 removed.append(p)
             except OSError:
                 pass
     return removed
+
+
+def remove_path(path) -> None:
+    """Remove a file, or a directory with its contents (a symbolic link itself, never its target)."""
+    path = Path(path)
+    if path.is_dir() and not path.is_symlink():
+        shutil.rmtree(path)
+    else:
+        path.unlink()
+
+
+def running(pid: int) -> bool:
+    """Whether process `pid` runs on this machine (this process counts)."""
+    return _running(pid)
 
 
 def _running(pid: int) -> bool:

@@ -38,3 +38,14 @@ def test_temporaries_of_dead_writers_are_removed(tmp_path):
     other.write_text("x")
     assert remove_stale_temporaries(tmp_path / "run.rrd") == [stale]
     assert mine.exists() and other.exists() and not stale.exists()
+
+
+def test_stale_temporary_directories_are_removed(tmp_path):
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True,
+                          text=True, check=True).stdout.strip()
+    stale = tmp_path / f".run.zarr.{dead}.0123456789ab.tmp.zarr"  # a store left by a killed writer
+    (stale / "time" / "c").mkdir(parents=True)
+    (stale / "time" / "c" / "0").write_bytes(b"chunk")
+    (stale / "zarr.json").write_text("{}")
+    assert remove_stale_temporaries(tmp_path / "run.zarr") == [stale]
+    assert list(tmp_path.iterdir()) == []

@@ -1,6 +1,6 @@
 """`gearnet run FILE [--t-end T] [--dt DT] [--output-dt DT] [--method M] [-o PATH]`: simulate from
 the static equilibrium and write the results through the sink of the output's suffix
-(gearnet.sinks: .rrd Rerun recording, .npz arrays)."""
+(gearnet.sinks: .rrd Rerun recording, .npz arrays, .zarr a Zarr store)."""
 from __future__ import annotations
 
 import sys
@@ -26,7 +26,8 @@ def add_parser(sub):
                    help="rk4 (compiled fixed step) or a scipy solve_ivp method")
     s.add_argument("-o", "--output", default=None, metavar="PATH",
                    help=f"results file, its format by suffix: {' or '.join(SUFFIXES)} (.rrd: Rerun recording, "
-                        f"the default <yaml stem>{DEFAULT_SUFFIX} in the current folder; .npz: arrays)")
+                        f"the default <yaml stem>{DEFAULT_SUFFIX} in the current folder; .npz: arrays; .zarr: a "
+                        f"chunked store, streamed, which xarray.open_zarr opens; needs gearnet[store])")
     s.set_defaults(func=run)
 
 
@@ -36,7 +37,7 @@ def _output_sink(args):
     out = Path(args.output) if args.output else Path.cwd() / (Path(args.file).stem + DEFAULT_SUFFIX)
     try:
         sink = sink_for(out)
-    except ValueError as exc:
+    except (ValueError, ImportError) as exc:  # an unknown suffix; a missing optional dependency
         raise UsageError(f"-o {out}: {exc}") from None
     if not out.parent.is_dir():
         raise UsageError(f"-o {out}: folder {out.parent} does not exist")

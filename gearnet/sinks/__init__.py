@@ -3,12 +3,14 @@
     from gearnet.sinks import write_results, sink_for, SUFFIXES
     write_results(results, "run.rrd")    # Rerun recording (gearnet.sinks.rrd)
     write_results(results, "run.npz")    # plain arrays, read back with Results.load (gearnet.sinks.npz)
+    write_results(results, "run.zarr")   # a Zarr store, streamed (gearnet.sinks.zarr; gearnet[store])
 
 A sink takes Results alone: everything beyond the samples comes from `results.info`
 (gearnet.model_info.ModelInfo). The contract (open, write chunks, close atomically, abort) is
 gearnet.sinks.base.Sink; a sink class registers itself for its suffix when it is defined. The
 modules of the built-in sinks are imported only when a sink is asked for, so that `import gearnet`
-stays free of rerun.
+stays free of rerun, zarr and xarray; a sink whose optional dependency is missing raises ImportError
+saying which extra to install.
 """
 from __future__ import annotations
 
@@ -16,7 +18,8 @@ import importlib
 from pathlib import Path
 
 # suffix -> module that defines (and so registers) its sink class
-SINK_MODULES = {".rrd": "gearnet.sinks.rrd.recording", ".npz": "gearnet.sinks.npz"}
+SINK_MODULES = {".rrd": "gearnet.sinks.rrd.recording", ".npz": "gearnet.sinks.npz",
+                ".zarr": "gearnet.sinks.zarr"}
 SUFFIXES = tuple(SINK_MODULES)
 
 __all__ = ["SUFFIXES", "sink_for", "write_results", "write_recording"]

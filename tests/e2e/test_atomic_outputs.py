@@ -1,6 +1,8 @@
-"""Outputs are atomic for every sink: a `gearnet run` killed with SIGKILL while it writes leaves
-the older file at the target intact and no partial file there; its temporary (which a killed
-process cannot remove) is removed by the next write to the same path."""
+"""Outputs are atomic for every sink written whole at close: a `gearnet run` killed with SIGKILL
+while it writes leaves the older file at the target intact and no partial file there; its
+temporary (which a killed process cannot remove) is removed by the next write to the same path.
+The .zarr store is the exception by design: a killed run leaves it at the target, saying it is
+incomplete (tests/e2e/test_zarr_store.py)."""
 from __future__ import annotations
 
 import os
@@ -17,6 +19,7 @@ from gearnet.sinks import SUFFIXES
 ROOT = Path(__file__).resolve().parents[2]
 MODEL = str(ROOT / "assemblies" / "helical_pair.yaml")
 OLDER = b"an older file that must survive"
+WHOLE_AT_CLOSE = [s for s in SUFFIXES if s != ".zarr"]
 
 
 def gearnet(*args, **kw):
@@ -38,7 +41,7 @@ def test_a_run_killed_while_computing_leaves_nothing(tmp_path):
     assert target.read_bytes() == OLDER and temporaries(target) == []
 
 
-@pytest.mark.parametrize("suffix", SUFFIXES)
+@pytest.mark.parametrize("suffix", WHOLE_AT_CLOSE)
 def test_a_run_killed_while_writing_leaves_the_older_file(tmp_path, suffix):
     target = tmp_path / f"run{suffix}"
     target.write_bytes(OLDER)

@@ -1,0 +1,274 @@
+"""The .zarr sink: a chunked, compressed Zarr store of full-rate data, written while the run goes.
+
+    gearnet run assemblies/ren2015_wind_turbine.yaml -o run.zarr
+    xarray.open_zarr("run.zarr")["stage1.sun.x"]        # named channels on a `time` coordinate
+    gearnet.open("run.zarr", channels=["*.force"])      # back as Results, only those channels read
+
+Layout (Zarr format 3): one 1-D float64 array per channel of gearnet.sinks.named_channels (`time`,
+`<dof>`, `<dof>.v`, `<mesh>.force`, `<mesh>.dte`, `<connector>.Fx`, `.T`, `loads.<name>`,
+`wind.speed`, ...), each with `dimension_names: ["time"]` and the attributes `units` (SI) and
+`long_name`, compressed by zarr's default codec (zstd) in chunks of one block (below). The root's
+attributes: `complete` (false until close), `status` ("running", then the run's status: "ok" or
+why it stopped), `model_info` (the ModelInfo as JSON), `meta` (the run's metadata as JSON),
+`layout` (the channels as JSON, written with the first samples), `title`, `source`, and the
+writer's `writer_host` and `writer_pid`. JSON strings, not nested attributes, so that a Dataset
+opened by xarray can be written to netCDF as it is.
+
+Format 3, not 2: xarray (2025+, with zarr 3) reads the dimension from format 3's own
+`dimension_names`, and takes no array's fill value for a missing-value marker there; with format
+2 (the `_ARRAY_DIMENSIONS` attribute) xarray masks the default fill value 0.0, so that t = 0 and
+every exact zero read back as NaN.
+
+Streaming: the samples of `write()` are copied into a buffer of one block (about `block_bytes`
+over all channels, 16 MiB by default) that goes to the store when it is full, aligned with the
+store's chunks, or when `flush_seconds` (10 s) have passed since the last write to the store.
+After each such write the store's metadata are consolidated into its root (one atomic file
+write), so that a reader, xarray included, sees every array at the same length: the samples
+up to the last block written. A run killed part-way (SIGKILL, SIGTERM, an out-of-memory kill)
+leaves at the path a store that says `complete: false, status: running` and holds the samples
+up to its last block, which `gearnet.open` and `xarray.open_zarr` read.
+
+The path, unlike other sinks' (written whole at close): at open the store's skeleton is made in
+a temporary directory beside the path (gearnet.files) and moved there; an older file or store at
+the path is first renamed aside, to a temporary name of this process, and removed at close.
+`abort()` (an exception in the run, Ctrl-C) removes the new store and puts the older one back.
+After a kill, the older store stays aside as a temporary until the next write to the path
+removes it (it can be renamed back by hand until then); a kill between the two renames of open
+leaves no store at the path and both temporaries beside it. Opening a path that an unfinished
+store of a running process on this machine is being written to is refused.
+"""
+from __future__ import annotations
+
+import asyncio
+import json
+import os
+import socket
+import threading
+import time as clock
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+try:
+    import zarr
+    import zarr.api.asynchronous as zarr_async
+    from zarr.storage import LocalStore
+except ImportError as exc:  # the optional extra
+    raise ImportError(f"install gearnet[store] for .zarr output ({exc})") from None
+
+from .. import __version__
+from ..files import remove_path, running, temporary_path
+from ..model_info import ModelInfo
+from ..results import Results
+from .base import Sink
+from .named_channels import TIME, Layout, long_name
+
+FORMAT = 3
+DIMENSION = TIME
+BLOCK_BYTES = 16 * 2**20
+FLUSH_SECONDS = 10.0
+MIN_CHUNK, MAX_CHUNK = 256, 2**20  # samples per chunk (and block)
+
+
+class ZarrSink(Sink):
+    suffix = ".zarr"
+
+    def __init__(self, path, block_bytes: int = BLOCK_BYTES, flush_seconds: float = FLUSH_SECONDS, **options):
+        super().__init__(path, **options)
+        self.block_bytes, self.flush_seconds = int(block_bytes), float(flush_seconds)
+        self.group = None  # the open store; None before open and after close or abort
+        self.older = None  # where an older file or store at the path waits for close
+
+    # --- the contract -----------------------------------------------------------------------
+    def open(self, info, meta: dict) -> None:
+        self.info, self.meta = info, dict(meta or {})
+        self.layout, self.arrays, self.buffer = None, [], None
+        self.base = self.filled = self.stored = 0  # buffer start, samples in it, of them in the store
+        self.last_store = clock.monotonic()
+        _refuse_a_live_writer(self.path)
+        building = self.temporary()  # removes the temporaries of dead writers first
+        _run(zarr_async.open_group(LocalStore(building), mode="w-", zarr_format=FORMAT,
+                                   attributes=self._root_attributes()))
+        try:
+            if self.path.exists() or self.path.is_symlink():
+                self.older = temporary_path(self.path)
+                os.replace(self.path, self.older)
+            os.replace(building, self.path)
+        except BaseException:
+            remove_path(building)
+            self._put_older_back()
+            raise
+        self.group = _run(zarr_async.open_group(LocalStore(self.path), mode="r+"))
+
+    def write(self, chunk: Results) -> None:
+        if self.group is None:
+            raise ValueError("zarr sink: write() before open() or after close()")
+        layout = Layout.of(chunk)
+        n = len(chunk.time)
+        if np.shape(chunk.q) != (n, len(chunk.dof_names)) or np.shape(chunk.v) != np.shape(chunk.q):
+            raise ValueError("sink: a chunk's time, q and v do not match")
+        if self.layout is None:
+            self._create_arrays(layout)
+        elif layout != self.layout:
+            raise ValueError("sink: a chunk's channels differ from the first chunk's")
+        sources = [(rows, read(chunk)) for rows, read in self.readers]
+        done = 0
+        while done < n:  # copied now: the chunk's arrays may be reused by the caller
+            take = min(n - done, self.buffer.shape[1] - self.filled)
+            for rows, values in sources:
+                self.buffer[rows, self.filled:self.filled + take] = values[done:done + take].T
+            self.filled += take
+            done += take
+            if self.filled == self.buffer.shape[1]:
+                self._store()
+        if self.filled > self.stored and clock.monotonic() - self.last_store >= self.flush_seconds:
+            self._store()
+
+    def close(self, status: str) -> Path:
+        if self.group is None:
+            raise ValueError("zarr sink: close() before open(), or twice")
+        if self.layout is None:
+            raise ValueError("sink: no samples were written")
+        if self.filled > self.stored:
+            self._store()
+        _run(self.group.update_attributes({"complete": True, "status": str(status)}))  # one write of the root
+        self.group = None
+        if self.older is not None:
+            remove_path(self.older)
+            self.older = None
+        return self.path
+
+    def abort(self) -> None:
+        if self.group is None and self.older is None:
+            return
+        self.group = None
+        if self.path.exists():
+            remove_path(self.path)
+        self._put_older_back()
+
+    # --- inside -----------------------------------------------------------------------------
+    def _root_attributes(self) -> dict:
+        info = self.info
+        return {"complete": False, "status": "running",
+                "title": f"gearnet run of {info.name}" if info is not None else "gearnet run",
+                "source": f"gearnet {__version__}",
+                "model_info": json.dumps(info.to_dict()) if info is not None else "",
+                "meta": json.dumps(self.meta), "writer_host": socket.gethostname(), "writer_pid": os.getpid()}
+
+    def _create_arrays(self, layout: Layout) -> None:
+        channels = layout.channels  # ValueError on a name two channels would share
+        samples = max(MIN_CHUNK, min(MAX_CHUNK, self.block_bytes // (8 * len(channels))))
+        self.buffer = np.empty((len(channels), samples))
+
+        async def create():
+            return await asyncio.gather(*(self.group.create_array(
+                c.name, shape=(0,), dtype="float64", chunks=(samples,), fill_value=np.nan,
+                dimension_names=[DIMENSION], attributes={"units": c.unit, "long_name": long_name(c, self.info)})
+                for c in channels))
+
+        self.arrays = _run(create())  # zarr.AsyncArray, in layout order
+        self.readers = _readers(layout)
+        self.layout = layout
+        _run(self.group.update_attributes({"layout": json.dumps(layout.to_dict()), "chunk_samples": samples}))
+        self._consolidate()
+
+    def _store(self) -> None:
+        """The buffer's samples into the store, from the start of its chunk, every array at once,
+        then the consolidated metadata that make them visible together."""
+        stop, region = self.base + self.filled, slice(self.base, self.base + self.filled)
+
+        async def store():
+            await asyncio.gather(*(a.resize((stop,)) for a in self.arrays))
+            await asyncio.gather(*(a.setitem(region, self.buffer[i, :self.filled]) for i, a in enumerate(self.arrays)))
+
+        _run(store())
+        self._consolidate()
+        self.stored = self.filled
+        self.last_store = clock.monotonic()
+        if self.filled == self.buffer.shape[1]:
+            self.base, self.filled, self.stored = stop, 0, 0
+
+    def _consolidate(self) -> None:
+        with warnings.catch_warnings():  # "not part of the Zarr format 3 specification" (yet)
+            warnings.filterwarnings("ignore", message="Consolidated metadata", category=UserWarning)
+            self.group = _run(zarr_async.consolidate_metadata(self.group.store))
+
+    def _put_older_back(self) -> None:
+        if self.older is not None and not self.path.exists():
+            os.replace(self.older, self.path)
+        self.older = None
+
+
+_loop = None
+_loop_lock = threading.Lock()
+
+
+def _run(coroutine):
+    """Run a coroutine of zarr's asynchronous API to its end, on an event loop of this module's
+    own thread (so that the arrays of a block are written concurrently, also from a caller that
+    runs an event loop itself, such as a notebook)."""
+    global _loop
+    with _loop_lock:
+        if _loop is None:
+            _loop = asyncio.new_event_loop()
+            threading.Thread(target=_loop.run_forever, name="gearnet-zarr", daemon=True).start()
+    return asyncio.run_coroutine_threadsafe(coroutine, _loop).result()
+
+
+def _readers(layout: Layout) -> list:
+    """[(buffer rows, chunk -> (n, k) samples)] covering every channel once, in layout order."""
+    rows = {}
+    for i, c in enumerate(layout.channels):
+        rows.setdefault((c.field, c.key if c.field in ("support_force", "channels") else ""), []).append(i)
+    out = []
+    for (field, key), index in rows.items():
+        span = slice(index[0], index[-1] + 1)
+        if field == "time":
+            out.append((span, lambda r: np.asarray(r.time).reshape(-1, 1)))
+        elif field == "support_force":
+            out.append((span, lambda r, key=key: np.asarray(r.support_force[key]).reshape(len(r.time), -1)))
+        elif field == "channels":
+            out.append((span, lambda r, key=key: np.asarray(r.channels[key]).reshape(-1, 1)))
+        else:
+            out.append((span, lambda r, field=field: np.asarray(getattr(r, field))))
+    return out
+
+
+def _refuse_a_live_writer(path: Path) -> None:
+    """ValueError when `path` is an unfinished store of another process running on this machine."""
+    try:
+        attrs = json.loads((path / "zarr.json").read_text()).get("attributes", {})
+    except (OSError, ValueError):
+        return
+    pid = attrs.get("writer_pid")
+    if (attrs.get("complete") is False and attrs.get("writer_host") == socket.gethostname()
+            and isinstance(pid, int) and pid != os.getpid() and running(pid)):
+        raise ValueError(f"{path} is being written by process {pid}; stop it or write to another path")
+
+
+# --- reading ---------------------------------------------------------------------------------
+
+def read_store(path, channels=None) -> Results:
+    """A store's samples as Results, only the `channels` asked for (names or glob patterns, None:
+    all) read from disk; an incomplete store gives what it holds. meta["complete"] says which."""
+    path = Path(path)
+    if not (path / "zarr.json").is_file():
+        raise FileNotFoundError(f"{path}: not a Zarr store")
+    group = zarr.open_group(LocalStore(path, read_only=True), mode="r")
+    attrs = group.attrs.asdict()
+    meta = json.loads(attrs.get("meta") or "{}")
+    meta["complete"] = bool(attrs.get("complete", False))
+    status = str(attrs.get("status", ""))
+    if not meta["complete"]:
+        status = f"incomplete (the run was killed or is still running; its status was {status!r})"
+    info = ModelInfo.from_dict(json.loads(attrs["model_info"])) if attrs.get("model_info") else None
+    if "layout" not in attrs:  # killed before its first samples
+        return Results(time=np.empty(0), dof_names=[], q=np.empty((0, 0)), v=np.empty((0, 0)),
+                       status=status, meta=meta, info=info)
+    layout = Layout.from_dict(json.loads(attrs["layout"]))
+    chosen = layout.select(channels)
+    arrays = {c.name: group[c.name] for c in chosen}
+    n = min(a.shape[0] for a in arrays.values())  # equal but for a store written by another tool
+    series = {name: a[:n] for name, a in arrays.items()}
+    return layout.assemble(series, status=status, meta=meta, info=info)

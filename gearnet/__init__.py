@@ -1,7 +1,13 @@
 """gearnet: vibration dynamics of geared drivetrains, composed in YAML from reusable parts."""
-from .errors import SpecError, SpecErrors
-from .model import Model, load
-from .results import Results
-
 __version__ = "0.1.0"
-__all__ = ["Model", "Results", "SpecError", "SpecErrors", "load"]
+
+from .errors import SpecError, SpecErrors  # noqa: E402
+from .model import Model, load  # noqa: E402
+from .reader import open_results  # noqa: E402
+from .results import Results  # noqa: E402
+
+# gearnet.open(path, channels=None): an output (.zarr, .npz) back as Results. Not in __all__, so that
+# `from gearnet import *` never shadows the builtin open.
+open = open_results  # noqa: A001
+
+__all__ = ["Model", "Results", "SpecError", "SpecErrors", "load", "open_results"]

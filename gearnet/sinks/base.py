@@ -9,6 +9,10 @@
 untouched; so does a `close()` that fails. Every chunk holds the same channels (DOFs, meshes,
 supports, other channels) as the first one.
 
+One sink shows its output while it is written, by design: the .zarr store (gearnet.sinks.zarr)
+is at its path from `open()` on with `complete: false`, so that a killed run leaves what it
+wrote; it keeps an older file at the path aside until close, and `abort()` puts that back.
+
 A sink class registers itself for its file suffix when it is defined (`suffix = ".rrd"`).
 """
 from __future__ import annotations

@@ -90,6 +90,7 @@ class ZarrSink(Sink):
         building = self.temporary()  # removes the temporaries of dead writers first
         _run(zarr_async.open_group(LocalStore(building), mode="w-", zarr_format=FORMAT,
                                    attributes=self._root_attributes()))
+        _run(zarr_async.consolidate_metadata(LocalStore(building)))  # readers find no array yet, and say nothing
         try:
             if self.path.exists() or self.path.is_symlink():
                 self.older = temporary_path(self.path)

@@ -216,6 +216,10 @@ def test_a_store_killed_before_its_first_samples_reads_as_empty(small, tmp_path)
     sink.open(run.info, run.meta)  # and abandoned, as by a kill
     r = gearnet.open(tmp_path / "run.zarr")
     assert r.meta["complete"] is False and len(r.time) == 0 and r.info == run.info
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        ds = xr.open_zarr(tmp_path / "run.zarr")
+    assert len(ds.variables) == 0 and ds.attrs["complete"] is False
 
 
 def test_an_older_store_is_kept_until_close_and_put_back_on_abort(small, tmp_path):

@@ -10,8 +10,8 @@ Layout (Zarr format 3): one 1-D float64 array per channel of gearnet.sinks.named
 `long_name`, compressed by zarr's default codec (zstd) in chunks of one block (below). The root's
 attributes: `complete` (false until close), `status` ("running", then the run's status: "ok" or
 why it stopped), `model_info` (the ModelInfo as JSON), `meta` (the run's metadata as JSON),
-`layout` (the channels as JSON, written with the first samples), `title`, `source`, and the
-writer's `writer_host` and `writer_pid`. JSON strings, not nested attributes, so that a Dataset
+`layout` (the channels as JSON) and `chunk_samples` (both written with the first samples),
+`title`, `source`, and the writer's `writer_host` and `writer_pid`. JSON strings, not nested attributes, so that a Dataset
 opened by xarray can be written to netCDF as it is.
 
 Format 3, not 2: xarray (2025+, with zarr 3) reads the dimension from format 3's own
@@ -23,10 +23,13 @@ Streaming: the samples of `write()` are copied into a buffer of one block (about
 over all channels, 16 MiB by default) that goes to the store when it is full, aligned with the
 store's chunks, or when `flush_seconds` (10 s) have passed since the last write to the store.
 After each such write the store's metadata are consolidated into its root (one atomic file
-write), so that a reader, xarray included, sees every array at the same length: the samples
-up to the last block written. A run killed part-way (SIGKILL, SIGTERM, an out-of-memory kill)
-leaves at the path a store that says `complete: false, status: running` and holds the samples
-up to its last block, which `gearnet.open` and `xarray.open_zarr` read.
+write; zarr writes every file atomically), so that a reader of the consolidated metadata, as
+zarr, xarray and gearnet.open are by default, sees every array at the same length: the samples
+up to the last block written (a reader of each array's own metadata may see some arrays one
+block longer after a kill in the middle of a block). A run killed part-way (SIGKILL, SIGTERM,
+an out-of-memory kill) leaves at the path a store that says `complete: false, status: running`
+and holds the samples up to its last block, at most `flush_seconds` of computing behind. Files
+reach the operating system, not the disk (no fsync): a power loss can lose more.
 
 The path, unlike other sinks' (written whole at close): at open the store's skeleton is made in
 a temporary directory beside the path (gearnet.files) and moved there; an older file or store at

@@ -86,7 +86,7 @@ class ZarrSink(Sink):
     # --- the contract -----------------------------------------------------------------------
     def open(self, info, meta: dict) -> None:
         self.info, self.meta = info, dict(meta or {})
-        self.layout, self.arrays, self.buffer = None, [], None
+        self.layout, self.arrays, self.buffer, self.same_layout = None, [], None, None
         self.base = self.filled = self.stored = 0  # buffer start, samples in it, of them in the store
         self.last_store = clock.monotonic()
         _refuse_a_live_writer(self.path)
@@ -108,14 +108,19 @@ class ZarrSink(Sink):
     def write(self, chunk: Results) -> None:
         if self.group is None:
             raise ValueError("zarr sink: write() before open() or after close()")
-        layout = Layout.of(chunk)
         n = len(chunk.time)
         if np.shape(chunk.q) != (n, len(chunk.dof_names)) or np.shape(chunk.v) != np.shape(chunk.q):
             raise ValueError("sink: a chunk's time, q and v do not match")
-        if self.layout is None:
-            self._create_arrays(layout)
-        elif layout != self.layout:
-            raise ValueError("sink: a chunk's channels differ from the first chunk's")
+        # Chunks cut from one run share their name lists: the layout is compared only when they do not.
+        same = (id(chunk.dof_names), id(chunk.mesh_names), chunk.mesh_force is None, tuple(chunk.support_force),
+                tuple(chunk.channels), id(chunk.info))
+        if same != self.same_layout:
+            layout = Layout.of(chunk)
+            if self.layout is None:
+                self._create_arrays(layout)
+            elif layout != self.layout:
+                raise ValueError("sink: a chunk's channels differ from the first chunk's")
+            self.same_layout = same
         sources = [(rows, read(chunk)) for rows, read in self.readers]
         done = 0
         while done < n:  # copied now: the chunk's arrays may be reused by the caller

@@ -1,7 +1,7 @@
 """`gearnet run FILE [--t-end T] [--dt DT] [--output-dt DT] [--method M] [-o PATH]
 [--check-step | --no-check-step] [--velocities]`: simulate from the static equilibrium and write
 the results through the sink of the output's suffix (gearnet.sinks: .rrd Rerun recording, .npz
-arrays, .csv and .parquet tables).
+arrays, .csv and .parquet tables, .zarr a Zarr store).
 
 Before integrating with rk4, the step is checked (gearnet.analysis.step_check: a short window at
 dt, dt/2 and dt/4) when that costs at most 15 % of the run; a step whose estimated error
@@ -35,7 +35,8 @@ def add_parser(sub, common):
     s.add_argument("-o", "--output", default=None, metavar="PATH",
                    help=f"results file, its format by suffix: {', '.join(SUFFIXES)} (.rrd: Rerun recording, "
                         f"the default <yaml stem>{DEFAULT_SUFFIX} in the current folder; .npz: arrays; "
-                        f".csv, .parquet: one column per channel, with gearnet[export])")
+                        f".csv, .parquet: one column per channel, with gearnet[export]; .zarr: a chunked store, "
+                        f"streamed, which xarray.open_zarr opens, with gearnet[store])")
     check = s.add_mutually_exclusive_group()
     check.add_argument("--check-step", action="store_true",
                        help="estimate the error of the rk4 step (a short window at dt, dt/2, dt/4), print it and "
@@ -58,7 +59,7 @@ def _output_sink(args):
         options["velocities"] = True
     try:
         sink = sink_for(out, **options)
-    except (ValueError, ImportError) as exc:
+    except (ValueError, ImportError) as exc:  # an unknown suffix; a missing optional dependency
         raise UsageError(f"-o {out}: {exc}") from None
     if not out.parent.is_dir():
         raise UsageError(f"-o {out}: folder {out.parent} does not exist")

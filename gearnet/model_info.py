@@ -7,6 +7,10 @@ round-trippable (`to_dict()` / `from_dict()`): `Results.save` stores it in the .
 Read from the model through duck-typed attributes only (`kind`, `type_name`, `ports`, `stage`,
 `frame`, `axis_angle`, `pitch_radius`, `base_radius`, `radius`, `internal`, `teeth`) and each
 type's `sink` hint (gearnet.components.base.SinkHint), never by component class. Lengths m, angles rad, speeds rad/s, frequencies Hz.
+
+The natural frequencies are the model's modes linearised at the static operating point
+(`model.modes()`), computed once here so that a sink labels spectral peaks with them; the
+rigid-body modes (0 Hz) are counted, not listed, so that "mode k" is numbered as in `gearnet modes`.
 """
 from __future__ import annotations
 
@@ -80,6 +84,10 @@ class ModelInfo:
     run: dict = field(default_factory=dict)  # t_end, dt, output_dt, spectrum_skip (s or None)
     graph_nodes: tuple = ()  # (name, kind) of the component graph, ground included
     graph_edges: tuple = ()  # (body, body, connector, type)
+    natural_frequencies: tuple = ()  # Hz, the non-zero ones of model.modes(), ascending
+    rigid_body_modes: int = 0  # modes at 0 Hz before them: natural_frequencies[i] is mode rigid_body_modes + i + 1
+    natural_frequencies_note: str = ""  # why there are none, when model.modes() failed
+    reference_frequencies: tuple = ()  # names the model's reference section compares (preferred as labels)
 
     # --- lookups ----------------------------------------------------------------------------
     @cached_property
@@ -137,10 +145,13 @@ class ModelInfo:
         edges = tuple((str(a), str(b), str(k), str(d.get("kind", "Connector")))
                       for a, b, k, d in g.edges(keys=True, data=True))
         run = {k: _float_or_none(v) for k, v in dict(spec.run).items()}
+        natural, rigid, note = _natural_frequencies(model)
+        reference = tuple(str(n) for n in ((getattr(spec, "reference", None) or {}).get("frequencies") or {}))
         return cls(name=model.name, file=str(spec.file or ""), bodies=tuple(bodies), dofs=tuple(dofs),
                    connectors=tuple(connectors),
                    characteristic_frequencies={k: float(v) for k, v in model.characteristic_frequencies().items()},
-                   run=run, graph_nodes=nodes, graph_edges=edges)
+                   run=run, graph_nodes=nodes, graph_edges=edges, natural_frequencies=natural,
+                   rigid_body_modes=rigid, natural_frequencies_note=note, reference_frequencies=reference)
 
     # --- JSON -------------------------------------------------------------------------------
     def to_dict(self) -> dict:
@@ -153,6 +164,8 @@ class ModelInfo:
         out["run"] = dict(self.run)
         out["graph_nodes"] = [list(n) for n in self.graph_nodes]
         out["graph_edges"] = [list(e) for e in self.graph_edges]
+        out["natural_frequencies"] = list(self.natural_frequencies)
+        out["reference_frequencies"] = list(self.reference_frequencies)
         return out
 
     @classmethod
@@ -176,7 +189,23 @@ class ModelInfo:
                                                data.get("characteristic_frequencies", {}).items()},
                    run={k: _float_or_none(v) for k, v in data.get("run", {}).items()},
                    graph_nodes=tuple(tuple(n) for n in data.get("graph_nodes", ())),
-                   graph_edges=tuple(tuple(e) for e in data.get("graph_edges", ())))
+                   graph_edges=tuple(tuple(e) for e in data.get("graph_edges", ())),
+                   natural_frequencies=tuple(float(f) for f in data.get("natural_frequencies", ())),
+                   rigid_body_modes=int(data.get("rigid_body_modes", 0)),
+                   natural_frequencies_note=str(data.get("natural_frequencies_note", "")),
+                   reference_frequencies=tuple(str(n) for n in data.get("reference_frequencies", ())))
+
+
+def _natural_frequencies(model) -> tuple:
+    """(non-zero natural frequencies in Hz, number of rigid-body modes, note): empty with a note
+    when the modes cannot be computed (a results file still gets written)."""
+    try:
+        freq = sorted(float(f) for f in model.modes().frequency_hz)
+    except Exception as exc:  # noqa: BLE001 - the run's metadata must not fail on the modal analysis
+        msg = str(exc).splitlines()[0] if str(exc) else ""
+        return (), 0, f"natural frequencies not available ({type(exc).__name__}: {msg})"
+    rigid = sum(1 for f in freq if not f > 0)
+    return tuple(f for f in freq if f > 0), rigid, ""
 
 
 def _plain(d: dict) -> dict:

@@ -1,39 +1,51 @@
-"""Amplitude spectra of simulated signals, their peaks, and peak labels from characteristic
-frequencies (shaft, mesh, bearing frequencies and their combinations).
+"""Amplitude spectra of simulated signals (periodogram, or Welch where the window allows), their
+peaks, the band to show and the dB scale; peak labels come from gearnet.analysis.peak_labels.
 
 Typical use::
 
     f, a = amplitude_spectrum(x, dt, skip=0.5)
     peaks = label_peaks(find_peaks(f, a), {"m12.mesh": 163.7, "b1.vc": 17.17},
                         resolution_hz=f[1] - f[0])
-    print(peak_table_markdown(peaks))
+    print(peak_table_markdown(peaks, resolution_hz=f[1] - f[0]))
+
+    spec, peaks = spectrum_peaks(x, dt, LabelCandidates.for_model(results.info))  # what the
+    # report and the recording both show: one spectrum, one peak list, one labelling
 
 Conventions: one-sided AMPLITUDE spectrum (a sine of amplitude A shows a peak of height A, not
 A/sqrt(2) nor A^2/2), frequencies in Hz, amplitude in the unit of the signal.
+
+Which spectrum (`analysed_spectrum`): Welch's average (scipy.signal.welch, Hann segments, 50 %
+overlap, each segment linearly detrended) when the window holds at least MIN_WELCH_SEGMENTS
+segments long enough to separate the lines that matter, else the periodogram of the whole
+linearly detrended window (one Hann segment). The lines that matter are the label candidates'
+base lines (characteristic and natural frequencies) and 0 Hz; two adjacent lines are separated
+when they are two bins apart (the Hann main-lobe half-width); pairs closer than two bins of the
+whole window cannot be separated by any segment and set no requirement. Welch's power spectrum
+is scaled to amplitude: a = sqrt(2 P) ("spectrum" scaling, P the mean square per bin), so a
+sine of amplitude A still shows A; the averaging lowers the scatter of the broadband floor, not
+the lines.
 """
 from __future__ import annotations
 
-import dataclasses
-import itertools
 import math
 from dataclasses import dataclass
 
 import numpy as np
 import scipy.signal
 
+from .peak_labels import (LabelCandidates, Peak, format_hz, label_peaks, label_set,  # noqa: F401 - re-exported
+                          peak_label_text)
+
 MIN_SAMPLES = 8  # after the skip; fewer cannot give a spectrum with interpolable peaks
 
 _DETRENDS = {"mean": "constant", "constant": "constant", "linear": "linear",
              None: None, "none": None}
 _REFINES = ("log-parabola", "hann", None)
-
-
-@dataclass(frozen=True)
-class Peak:
-    frequency_hz: float
-    amplitude: float
-    label: str | None = None
-    combination: list | None = None  # [(n, name), (m, name)], signed integer orders, label order
+MERGE_BINS = 2  # local maxima this close (the Hann main-lobe half-width) are one peak
+MIN_WELCH_SEGMENTS = 4
+SEPARATION_BINS = 2  # two lines are told apart when this many bins apart (Hann)
+PEAK_MIN_RELATIVE = 1e-3  # peak prominence floor, relative to the largest (theta's wander is 100x the rest)
+BAND_MESH_MULTIPLE = 3  # the band with content: up to this many times the highest mesh frequency
 
 
 # --------------------------------------------------------------------------------------------
@@ -111,12 +123,14 @@ def _hann_kernel(d):
 
 
 def find_peaks(freq, amp, max_peaks=20, min_relative_height=0.01, min_separation_hz=None,
-               *, refine="log-parabola"):
+               *, refine="log-parabola", merge_bins=MERGE_BINS):
     """The largest local maxima of an amplitude spectrum, sorted by amplitude (largest first).
 
     Candidates are scipy.signal.find_peaks maxima with a prominence of at least
-    min_relative_height times the largest amplitude above 0 Hz (the 0 Hz bin is never a peak);
-    min_separation_hz, if given, keeps only the highest of maxima closer than that.
+    min_relative_height times the largest amplitude above 0 Hz (the 0 Hz bin is never a peak).
+    Maxima within merge_bins bins of a higher one are the same peak (default 2, the Hann
+    main-lobe half-width: one line cannot show two resolved maxima closer than that) and are
+    dropped; min_separation_hz, if given, keeps only the highest of maxima closer than that.
 
     refine (the spectrum is assumed to come from a Hann window, amplitude_spectrum's default):
       "log-parabola" (default): the peak's offset d from its bin (|d| <= 0.5 bin) from the
@@ -152,10 +166,13 @@ def find_peaks(freq, amp, max_peaks=20, min_relative_height=0.01, min_separation
     if refine not in _REFINES:
         raise ValueError(f"find_peaks: refine must be 'log-parabola', 'hann' or None, got "
                          f"{refine!r}")
-    kwargs = {}
+    if isinstance(merge_bins, bool) or not isinstance(merge_bins, (int, np.integer)) or merge_bins < 0:
+        raise ValueError(f"find_peaks: merge_bins must be an integer >= 0, got {merge_bins!r}")
+    distance = int(merge_bins) + 1
     if min_separation_hz is not None:
         sep = _positive_finite(min_separation_hz, "min_separation_hz", "find_peaks")
-        kwargs["distance"] = max(1, math.ceil(sep / df - 1e-9))
+        distance = max(distance, math.ceil(sep / df - 1e-9))
+    kwargs = {"distance": distance} if distance > 1 else {}
 
     above0 = amp[freq > 0]
     ref = above0.max() if above0.size else 0.0
@@ -186,122 +203,117 @@ def find_peaks(freq, amp, max_peaks=20, min_relative_height=0.01, min_separation
 
 
 # --------------------------------------------------------------------------------------------
-# labels
+# the analysed spectrum: periodogram or Welch, one for the report and the recording
 # --------------------------------------------------------------------------------------------
 
-def label_peaks(peaks, characteristic, max_order=5, max_terms=2, tolerance_hz=None,
-                resolution_hz=None):
-    """Label each peak with the simplest combination of characteristic frequencies.
+@dataclass(frozen=True)
+class Spectrum:
+    freq_hz: np.ndarray
+    amplitude: np.ndarray
+    resolution_hz: float  # the bin width
+    segments: int  # 1: the periodogram of the whole window
+    segment_s: float  # the length of a segment (the whole window for the periodogram)
 
-    characteristic: name -> frequency in Hz (the sign is dropped; 0 Hz entries are ignored;
-    of names with equal frequencies, e.g. two bodies on one shaft, only the first is used).
-    Candidates: n1 f_1 + n2 f_2 + ... with up to max_terms distinct names, integer orders
-    1 <= |n_i| <= max_order and a positive sum (single terms n f_a, n >= 1, included).
-    A peak matches a candidate within the tolerance: tolerance_hz if given, else the larger of
-    1.5 * resolution_hz and 0.5 % of the peak frequency (only the 0.5 % if resolution_hz is
-    None as well). Among matches the fewest terms win, then the lowest total order sum |n_i|,
-    then the smallest error, then the earlier names.
-
-    Returns new Peaks (the inputs are not modified) with label such as
-    "2 f_m12.mesh + f_b1.vc" (positive terms first, larger contribution first) and combination
-    [(2, "m12.mesh"), (1, "b1.vc")]; peaks that match nothing get label = combination = None.
-    The candidate count grows as (names choose max_terms) * (2 max_order)^max_terms.
-    """
-    if isinstance(max_order, bool) or not isinstance(max_order, (int, np.integer)) \
-            or max_order < 1:
-        raise ValueError(f"label_peaks: max_order must be an integer >= 1, got {max_order!r}")
-    if isinstance(max_terms, bool) or not isinstance(max_terms, (int, np.integer)) \
-            or max_terms < 1:
-        raise ValueError(f"label_peaks: max_terms must be an integer >= 1, got {max_terms!r}")
-    if tolerance_hz is not None:
-        tolerance_hz = _positive_finite(tolerance_hz, "tolerance_hz", "label_peaks")
-    if resolution_hz is not None:
-        resolution_hz = _positive_finite(resolution_hz, "resolution_hz", "label_peaks")
-
-    names, freqs = [], []
-    for name, f in characteristic.items():
-        f = abs(_finite(f, f"characteristic[{name!r}]", "label_peaks"))
-        if f == 0.0:
-            continue
-        if any(abs(f - g) <= 1e-9 * max(f, g) for g in freqs):
-            continue  # same frequency as an earlier name
-        names.append(str(name))
-        freqs.append(f)
-    freqs = np.asarray(freqs)
-
-    cand = _candidates(freqs, max_order, min(max_terms, len(names)))
-    out = []
-    for p in peaks:
-        fp = float(p.frequency_hz)
-        if tolerance_hz is not None:
-            tol = tolerance_hz
-        else:
-            tol = 0.005 * abs(fp)
-            if resolution_hz is not None:
-                tol = max(tol, 1.5 * resolution_hz)
-        best = None
-        for nterm, order, cf, combos, coefs in cand:  # in increasing (terms, order)
-            err = np.abs(cf - fp)
-            hit = np.flatnonzero(err <= tol)
-            if hit.size:
-                k = hit[np.argmin(err[hit])]  # first of equal errors: earlier names
-                best = (combos[k], coefs[k])
-                break
-        if best is None:
-            out.append(dataclasses.replace(p, label=None, combination=None))
-            continue
-        terms = [(int(n), int(i)) for n, i in zip(best[1], best[0])]
-        terms.sort(key=lambda t: (t[0] < 0, -abs(t[0]) * freqs[t[1]]))
-        combination = [(n, names[i]) for n, i in terms]
-        out.append(dataclasses.replace(p, label=_format_label(combination),
-                                       combination=combination))
-    return out
+    @property
+    def method(self) -> str:
+        if self.segments == 1:
+            return f"periodogram: one Hann window of {self.segment_s:.4g} s, linear detrend"
+        return (f"Welch: {self.segments} Hann segments of {self.segment_s:.4g} s, 50 % overlap, "
+                f"linear detrend per segment")
 
 
-def _candidates(freqs, max_order, max_terms):
-    """Candidate groups (nterm, order, freq, name indices, orders), in increasing
-    (nterm, order); within a group, in name order."""
-    groups = []
-    nz = [n for n in range(-max_order, max_order + 1) if n != 0]
-    for t in range(1, max_terms + 1):
-        combos = np.array(list(itertools.combinations(range(freqs.size), t)), dtype=int)
-        coefs = np.array(list(itertools.product(nz, repeat=t)), dtype=int)
-        # all (combo, coef) pairs, combo-major
-        cf = (freqs[combos] @ coefs.T).ravel()  # (ncombo * ncoef,)
-        cc = np.repeat(combos, len(coefs), axis=0)
-        kk = np.tile(coefs, (len(combos), 1))
-        keep = cf > 0
-        cf, cc, kk = cf[keep], cc[keep], kk[keep]
-        tot = np.abs(kk).sum(axis=1)
-        for order in range(t, t * max_order + 1):
-            sel = tot == order
-            if sel.any():
-                groups.append((t, order, cf[sel], cc[sel], kk[sel]))
-    return groups
+def welch_amplitude_spectrum(x, dt, nperseg):
+    """Welch's averaged spectrum as amplitude (module docstring): Hann segments of nperseg
+    samples, 50 % overlap, each linearly detrended; returns (freq_hz, amplitude, segments)."""
+    x = np.asarray(x, dtype=float)
+    nperseg = int(nperseg)
+    if not 8 <= nperseg <= x.size:
+        raise ValueError(f"welch_amplitude_spectrum: nperseg must be in [8, {x.size}], got {nperseg}")
+    noverlap = nperseg // 2
+    f, p = scipy.signal.welch(x, fs=1.0 / dt, window="hann", nperseg=nperseg, noverlap=noverlap,
+                              detrend="linear", scaling="spectrum", return_onesided=True)
+    amp = np.sqrt(2.0 * p)
+    amp[0] = math.sqrt(p[0])  # 0 Hz (and an even Nyquist) are not folded
+    if nperseg % 2 == 0:
+        amp[-1] = math.sqrt(p[-1])
+    return f, amp, 1 + (x.size - nperseg) // (nperseg - noverlap)
 
 
-def _format_label(combination):
-    parts = []
-    for j, (n, name) in enumerate(combination):
-        mag = abs(n)
-        term = f"f_{name}" if mag == 1 else f"{mag} f_{name}"
-        if j == 0:
-            parts.append(term if n > 0 else f"-{term}")
-        else:
-            parts.append(("+ " if n > 0 else "- ") + term)
-    return " ".join(parts)
+def welch_segment(n, dt, lines_hz=(), min_segments=MIN_WELCH_SEGMENTS) -> int:
+    """Samples per segment: the shortest that separates the lines (module docstring) if the
+    window holds min_segments of them with 50 % overlap, else n (one segment: the periodogram)."""
+    full_df = 1.0 / (n * dt)
+    nyquist = 0.5 / dt
+    lines = sorted({0.0, *(abs(float(f)) for f in lines_hz if 0 < abs(float(f)) <= nyquist)})
+    gaps = [b - a for a, b in zip(lines, lines[1:]) if b - a >= SEPARATION_BINS * full_df]
+    if not gaps:
+        return n
+    nperseg = math.ceil(SEPARATION_BINS / (min(gaps) * dt))
+    if nperseg < 8 or 1 + (n - nperseg) // max(1, nperseg - nperseg // 2) < min_segments:
+        return n
+    return nperseg
+
+
+def analysed_spectrum(x, dt, lines_hz=()) -> Spectrum:
+    """The spectrum the peaks are read from: Welch where the window allows, else the periodogram
+    of the linearly detrended window (module docstring). x: the analysed window only."""
+    x = np.asarray(x, dtype=float)
+    n = x.size
+    nperseg = welch_segment(n, dt, lines_hz) if n >= MIN_SAMPLES else n
+    if nperseg >= n:
+        f, a = amplitude_spectrum(x, dt, 0.0, detrend="linear")
+        return Spectrum(f, a, float(f[1] - f[0]), 1, n * dt)
+    if not np.all(np.isfinite(x)):
+        raise ValueError("amplitude_spectrum: x contains NaN or inf after the skip")
+    f, a, segments = welch_amplitude_spectrum(x, dt, nperseg)
+    return Spectrum(f, a, float(f[1] - f[0]), segments, nperseg * dt)
+
+
+def spectrum_peaks(x, dt, candidates, max_peaks, min_relative_height=PEAK_MIN_RELATIVE):
+    """(Spectrum, labelled peaks, largest first): the analysed spectrum of the window x, its
+    peaks and their labels from `candidates` (a LabelCandidates) within one bin."""
+    spec = analysed_spectrum(x, dt, candidates.lines_hz)
+    try:
+        found = find_peaks(spec.freq_hz, spec.amplitude, max_peaks=max_peaks,
+                           min_relative_height=min_relative_height)
+    except ValueError:  # fewer than 3 bins, a flat spectrum
+        found = []
+    return spec, candidates.label(found, resolution_hz=spec.resolution_hz)
+
+
+def band_limit_hz(characteristic, nyquist_hz) -> float:
+    """The band with content: BAND_MESH_MULTIPLE times the highest mesh frequency ("<mesh>.mesh"),
+    else times the highest characteristic frequency, at most the Nyquist frequency."""
+    mesh = [abs(float(f)) for n, f in characteristic.items() if str(n).endswith(".mesh")]
+    top = max(mesh or [abs(float(f)) for f in characteristic.values()] or [0.0])
+    return float(min(nyquist_hz, BAND_MESH_MULTIPLE * top)) if top > 0 else float(nyquist_hz)
+
+
+def amplitude_db(amp, reference, floor_db=0.0):
+    """20 log10(amp / reference), no lower than floor_db (amplitudes below the reference times
+    10^(floor_db/20) show at the floor, so that bars start at the floor, not at -inf)."""
+    amp = np.asarray(amp, dtype=float)
+    with np.errstate(divide="ignore"):
+        db = 20.0 * np.log10(np.maximum(amp, 0.0) / float(reference))
+    return np.maximum(db, floor_db)
 
 
 # --------------------------------------------------------------------------------------------
 # display
 # --------------------------------------------------------------------------------------------
 
-def peak_table_markdown(peaks):
-    """Markdown table of peaks: frequency (Hz), amplitude, label (blank when unlabelled)."""
-    lines = ["| frequency (Hz) | amplitude | label |", "|---:|---:|:---|"]
+def peak_table_markdown(peaks, resolution_hz=None, unit=None):
+    """Markdown table of peaks: frequency (Hz), amplitude, label. With resolution_hz the
+    frequencies are printed to it and amplitudes to 3 digits; a labelled peak without a candidate
+    reads "unexplained" (a peak never labelled: blank)."""
+    amp_head = "amplitude" if unit is None else f"amplitude ({unit})"
+    lines = [f"| frequency (Hz) | {amp_head} | label |", "|---:|---:|:---|"]
     for p in peaks:
-        label = "" if p.label is None else str(p.label).replace("|", "\\|")
-        lines.append(f"| {p.frequency_hz:.6g} | {p.amplitude:.4g} | {label} |")
+        label = peak_label_text(p).replace("|", "\\|")
+        if resolution_hz is None:
+            lines.append(f"| {p.frequency_hz:.6g} | {p.amplitude:.4g} | {label} |")
+        else:
+            lines.append(f"| {format_hz(p.frequency_hz, resolution_hz)} | {p.amplitude:.3g} | {label} |")
     return "\n".join(lines)
 
 

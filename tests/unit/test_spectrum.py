@@ -132,10 +132,12 @@ def test_label_preferences_and_tolerance():
     out = label_peaks([Peak(11.0, 1.0)], {"a": 10.0, "b": 21.0, "c": 11.05},
                       resolution_hz=0.1)
     assert out[0].label == "f_c"
-    # default tolerance: max(1.5 resolution, 0.5 % of f)
-    assert label_peaks([Peak(10.14, 1.0)], {"a": 10.0}, resolution_hz=0.1)[0].label == "f_a"
+    # default tolerance: one bin (resolution_hz), never a share of the frequency (issue 8: the
+    # old max(1.5 bins, 0.5 %) named nearly any peak)
+    assert label_peaks([Peak(10.09, 1.0)], {"a": 10.0}, resolution_hz=0.1)[0].label == "f_a"
+    assert label_peaks([Peak(10.14, 1.0)], {"a": 10.0}, resolution_hz=0.1)[0].label is None
     assert label_peaks([Peak(10.16, 1.0)], {"a": 10.0}, resolution_hz=0.1)[0].label is None
-    assert label_peaks([Peak(1004.9, 1.0)], {"a": 1000.0}, resolution_hz=0.1)[0].label == "f_a"
+    assert label_peaks([Peak(1004.9, 1.0)], {"a": 1000.0}, resolution_hz=0.1)[0].kind == "unexplained"
     assert label_peaks([Peak(10.16, 1.0)], {"a": 10.0}, tolerance_hz=0.2)[0].label == "f_a"
     # max_order and max_terms
     assert label_peaks([Peak(60.0, 1.0)], {"a": 10.0}, max_order=5)[0].label is None
@@ -151,9 +153,10 @@ def test_label_drivetrain_names():
     out = label_peaks([Peak(f_pk, 0.1), sideband], ch, resolution_hz=0.01)
     assert out[0].label == "2 f_m12.mesh + f_b1.vc"
     assert out[0].combination == [(2, "m12.mesh"), (1, "b1.vc")]
-    # the default 0.5 % (0.82 Hz here) exceeds the carrier frequency: the sideband is
-    # taken for the mesh line; a tight tolerance resolves it
-    assert out[1].label == "f_m12.mesh"
+    # one bin (0.01 Hz) tells the carrier sideband from the mesh line (the old 0.5 %, 0.82 Hz
+    # here, took it for the mesh line); a tolerance wider than the carrier frequency does not
+    assert out[1].label == "f_m12.mesh + f_stage1.carrier.shaft"
+    assert label_peaks([sideband], ch, tolerance_hz=0.5)[0].label == "f_m12.mesh"
     out = label_peaks([sideband], ch, tolerance_hz=0.01)
     assert out[0].label == "f_m12.mesh + f_stage1.carrier.shaft"
 

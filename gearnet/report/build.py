@@ -6,11 +6,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..analysis.peak_labels import LabelCandidates
 from ..analysis.window import startup_skip
+from ..model_info import ModelInfo
 from .findings import (Finding, check_low_band, check_stage_order, check_torsion_dominates,
                        check_vc_presence)
 from .frequencies import _frequency_rows, _total_ratio, label_set
-from .peaks import MAX_PEAKS, peak_rows
+from .peaks import MAX_PEAKS, UNRESOLVED_BINS, peak_rows
 from .render import render_text
 from .signals import HIGHPASS_HZ, HIGHPASS_ORDER, Signals
 
@@ -25,6 +27,8 @@ class Report:
     frequencies: list
     total_ratio: dict | None
     labels: list  # [{"name", "hz", "also"}]
+    natural: list  # [{"name", "hz"}]: the natural frequencies, label candidates of their own
+    candidate_sets: list  # the label candidate sets, one line each
     peaks: list  # [{"channel", "body", "dof", "unit", "peaks": [{"frequency_hz", "amplitude_m", "label"}]}]
     findings: list  # [Finding]
     notes: list = field(default_factory=list)
@@ -36,6 +40,7 @@ class Report:
         return _jsonable({
             "model": self.model, "source": self.source, "window": self.window,
             "frequencies": self.frequencies, "total_ratio": self.total_ratio, "labels": self.labels,
+            "natural": self.natural, "candidate_sets": self.candidate_sets,
             "peaks": self.peaks, "findings": [f.to_dict() for f in self.findings], "notes": self.notes})
 
     def to_text(self) -> str:
@@ -102,15 +107,13 @@ def build_report(model, results, skip=None, max_peaks=MAX_PEAKS) -> Report:
     freq_rows = _frequency_rows(model, freqs, cf)
     ratio = _total_ratio(model, freqs, cf)
 
-    # 2. peaks
+    # 2. peaks: the recording's candidates (characteristic and natural frequencies, mesh sidebands)
+    info = ModelInfo.from_model(model)
+    if info.natural_frequencies_note:
+        notes.append(info.natural_frequencies_note)
+    candidates = LabelCandidates.for_model(info, unresolved_bins=UNRESOLVED_BINS)
     labels = label_set(cf, preferred=list(freqs))
-    label_map = {n: f for n, f, _ in labels}
-    try:  # natural frequencies at the static operating point, to mark resonances
-        modes = [float(f) for f in model.modes().frequency_hz if f > 0]
-    except Exception as exc:  # noqa: BLE001 - a report without them is still a report
-        modes = []
-        notes.append(f"natural frequencies not available ({type(exc).__name__}: {exc})")
-    peaks = peak_rows(sig, bodies, label_map, modes, max_peaks)
+    peaks = peak_rows(sig, bodies, candidates, max_peaks)
 
     # 3. findings
     findings = []
@@ -130,9 +133,13 @@ def build_report(model, results, skip=None, max_peaks=MAX_PEAKS) -> Report:
     window = {"t_start": sig.t0, "t_end": sig.t1, "skip": skip, "skip_source": skip_source, "dt": sig.dt,
               "df": sig.df, "n_samples": sig.n, "status": status, "max_peaks": max_peaks,
               "highpass_hz": HIGHPASS_HZ, "highpass": f"zero-phase Butterworth order {HIGHPASS_ORDER}",
-              "spectrum": "Hann, one-sided amplitude, linear detrend"}
+              "spectrum": "Hann, one-sided amplitude, linear detrend",
+              "peak_spectrum": peaks[0]["method"] if peaks else None,
+              "peak_df": peaks[0]["df"] if peaks else None}
     return Report(model=model.name, source=str(ref.get("source", "")), window=window, frequencies=freq_rows,
                   total_ratio=ratio, labels=[{"name": n, "hz": f, "also": also} for n, f, also in labels],
+                  natural=[{"name": n, "hz": f} for n, f in candidates.natural.items()],
+                  candidate_sets=candidates.sets(),
                   peaks=peaks, findings=findings, notes=notes)
 
 

@@ -1,33 +1,12 @@
-"""Characteristic frequencies against the paper's: the rows, the total ratio and the label set."""
+"""Characteristic frequencies against the paper's: the rows, the total ratio and the label set
+(gearnet.analysis.peak_labels.label_set, the one the recording labels with too)."""
 from __future__ import annotations
 
 import math
 
+from ..analysis.peak_labels import label_set  # noqa: F401 - part of gearnet.report
+
 INCONSISTENT = 0.05  # a paper's value off its own z * f by more than this is flagged
-
-
-def label_set(characteristic, preferred=()):
-    """One name per distinct frequency: [(name, Hz, [other names])], in the order of
-    `characteristic`; the name is the first of `preferred` in the group, else the group's first.
-    Frequencies within 1e-6 (relative) are one; ~0 Hz entries (a fixed ring) are dropped."""
-    items = [(n, abs(float(f))) for n, f in characteristic.items()]
-    top = max((f for _, f in items), default=0.0)
-    groups = []
-    for n, f in items:
-        if f <= 1e-9 * top:
-            continue
-        for g in groups:
-            if abs(g[1] - f) <= 1e-6 * max(g[1], f):
-                g[2].append(n)
-                break
-        else:
-            groups.append([n, f, [n]])
-    preferred = list(preferred)
-    out = []
-    for _, f, members in groups:
-        name = next((p for p in preferred if p in members), members[0])
-        out.append((name, f, [m for m in members if m != name]))
-    return out
 
 
 def _mesh_gears(model, mesh_name, cf):

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import textwrap
 
+from ..analysis.peak_labels import UNEXPLAINED, UNRESOLVED, LabelCandidates, format_hz
 from .findings import UM
 from .peaks import UNRESOLVED_BINS
 from .text import table
@@ -40,29 +41,32 @@ def render_text(report) -> str:
         out.append(_wrap(txt, "", "  "))
     out.append("")
 
+    df = w.get("peak_df") or w["df"]
     out.append(_wrap(f"2. Largest spectral peaks, {w['max_peaks']} per DOF (amplitudes in um; theta as r_b*theta, "
-                     f"the displacement at the base circle, comparable with x, y, z; spectra of the linearly "
-                     f"detrended window, Hann)", "", "   "))
-    out.append("   labels: integer combinations (up to 2 terms, order <= 5) of these frequencies, "
-               "tolerance max(1.5 bins, 0.5 %):")
+                     f"the displacement at the base circle, comparable with x, y, z; "
+                     f"{w.get('peak_spectrum') or 'Hann, linear detrend'}; the same spectrum, peaks and labels "
+                     f"as the recording's)", "", "   "))
+    out.append(_wrap(f"labels: {LabelCandidates({}).rules(df)}, from these candidate sets: "
+                     + "; ".join(report.candidate_sets), "   ", "   "))
     out.append(_indent(table(["label f_<name>", "Hz", "same frequency as"],
                               [[l["name"], f"{l['hz']:.4f}", _short(l["also"], 2)] for l in report.labels], "lrl")))
+    if report.natural:
+        out.append(_wrap("natural frequencies (linearised at the static point, numbered as in gearnet modes): "
+                         + ", ".join(f"{n['name'].split(' (')[0]} {n['hz']:.2f}" for n in report.natural) + " Hz",
+                         "   ", "   "))
     rows = []
     for ch in report.peaks:
+        res = ch.get("df") or df
         for i, p in enumerate(ch["peaks"]):
-            label = p["label"] or (f"(below {UNRESOLVED_BINS} bins: not resolved)" if p.get("unresolved") else "?")
-            m = p.get("mode_hz")
-            if m is not None and p["label"] and abs(m - p["frequency_hz"]) < p["label_error_hz"]:
-                label = f"resonance? (label {p['label_error_hz']:.2f} Hz off: {p['label']})"
-            rows.append([ch["channel"] if i == 0 else "", f"{p['frequency_hz']:.2f}",
-                         f"{p['amplitude_m'] * UM:.3g}", "" if p.get("mode_hz") is None else f"{p['mode_hz']:.2f}",
-                         label])
+            label = p["label"] or (f"(below {UNRESOLVED_BINS} bins: {UNRESOLVED})" if p.get("unresolved")
+                                   else UNEXPLAINED)
+            if p["label"] and p.get("alternatives"):
+                label += f" (or {', '.join(p['alternatives'])})"
+            rows.append([ch["channel"] if i == 0 else "", format_hz(p["frequency_hz"], res),
+                         f"{p['amplitude_m'] * UM:.3g}", label])
         if not ch["peaks"]:
-            rows.append([ch["channel"], "-", "-", "", "no peaks"])
-    out.append(_indent(table(["DOF", "f (Hz)", "amp (um)", "mode (Hz)", "label"], rows, "lrrrl")))
-    out.append(_wrap("mode: a natural frequency of the model (linearised at the static point) within the label "
-                     "tolerance; 'resonance?' where it is closer to the peak than the label's combination",
-                     "   ", "   "))
+            rows.append([ch["channel"], "-", "-", "no peaks"])
+    out.append(_indent(table(["DOF", "f (Hz)", "amp (um)", "label"], rows, "lrrl")))
     out.append("")
 
     out.append("3. The paper's findings")

@@ -7,8 +7,10 @@ import numpy as np
 import scipy.signal
 
 from ..analysis.spectrum import amplitude_spectrum
+from ..analysis.vibration import VIBRATION_CUTOFF_HZ
+from ..analysis.window import first_sample
 
-HIGHPASS_HZ = 5.0  # "vibration" = above this
+HIGHPASS_HZ = VIBRATION_CUTOFF_HZ  # "vibration" = above this (the recording's vibration views too)
 HIGHPASS_ORDER = 4
 LATERAL = ("x", "y")
 
@@ -28,7 +30,7 @@ class Signals:
         if not self.dt > 0 or not np.allclose(np.diff(t), self.dt, rtol=1e-6, atol=1e-12):
             raise ValueError("report: the results' time axis must be uniformly spaced")
         self.skip = float(skip)
-        self.i0 = max(0, math.ceil(self.skip / self.dt - 1e-9))
+        self.i0 = first_sample(t, self.skip)  # the recording's window too
         if t.size - self.i0 < 16:
             raise ValueError(f"report: skipping {self.skip:g} s of a {t[-1] - t[0]:g} s run "
                              f"leaves {t.size - self.i0} samples")

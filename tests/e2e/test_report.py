@@ -97,8 +97,19 @@ def test_peaks_of_every_stage_body(ren, report):
         assert amps == sorted(amps, reverse=True) and amps[0] > 0
         for p in c["peaks"]:
             assert p["unresolved"] == (p["frequency_hz"] < 2 * report.window["df"])
-    labelled = [p for c in report.peaks for p in c["peaks"] if p["label"]]
-    assert len(labelled) > 0.8 * sum(not p["unresolved"] for c in report.peaks for p in c["peaks"])
+    # issue 8: honest labels. Every label's candidate lies within one bin of its peak; a peak with
+    # none is "unexplained" (the old rule, 20 frequencies combined two at a time within 0.5 %,
+    # labelled over 80 % of the peaks, and wrongly); the first torsional mode is named as such.
+    df = report.window["peak_df"]
+    for c in report.peaks:
+        for p in c["peaks"]:
+            if p["label"]:
+                assert abs(p["label_error_hz"]) <= df * (1 + 1e-9), p
+            else:
+                assert p["kind"] in ("unexplained", "unresolved"), p
+    torsion = next(c for c in report.peaks if c["body"] == "gear4" and c["dof"] == "theta")
+    assert torsion["peaks"][0]["label"] == "mode 2 (2.35 Hz)" and torsion["peaks"][0]["kind"] == "mode"
+    assert "3 f_gear1_bearing.cage" not in report.to_text()
     # the planetary mesh is seen in the planets' tangential spectra, under one name
     y = next(c for c in report.peaks if c["body"] == "stage1.planet1" and c["dof"] == "y")
     assert any(p["label"] == "f_stage1.sun_planet1.mesh" and abs(p["frequency_hz"] - 34.85) < 0.7

@@ -1,8 +1,9 @@
 """Rerun recording of a run (gearnet.sinks.rrd): written atomically, read back with
 rerun.chunk.RrdReader, and (when a software Vulkan driver is installed) opened in the real viewer.
 
-The DOF series must come back bit for bit equal to results.q times the display factor of the
-unit in the series name (the same float64 multiplication); times as integer nanoseconds.
+The DOF series must come back bit for bit equal to their vibration and mean motion
+(gearnet.analysis.vibration.split_motion of results.q) times the display factor of the unit in the
+series name (the same float64 multiplication); times as integer nanoseconds.
 """
 from __future__ import annotations
 
@@ -19,6 +20,7 @@ import pytest
 from rerun.chunk import RrdReader
 
 import gearnet
+from gearnet.analysis.vibration import split_motion
 from gearnet.sinks.rrd import recording as rrd_recording
 from gearnet.sinks.rrd import unit_factor, write_recording
 
@@ -90,9 +92,14 @@ def _short(name, stage):
     return name[len(stage) + 1:] if stage and name.startswith(stage + ".") else name
 
 
-def _body_entity(m, body):
+def _body_entity(m, body, part="vibration", kind="translation"):
     stage = m.spec.bodies[body].stage
-    return f"/dofs/{stage or 'shafts'}/{_short(body, stage)}"
+    return f"/{part}/{stage or 'shafts'}/{_short(body, stage)}/{kind}"
+
+
+def _kinds(r, body):
+    dofs = [n.rsplit(".", 1)[1] for n in r.dof_names if n.rsplit(".", 1)[0] == body]
+    return [k for k, types in (("translation", "xyz"), ("rotation", ("theta",))) if any(d in types for d in dofs)]
 
 
 def _spectrum_bodies(m):
@@ -136,8 +143,8 @@ def test_entity_paths(run, store):
     paths = set(store.schema().entity_paths())
     expected = {"/info", "/graph"}
     bodies = {name.rsplit(".", 1)[0] for name in r.dof_names}
-    expected |= {_body_entity(m, b) for b in bodies}
-    assert len({_body_entity(m, b) for b in bodies}) == len(bodies)  # one entity per body
+    for b in bodies:  # translations and rotations apart, each as vibration and mean motion
+        expected |= {_body_entity(m, b, part, kind) for kind in _kinds(r, b) for part in ("vibration", "mean_motion")}
     for name in r.mesh_names:
         stage = m.spec.bodies[m.spec.connectors[name].gear_i].stage
         expected |= {f"/meshes/{kind}/{stage or 'parallel'}/{_short(name, stage)}" for kind in ("force", "dte")}
@@ -146,18 +153,24 @@ def test_entity_paths(run, store):
     for body in _spectrum_bodies(m):
         stage = m.spec.bodies[body].stage
         base = f"/{stage or 'shafts'}/{_short(body, stage)}"
-        expected |= {f"/spectra{base}/{d}" for d in ("x", "y", "theta", "peaks")}
-        expected |= {f"/orbits{base}/path", f"/orbits{base}/now", f"/schematic{base}", f"/schematic{base}/mark"}
+        expected |= {f"/spectra{base}/{d}{v}" for d in ("x", "y", "theta") for v in ("", "_db", "_db_full")}
+        expected |= {f"/spectra{base}/peaks"}
+        expected |= {f"/orbits{base}/path", f"/orbits{base}/now", f"/orbits{base}/scale", f"/schematic{base}",
+                     f"/schematic{base}/mark"}
     for name, con in m.spec.connectors.items():
         if type(con).__name__ == "Shaft":
-            expected |= {f"/spectra/shaft_torques/{name}/torque", f"/spectra/shaft_torques/{name}/peaks"}
+            expected |= {f"/spectra/shaft_torques/{name}/torque", f"/spectra/shaft_torques/{name}/torque_db"}
+    expected.add("/spectra/shaft_torques/peaks")
     for st in m.spec.stages.values():
         expected |= {f"/schematic/{st.name}/{_short(st.ring, st.name)}",
                      f"/schematic/{st.name}/{_short(st.carrier, st.name)}/mark"}
     missing = expected - paths
     assert not missing, sorted(missing)
     supports = [p for p in paths if p.startswith("/supports/")]
-    assert len(supports) == len(r.support_force)
+    # forces and torques of one connector never share an entity (nor an axis)
+    assert len(supports) == sum(any(d != "theta" for d in r.support_dofs[n]) + ("theta" in r.support_dofs[n])
+                                for n in r.support_force)
+    assert all(p.endswith(("/force", "/torque")) for p in supports)
 
 
 def test_dof_values_bit_equal(run, store):
@@ -165,18 +178,31 @@ def test_dof_values_bit_equal(run, store):
     t_ns = np.rint(r.time * 1e9).astype(np.int64)
     seen = set()
     for body in {name.rsplit(".", 1)[0] for name in r.dof_names}:
-        entity = _body_entity(m, body)
-        names = _static_value(store, entity, "SeriesLines:names")
-        t, v = _scalars(store, entity)
-        assert np.array_equal(t, t_ns)
-        assert v.shape == (len(r.time), len(names))
-        for k, label in enumerate(names):
-            dof, unit = label[:-1].split(" [")
-            j = r.dof_names.index(dof)
-            assert unit == "um" if not dof.endswith(".theta") else unit in ("urad", "mrad")
-            assert np.array_equal(v[:, k], r.q[:, j] * unit_factor(label)), label
-            seen.add(dof)
-        assert _static_value(store, entity, "SeriesLines:aggregation_policy") is not None
+        for kind in _kinds(r, body):
+            entity = _body_entity(m, body, "vibration", kind)
+            names = _static_value(store, entity, "SeriesLines:names")
+            t, v = _scalars(store, entity)
+            assert np.array_equal(t, t_ns)
+            assert v.shape == (len(r.time), len(names))
+            mean_entity = _body_entity(m, body, "mean_motion", kind)
+            mean_names = _static_value(store, mean_entity, "SeriesLines:names")
+            tm, vm = _scalars(store, mean_entity)
+            coarse = np.searchsorted(t_ns, tm)
+            assert np.array_equal(t_ns[coarse], tm) and 20 <= len(tm) < len(t_ns)
+            for k, label in enumerate(names):
+                dof, unit = label[:-1].split(" [")
+                dof = dof.removesuffix(" vibration")
+                j = r.dof_names.index(dof)
+                assert (unit == "um") if kind == "translation" else unit in ("urad", "mrad")
+                mean, vib = split_motion(r.q[:, j], OUTPUT_DT)
+                assert np.array_equal(v[:, k], vib * unit_factor(label)), label
+                assert mean_names[k].startswith(f"{dof} mean motion [")
+                assert np.array_equal(vm[:, k], mean[coarse] * unit_factor(mean_names[k]))
+                # the two add up to the DOF
+                assert np.allclose(vm[:, k] / unit_factor(mean_names[k]) + v[coarse, k] / unit_factor(label),
+                                   r.q[coarse, j], rtol=1e-9, atol=1e-15)
+                seen.add(dof)
+            assert _static_value(store, entity, "SeriesLines:aggregation_policy") is not None
     assert seen == set(r.dof_names)
 
 
@@ -186,12 +212,19 @@ def test_mesh_channels_and_supports(run, store):
     assert np.array_equal(v[:, 0], r.mesh(("mesh12")) * 1e-3)
     t, v = _scalars(store, "/meshes/dte/stage1/sun_planet2")
     assert np.array_equal(v[:, 0], r.mesh_dte[:, r.mesh_names.index("stage1.sun_planet2")] * 1e6)
-    for name, values in r.channels.items():
+    for name, values in r.channels.items():  # load torques in kN m, as every torque of the recording
         t, v = _scalars(store, f"/channels/{name}")
-        assert np.array_equal(v[:, 0], values)
-    t, v = _scalars(store, "/supports/stage1/ring_support")
-    assert v.shape == r.support_force["stage1.ring_support"].shape
-    assert np.array_equal(v, r.support_force["stage1.ring_support"] * 1e-3)
+        label = _static_value(store, f"/channels/{name}", "SeriesLines:names")[0]
+        assert label == f"{name} [kN m]" and "[SI]" not in label
+        assert np.array_equal(v[:, 0], values * 1e-3)
+    ring = r.support_force["stage1.ring_support"]
+    dofs = r.support_dofs["stage1.ring_support"]
+    t, v = _scalars(store, "/supports/stage1/ring_support/force")
+    assert np.array_equal(v, ring[:, [dofs.index(d) for d in ("x", "y", "z")]] * 1e-3)
+    t, v = _scalars(store, "/supports/stage1/ring_support/torque")
+    assert np.array_equal(v[:, 0], ring[:, dofs.index("theta")] * 1e-3)
+    assert _static_value(store, "/supports/stage1/ring_support/torque", "SeriesLines:names") == [
+        "stage1.ring_support.T [kN m]"]
 
 
 def test_spectra_on_a_hz_axis_with_peak_tables(run, store):
@@ -199,25 +232,39 @@ def test_spectra_on_a_hz_axis_with_peak_tables(run, store):
     m, r = run
     j = r.dof_names.index("stage1.sun.x")
     i0 = int(round(0.1 * T_END / OUTPUT_DT))  # default skip: the first 10 % of the run
-    f, a = spectrum.amplitude_spectrum(r.q[i0:, j] * 1e6, OUTPUT_DT, detrend="linear")
+    f, a = spectrum.amplitude_spectrum(r.q[i0:, j] * 1e6, OUTPUT_DT, detrend="linear")  # a periodogram here
+    df = f[1]
+    band = 3 * m.characteristic_frequencies()["mesh34.mesh"]  # 3 x the highest mesh frequency
+    shown = (f >= 2 * df - 1e-9) & (f <= band)
     got_a = np.asarray(_static_value(store, "/spectra/stage1/sun/x", "BarChart:values")[0]["buffer"])
     got_f = np.asarray(_static_value(store, "/spectra/stage1/sun/x", "BarChart:abscissa")[0]["buffer"])
-    assert got_f.shape == f.shape and np.allclose(got_f, f, rtol=0, atol=1e-9)
-    assert np.allclose(got_a, a, rtol=1e-12, atol=0)
+    assert got_f.shape == f[shown].shape and np.allclose(got_f, f[shown], rtol=0, atol=1e-9)
+    assert np.allclose(got_a, a[shown], rtol=1e-12, atol=0)
+    # dB re 1 nm (the values are in um), floored at 0 dB, in the band and over the full band
+    db = np.asarray(_static_value(store, "/spectra/stage1/sun/x_db", "BarChart:values")[0]["buffer"])
+    in_band = f <= band
+    assert np.allclose(db, np.maximum(20 * np.log10(np.maximum(a[in_band], 1e-300) / 1e-3), 0), atol=1e-4)
+    full_f = np.asarray(_static_value(store, "/spectra/stage1/sun/x_db_full", "BarChart:abscissa")[0]["buffer"])
+    assert full_f[-1] > band and full_f[-1] <= 0.5 / OUTPUT_DT
     text = _static_value(store, "/spectra/stage1/sun/peaks", "TextDocument:text")[0]
-    assert "| frequency (Hz) | amplitude | label |" in text and "f_" in text
-    assert "### stage1.sun.theta [urad]" in text
-    torque = _static_value(store, "/spectra/shaft_torques/intermediate_shaft/peaks", "TextDocument:text")[0]
+    assert "| frequency (Hz) | amplitude (um) | label |" in text
+    assert "### stage1.sun.theta [urad]" in text and "periodogram" in text and "Candidate sets: " in text
+    assert "f_" in text or "mode " in text
+    torque = _static_value(store, "/spectra/shaft_torques/peaks", "TextDocument:text")[0]
     assert "intermediate_shaft torque [kN m]" in torque
 
 
 def test_orbits_and_schematic(run, store):
     m, r = run
-    # orbit: moving point on the time timeline, um, y flipped for the y-down 2D view
+    # orbit: the vibration about the mean motion, a moving point on the time timeline, um, y flipped
+    # for the y-down 2D view, with a scale bar
     rbs = _batches(store, "/orbits/stage1/planet1/now", "Points2D:positions")
     pts = np.array([p[0] for rb in rbs for p in rb.column("Points2D:positions").to_pylist()])
-    x, y = r.dof("stage1.planet1.x"), r.dof("stage1.planet1.y")
+    x = split_motion(r.dof("stage1.planet1.x"), OUTPUT_DT)[1]
+    y = split_motion(r.dof("stage1.planet1.y"), OUTPUT_DT)[1]
     assert pts.shape == (len(r.time), 2)
+    label = _static_value(store, "/orbits/stage1/planet1/scale", "LineStrips2D:labels")[0]
+    assert label.endswith(" um") and float(label.split()[0]) > 0
     assert np.allclose(pts[:, 0], x * 1e6, rtol=1e-6) and np.allclose(pts[:, 1], -y * 1e6, rtol=1e-6)
     # schematic: a modest number of frames, planets carried round by the carrier
     rbs = _batches(store, "/schematic/stage1/planet2", "Transform3D:translation")
@@ -274,7 +321,14 @@ def test_blueprint_layout(run, reader):
         by_origin.setdefault(origin.lstrip("/"), set()).add(cls)
     assert "2D" in by_origin["schematic"] and "Graph" in by_origin["graph"]
     for body in {name.rsplit(".", 1)[0] for name in r.dof_names}:
-        assert "TimeSeries" in by_origin[_body_entity(m, body).lstrip("/")]
+        for kind in _kinds(r, body):
+            for part in ("vibration", "mean_motion"):
+                assert "TimeSeries" in by_origin[_body_entity(m, body, part, kind).lstrip("/")]
+    for cls, name, origin in views.values():  # a unit in every view name of a quantity
+        if cls in ("TimeSeries", "BarChart"):
+            assert "[" in name and "]" in name and "[SI]" not in name, name
+        if cls == "2D" and origin.startswith("/orbits/"):
+            assert "bar = " in name and "[um]" in name, name
     for body in _spectrum_bodies(m):
         stage = m.spec.bodies[body].stage
         base = f"{stage or 'shafts'}/{_short(body, stage)}"

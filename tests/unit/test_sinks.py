@@ -151,6 +151,7 @@ def test_failed_close_keeps_the_older_file(three_stage, tmp_path, monkeypatch):
 
 def test_rrd_sink_in_chunks(helical, tmp_path):
     from rerun.chunk import RrdReader
+    from gearnet.analysis.vibration import split_motion
     from gearnet.sinks.rrd import unit_factor
     m, r = helical
     path = tmp_path / "parts.rrd"
@@ -162,7 +163,7 @@ def test_rrd_sink_in_chunks(helical, tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["parts.rrd"]
     store = RrdReader(path).store()
     body = r.dof_names[0].rsplit(".", 1)[0]
-    entity = f"/dofs/shafts/{body}"
+    entity = f"/vibration/shafts/{body}/translation"  # logged at close, from every chunk
     times, values, names = [], [], None
     for c in store.stream().filter(content=entity).to_chunks():
         rb = c.to_record_batch()
@@ -176,8 +177,15 @@ def test_rrd_sink_in_chunks(helical, tmp_path):
     v = np.array(values)[order]
     assert np.array_equal(t[order], np.rint(r.time * 1e9).astype(np.int64))
     for k, label in enumerate(names):
-        j = r.dof_names.index(label.split(" [")[0])
-        assert np.array_equal(v[:, k], r.q[:, j] * unit_factor(label)), label
+        j = r.dof_names.index(label.split(" vibration [")[0])
+        assert np.array_equal(v[:, k], split_motion(r.q[:, j], 1e-4)[1] * unit_factor(label)), label
+    # the streamed series of every chunk: a mesh force
+    name = r.mesh_names[0]
+    times = [c.to_record_batch() for c in store.stream().filter(
+        content=f"/meshes/force/parallel/{name}").to_chunks()]
+    got = np.concatenate([np.asarray(rb.column("Scalars:scalars").to_pylist()).ravel() for rb in times
+                          if "Scalars:scalars" in rb.schema.names])
+    assert np.array_equal(np.sort(got), np.sort(r.mesh(name) * 1e-3))
     assert "/spectra/shafts/" + body + "/x" in set(store.schema().entity_paths())
 
 

@@ -1,10 +1,17 @@
 """The recording's layout (blueprint): tabs Overview, Time series, Meshes & bearings, Spectra,
-Orbits, from the sections the other parts logged."""
+Orbits, from the sections the other parts logged.
+
+Every view name carries its unit; a view shows one entity (contents "$origin") unless it is a
+group's; time-series views of several series put their legend top right above the data
+(style.legend_axis), bar charts show none (one series, named by the view).
+"""
 from __future__ import annotations
 
+import numpy as np
 import rerun.blueprint as rrb
 
-from .style import TIMELINE, entity
+from ...analysis.vibration import VIBRATION_CUTOFF_HZ
+from .style import TIMELINE, entity, legend_axis
 
 
 def key_channels(channels, most=3):
@@ -14,58 +21,115 @@ def key_channels(channels, most=3):
     return [channels[i] for i in rank[:most]]
 
 
+def series_view(s, origin, name, members=None):
+    """A TimeSeriesView of one entity (members None) or of the listed entities under origin, with
+    its legend placed by the members' display range and series count."""
+    members = [origin] if members is None else list(members)
+    ranges = [s["ranges"][m] for m in members if m in s["ranges"]]
+    lo = min((r[0] for r in ranges), default=np.inf)
+    hi = max((r[1] for r in ranges), default=-np.inf)
+    legend, axis = legend_axis(lo, hi, sum(r[2] for r in ranges))
+    contents = ["$origin"] if members == [origin] else [f"/{m}" for m in members]
+    kwargs = {"axis_y": axis} if axis is not None else {}
+    return rrb.TimeSeriesView(origin=origin, name=name, contents=contents, plot_legend=legend, **kwargs)
+
+
 def _overview(s):
     sch = s["schematic"]
     schematic_view = rrb.Spatial2DView(origin=sch["origin"], name=sch["name"], visual_bounds=sch["bounds"])
     side = [rrb.GraphView(origin="graph", name="Component graph (connectors as small nodes)")]
-    if s["meshes"]:
-        side.append(rrb.TimeSeriesView(origin="meshes/force", name="Mesh forces [kN]"))
-    if "shafts" in s["supports"]:
-        side.append(rrb.TimeSeriesView(origin="supports/shafts", name="Shaft torques [kN m]"))
-    bottom = [rrb.TextDocumentView(origin="info", name="Run")]
+    reps = s.get("mesh_representatives") or []
+    if reps:
+        side.append(series_view(s, "meshes/force", "Mesh forces [kN] (one mesh per mesh frequency)", reps))
+    torques = [e for _, parts in s["supports"].get("shafts", []) for e, kind in parts if kind == "torque"]
+    if torques:
+        side.append(series_view(s, "supports/shafts", "Shaft torques [kN m]", torques))
+    bottom = [rrb.TextDocumentView(origin="info", name="Run: frequencies, window, units")]
     key = key_channels(s["channels"])
     if key:
-        bottom.append(rrb.Vertical(*[rrb.TimeSeriesView(origin=e, name=f"{name} [SI]") for e, name in key]))
+        bottom.append(rrb.Vertical(*[series_view(s, e, f"{name} [{unit}]" if unit else name)
+                                     for e, name, unit in key]))
     side.append(rrb.Horizontal(*bottom))
     return rrb.Horizontal(schematic_view, rrb.Vertical(*side, row_shares=[3, 2, 2, 3][:len(side)]),
                           column_shares=[3, 2], name="Overview")
 
 
+def _dof_views(s, items, mean):
+    views = []
+    what = f"mean motion < {VIBRATION_CUTOFF_HZ:g} Hz" if mean else f"vibration > {VIBRATION_CUTOFF_HZ:g} Hz"
+    for body, kinds in items:
+        for kind, (vib, mm, vib_unit, mm_unit) in kinds.items():
+            path, unit = (mm, mm_unit) if mean else (vib, vib_unit)
+            dofs = s["dof_types"].get((body, kind), ())
+            axes = " (x radial, y tang.)" if s["planets"].get(body) and kind == "translation" else ""
+            views.append(series_view(s, path, f"{body} {', '.join(dofs)} {what} [{unit}]{axes}"))
+    return views
+
+
 def _time_series(s):
-    tabs = [rrb.Grid(*[rrb.TimeSeriesView(origin=e, name=f"{body} DOFs") for e, body in items], name=group)
-            for group, items in s["dofs"].items()]
+    tabs = []
+    for group, items in s["dofs"].items():
+        tabs.append(rrb.Grid(*_dof_views(s, items, mean=False), name=f"{group} vibration"))
+    for group, items in s["dofs"].items():
+        tabs.append(rrb.Grid(*_dof_views(s, items, mean=True), name=f"{group} mean motion"))
     if s["channels"]:
-        tabs.append(rrb.Grid(*[rrb.TimeSeriesView(origin=e, name=name) for e, name in s["channels"]],
+        tabs.append(rrb.Grid(*[series_view(s, e, f"{name} [{unit}]" if unit else name) for e, name, unit in s["channels"]],
                              name="channels"))
     return rrb.Tabs(*tabs, name="Time series")
 
 
 def _meshes_and_bearings(s):
-    views = []
-    for group in s["meshes"]:
-        views.append(rrb.TimeSeriesView(origin=entity("meshes", "force", group), name=f"{group} mesh forces [kN]"))
-        if s["mesh_dte"]:
-            views.append(rrb.TimeSeriesView(origin=entity("meshes", "dte", group), name=f"{group} DTE [um]"))
-    for group in s["supports"]:
-        unit = "torques [kN m]" if group == "shafts" else "forces [kN]"
-        views.append(rrb.TimeSeriesView(origin=entity("supports", group), name=f"{group} support {unit}"))
-    return rrb.Grid(*views, name="Meshes & bearings") if views else None
+    meshes = []
+    for group, items in s["meshes"].items():
+        forces = [f for _, f, _ in items]
+        meshes.append(series_view(s, entity("meshes", "force", group), f"{group} mesh forces [kN]", forces))
+        dte = [d for _, _, d in items if d]
+        if dte:
+            meshes.append(series_view(s, entity("meshes", "dte", group), f"{group} mesh DTE [um]", dte))
+    supports = []
+    for group, items in s["supports"].items():
+        if group == "shafts":
+            torques = [e for _, parts in items for e, kind in parts if kind == "torque"]
+            if torques:
+                supports.append(series_view(s, "supports/shafts", "shaft torques [kN m]", torques))
+            continue
+        for name, parts in items:
+            for path, kind in parts:
+                unit = "kN m" if kind == "torque" else "kN"
+                supports.append(series_view(s, path, f"{name} {'torque' if kind == 'torque' else 'forces'} [{unit}]"))
+    tabs = []
+    if meshes:
+        tabs.append(rrb.Grid(*meshes, name="meshes"))
+    if supports:
+        tabs.append(rrb.Grid(*supports, name="supports"))
+    return rrb.Tabs(*tabs, name="Meshes & bearings") if tabs else None
+
+
+def _bar_views(charts):
+    return [rrb.BarChartView(origin=e, name=title, plot_legend=rrb.PlotLegend(visible=False)) for e, title in charts]
 
 
 def _spectra(s):
-    tabs = []
+    """A tab per body (linear and dB in the band, the peak tables), then one of every full-band dB
+    spectrum: the band's content is read in the body tabs, the full band only shows what lies above."""
+    tabs, full = [], []
     for name, charts, docs in s["spectra"]:
-        bars = [rrb.BarChartView(origin=e, name=title) for e, title in charts]
         texts = [rrb.TextDocumentView(origin=e, name=title) for e, title in docs]
-        if bars:
-            tabs.append(rrb.Horizontal(rrb.Vertical(*bars), rrb.Vertical(*texts), column_shares=[3, 2], name=name))
+        if charts["linear"]:
+            tabs.append(rrb.Horizontal(rrb.Vertical(*_bar_views(charts["linear"])),
+                                       rrb.Vertical(*_bar_views(charts["db"])), rrb.Vertical(*texts),
+                                       column_shares=[3, 3, 2], name=name))
+            full += _bar_views(charts["db_full"])
         else:
             tabs.append(rrb.Vertical(*texts, name=name))
+    if full:
+        tabs.append(rrb.Grid(*full, name="full band (dB)"))
     return rrb.Tabs(*tabs, name="Spectra") if tabs else None
 
 
 def blueprint(s) -> rrb.Blueprint:
-    """s: the sections {dofs, meshes, mesh_dte, supports, channels, spectra, orbits, schematic}."""
+    """s: the sections {dofs, dof_types, planets, meshes, mesh_representatives, mesh_dte, supports,
+    channels, spectra, orbits, schematic, ranges}."""
     tabs = [_overview(s), _time_series(s)]
     for tab in (_meshes_and_bearings(s), _spectra(s)):
         if tab is not None:

@@ -7,7 +7,8 @@ import math
 
 import numpy as np
 
-from ...analysis.window import startup_skip
+from ...analysis.peak_labels import LabelCandidates
+from ...analysis.window import first_sample, startup_skip
 from ...model_info import STAGELESS_GROUP
 from .style import entity, ns_times
 
@@ -45,13 +46,15 @@ class Context:
         step = np.diff(t)
         self.dt = duration / (self.n - 1) if self.n > 1 else 0.0
         self.uniform = self.n > 1 and self.dt > 0 and np.allclose(step, self.dt, rtol=1e-6, atol=0.0)
-        self.i0 = int(np.searchsorted(t - t[0], self.skip - 1e-6 * max(self.dt, 1e-300)))
+        self.i0 = first_sample(t, self.skip)  # the report's window too
         self.skip_note = ""
         if self.i0 >= self.n:  # e.g. a run that stopped early: keep everything, and say so
             self.skip_note = f" (spectra_skip {self.skip:g} s is not shorter than the run: nothing skipped)"
             self.i0, self.skip = 0, 0.0
         self.body_dofs = body_columns(results.dof_names)
         self.characteristic = {k: v for k, v in info.characteristic_frequencies.items() if abs(v) > 1e-9}
+        self.candidates = LabelCandidates.for_model(info)  # the report's label candidates too
+        self._split = None  # DOF mean motion and vibration, computed once (dofs.split_columns)
 
     def body(self, name):
         return self.info.body(name)

@@ -1,10 +1,13 @@
-"""Orbits of the gear centres, x-y in the body's axes [um], y flipped for the y-down 2D view:
+"""Orbits of the gear centres: the x-y vibration about the mean motion (gearnet.analysis.vibration,
+above 5 Hz) in the body's axes [um], y flipped for the y-down 2D view, with a scale bar:
 
     orbits/<g>/<body>/startup   LineStrips2D of the skipped start-up (static, grey)
-    orbits/<g>/<body>/path      LineStrips2D of the steady part (static)
+    orbits/<g>/<body>/path      LineStrips2D of the analysed window (static)
     orbits/<g>/<body>/now       Points2D moving on the "time" timeline
+    orbits/<g>/<body>/scale     the scale bar (static): a labelled line of 1, 2 or 5 x 10^k um
 
-Computed from the whole signal, at close.
+2D views draw no axes: the bar's length, also in the view name, gives the scale. Computed from
+the whole signal, at close.
 """
 from __future__ import annotations
 
@@ -14,15 +17,20 @@ import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
 
+from ...analysis.vibration import VIBRATION_CUTOFF_HZ
+from .dofs import split_columns
+from .schematic import nice_floor
 from .style import GREY, KIND_COLORS, PALETTE, TIMELINE, UNIT_FACTORS
 
 MAX_ORBIT_POINTS = 20_000
+SCALE_SHARE = 0.25  # the scale bar: about this share of the orbit's width
 
 
 def log_orbits(rec, ctx):
     """[(origin, view name, visual bounds)]"""
     out = []
     stride = max(1, math.ceil(ctx.n / MAX_ORBIT_POINTS))
+    split = split_columns(ctx)
     for body in ctx.spectrum_targets():
         cols = ctx.xy_columns(body)
         if cols is None:
@@ -30,7 +38,7 @@ def log_orbits(rec, ctx):
         b = ctx.body(body)
         group, short = ctx.place(body)
         base = ctx.path("orbits", group, short)
-        xy = np.column_stack([ctx.r.q[:, cols[0]], -ctx.r.q[:, cols[1]]]) * UNIT_FACTORS["um"]  # y-down
+        xy = np.column_stack([split[cols[0]][1], -split[cols[1]][1]]) * UNIT_FACTORS["um"]  # y-down
         color = KIND_COLORS.get(b.kind, PALETTE[0])
         if ctx.i0 > 0:
             rec.log(f"{base}/startup", rr.LineStrips2D([xy[:ctx.i0 + 1:stride]], colors=[GREY],
@@ -43,13 +51,30 @@ def log_orbits(rec, ctx):
         idx = np.arange(0, ctx.n, stride)
         rec.send_columns(f"{base}/now", indexes=[rr.TimeColumn(TIMELINE, duration=ctx.times[idx])],
                          columns=rr.Points2D.columns(positions=xy[idx]))
-        axes = " (x radial, y tangential)" if b.kind == "Planet" else ""
+        axes = ", x radial, y tangential" if b.kind == "Planet" else ""
         where = f", {b.frame} frame" if b.frame else ""
-        finite = xy[np.all(np.isfinite(xy), axis=1)]
-        bounds = None
-        if len(finite):
-            lo, hi = finite.min(axis=0), finite.max(axis=0)
-            pad = 0.08 * max(float(np.max(hi - lo)), 1e-9)
-            bounds = rrb.VisualBounds2D(x_range=[lo[0] - pad, hi[0] + pad], y_range=[lo[1] - pad, hi[1] + pad])
-        out.append((base, f"{body} orbit [um]{axes}{where}", bounds))
+        bounds, bar = _bounds_and_scale(xy[ctx.i0:])
+        if bar is not None:
+            (x0, y0), length = bar
+            rec.log(f"{base}/scale", rr.LineStrips2D([[(x0, y0), (x0 + length, y0)]], colors=[(230, 230, 230)],
+                                                     radii=rr.Radius.ui_points(1.5), labels=[f"{length:g} um"],
+                                                     show_labels=True, draw_order=30.0), static=True)
+        scale = f"; bar = {bar[1]:g} um" if bar is not None else ""
+        out.append((base, f"{body} orbit: x-y vibration > {VIBRATION_CUTOFF_HZ:g} Hz [um]{axes}{where}{scale}",
+                    bounds))
     return out
+
+
+def _bounds_and_scale(xy):
+    """(VisualBounds2D around the analysed orbit with room for the bar below it, ((x, y) of the
+    bar's left end, its length in um)), or (None, None) without finite samples."""
+    finite = xy[np.all(np.isfinite(xy), axis=1)]
+    if not len(finite):
+        return None, None
+    lo, hi = finite.min(axis=0), finite.max(axis=0)
+    size = max(float(np.max(hi - lo)), 1e-9)
+    length = nice_floor(SCALE_SHARE * size)
+    pad = 0.08 * size
+    y_bar = hi[1] + 2 * pad  # below the orbit (y-down)
+    bounds = rrb.VisualBounds2D(x_range=[lo[0] - pad, hi[0] + pad], y_range=[lo[1] - pad, y_bar + 2 * pad])
+    return bounds, ((float(lo[0]), float(y_bar)), float(length))

@@ -10,16 +10,18 @@ meta)`, `.write(chunk)` ..., `.close(status)`. Everything beyond the samples com
 Entity layout (<g> is a body's planetary stage or "shafts" for the bodies of no stage; a body's
 short name drops its "<stage>." prefix; all time data on the duration timeline "time"):
 
-    info                    TextDocument: run summary (static)
-    dofs/, meshes/, supports/, channels/
+    info                    TextDocument: run summary, characteristic and natural frequencies (static)
+    meshes/, supports/, channels/
                             time series, logged as each chunk comes (series.py)
+    vibration/, mean_motion/
+                            each DOF split into its vibration and its mean motion (dofs.py)
     spectra/                spectra and peak tables (spectra.py)
     orbits/                 gear-centre orbits (orbits.py)
     schematic/              animated pitch circles (schematic.py)
     graph                   the component graph (graph.py)
 
-Spectra, orbits and the schematic need the whole signal: the chunks are kept and those are
-computed at close. 2D views are y-down: every 2D entity is logged with y negated.
+The DOFs, spectra, orbits and the schematic need the whole signal: the chunks are kept and those
+are computed at close. 2D views are y-down: every 2D entity is logged with y negated.
 """
 from __future__ import annotations
 
@@ -30,9 +32,11 @@ from pathlib import Path
 
 import rerun as rr
 
+from ...analysis.vibration import VIBRATION_CUTOFF_HZ
 from ..base import Chunks, Sink, write_all
 from .blueprint import blueprint
 from .context import Context
+from .dofs import KINDS, log_dofs
 from .graph import log_graph
 from .orbits import log_orbits
 from .schematic import log_schematic
@@ -91,7 +95,8 @@ class RrdSink(Sink):
         rec = self.rec
         try:
             ctx = Context(self.info, self.chunks.joined(self.info, self.meta, status), self.spectra_skip)
-            sections = dict(self.series.sections)
+            sections = dict(self.series.sections, ranges=self.series.ranges)
+            sections.update(_dof_sections(ctx, sections["meshes"]), dofs=log_dofs(rec, ctx, self.series.ranges))
             sections["spectra"] = log_spectra(rec, ctx)
             sections["orbits"] = log_orbits(rec, ctx)
             sections["schematic"] = log_schematic(rec, ctx, self.schematic_scale)
@@ -120,8 +125,25 @@ class RrdSink(Sink):
                 tmp.unlink(missing_ok=True)
 
 
+def _dof_sections(ctx, meshes) -> dict:
+    """What the blueprint needs to name the DOF views: the DOF types of each (body, kind), the
+    planets (x radial, y tangential), one mesh entity per mesh frequency for the overview."""
+    types = {(body, kind): tuple(d for d, _ in cols if d in dofs)
+             for body, cols in ctx.body_dofs.items() for kind, dofs in KINDS.items()}
+    planets = {b.name: b.kind == "Planet" for b in ctx.info.bodies}
+    reps, seen = [], []
+    for group, items in meshes.items():
+        for name, force, _ in items:
+            f = ctx.info.characteristic_frequencies.get(f"{name}.mesh")
+            if f is None or not any(abs(f - g) <= 1e-6 * max(abs(f), abs(g)) for g in seen):
+                reps.append(force)
+                seen.append(f if f is not None else float("nan"))
+    return {"dof_types": types, "planets": planets, "mesh_representatives": reps}
+
+
 def log_info(rec, ctx, schematic):
-    """info: the run summary (Markdown)."""
+    """info: the run summary (Markdown), with the characteristic and natural frequencies side by
+    side in one table sorted by frequency."""
     r, info = ctx.r, ctx.info
     meta = r.meta or {}
     lines = [f"# {info.name}", "",
@@ -133,9 +155,16 @@ def log_info(rec, ctx, schematic):
              f"- DOFs: {len(r.dof_names)}, meshes: {len(r.mesh_names)}, supports: {len(r.support_force)}, "
              f"channels: {len(r.channels)}",
              f"- spectra and steady orbits skip the first {ctx.skip:.6g} s ({ctx.skip_source}){ctx.skip_note}",
+             f"- time series: each DOF's vibration (> {VIBRATION_CUTOFF_HZ:g} Hz) about its mean motion "
+             f"(< {VIBRATION_CUTOFF_HZ:g} Hz: the linear trend and a zero-phase low-pass), the two in their own tabs",
              f"- schematic: vibration about the mean position magnified x{schematic['scale']:g}, "
              f"{schematic['frames']} frames",
              "- units: translations um, rotations urad/mrad (in the series names), forces kN, torques kN m",
-             "", "| characteristic frequency | Hz |", "|:---|---:|"]
-    lines += [f"| {k} | {v:.6g} |" for k, v in sorted(ctx.characteristic.items(), key=lambda kv: kv[1])]
+             ""]
+    if info.natural_frequencies_note:
+        lines += [f"Natural frequencies: {info.natural_frequencies_note}.", ""]
+    rows = [(v, k, "characteristic") for k, v in ctx.characteristic.items()]
+    rows += [(f, name, "natural (linearised at the static point)") for name, f in ctx.candidates.natural.items()]
+    lines += ["| Hz | frequency | kind |", "|---:|:---|:---|"]
+    lines += [f"| {f:.6g} | {name} | {kind} |" for f, name, kind in sorted(rows, key=lambda x: x[0])]
     rec.log("info", markdown("\n".join(lines)), static=True)

@@ -1,91 +1,141 @@
-"""Amplitude spectra of the steady part of the run, on a Hz abscissa, with labelled peak tables:
+"""Amplitude spectra of the analysed window, on a Hz abscissa, with labelled peak tables:
 
-    spectra/<g>/<body>/<x|y|theta>        BarChart [um] / [urad] (static)
-    spectra/<g>/<body>/peaks              TextDocument: the peak tables (Markdown)
-    spectra/shaft_torques/<shaft>/torque  BarChart of the shaft torque [kN m], with .../peaks
+    spectra/<g>/<body>/<x|y|theta>            BarChart, linear [um] / [urad], 2 bins .. the band limit
+    spectra/<g>/<body>/<x|y|theta>_db         BarChart, dB re 1 nm / 1 nrad, 0 .. the band limit
+    spectra/<g>/<body>/<x|y|theta>_db_full    BarChart, dB, 0 .. Nyquist (the full band; the maximum
+                                              over groups of adjacent bins, at most MAX_FULL_BARS bars)
+    spectra/<g>/<body>/peaks                  TextDocument: the peak tables (Markdown)
+    spectra/shaft_torques/<shaft>/torque...   the same for each shaft's torque [kN m], dB re 1 N m
+    spectra/shaft_torques/peaks               one document for the shafts
 
-Computed from the whole signal, at close.
+The band: Rerun's bar chart has no axis range, so the default views get spectra logged only up to
+the band with content, BAND_MESH_MULTIPLE (3) times the highest mesh frequency
+(gearnet.analysis.spectrum.band_limit_hz): on a 0 - 10 kHz axis everything below 500 Hz is a few
+pixels wide. The full band stays in the recording in dB, the scale that shows what lies above the
+band (high mesh harmonics, aliased content) without hiding the lines inside it; dB also lifts the
+torsional spectra, whose sub-5 Hz drivetrain lines are a hundred times the mesh lines.
+dB = 20 log10(amplitude / reference), floored at 0 dB (reference in the view name). The linear
+chart leaves out 0 Hz and the first bin: the drift there, which no line can be told from (peaks
+below two bins are "not resolved"), is often a hundred times the lines; the dB charts keep them.
+
+The spectrum, its peaks and their labels are gearnet.analysis.spectrum.spectrum_peaks of the
+analysed window (gearnet.analysis.window), the ones `gearnet report` prints. Computed at close.
 """
 from __future__ import annotations
 
 import numpy as np
 import rerun as rr
 
-from ...analysis.spectrum import amplitude_spectrum, find_peaks, label_peaks, peak_table_markdown
-from .style import DOF_COLORS, PALETTE, UNIT_FACTORS, markdown, part
+from ...analysis.peak_labels import format_hz
+from ...analysis.spectrum import amplitude_db, band_limit_hz, peak_table_markdown, spectrum_peaks
+from .style import DB_REFERENCES, DOF_COLORS, PALETTE, UNIT_FACTORS, markdown, part
 
 MAX_PEAKS = 12
 SPECTRUM_DOFS = ("x", "y", "theta")
+MAX_FULL_BARS = 2048  # the full-band dB chart: the maximum over groups of adjacent bins beyond this
+LINEAR_FROM_BINS = 2  # the linear chart starts here: 0 Hz and the drift below two bins would dwarf the lines
 
 
 def spectrum(ctx, x):
-    """(freq, amp, peaks) of the steady part of x, or an error string."""
+    """(Spectrum, peaks) of the analysed window of x, or an error string."""
     if not ctx.uniform:
         return "the output times are not uniformly spaced"
     try:
-        f, a = amplitude_spectrum(np.asarray(x, dtype=float)[ctx.i0:], ctx.dt, skip=0.0, detrend="linear")
-        try:
-            peaks = find_peaks(f, a, max_peaks=MAX_PEAKS)
-        except ValueError:
-            peaks = []
-        peaks = label_peaks(peaks, ctx.characteristic, resolution_hz=float(f[1] - f[0]))
-        return f, a, peaks
+        return spectrum_peaks(np.asarray(x, dtype=float)[ctx.i0:], ctx.dt, ctx.candidates, MAX_PEAKS)
     except ValueError as e:
         return str(e)
 
 
-def log_spectrum_block(rec, ctx, base, title, signals):
-    """signals: [(leaf, label, unit, values)] -> one BarChart per signal and one peak document."""
-    doc = [f"## {title}", "",
-           f"Amplitude spectra (Hann window, linear detrend) of t >= {ctx.t[ctx.i0]:.6g} s "
-           f"(the first {ctx.skip:.6g} s skipped{ctx.skip_note}), {ctx.n - ctx.i0} samples"
-           + (f", resolution {1.0 / ((ctx.n - ctx.i0) * ctx.dt):.4g} Hz." if ctx.dt > 0 else "."),
-           "Labels: combinations of the model's shaft and mesh frequencies (`f_<body>.shaft`, "
-           "`f_<mesh>.mesh`).", ""]
-    charts = []
-    for leaf, label, unit, values in signals:
+def _bars(rec, path, freq, values, width, color, dtype):
+    rec.log(path, rr.BarChart(np.asarray(values, dtype=dtype), abscissa=np.asarray(freq, dtype=dtype),
+                              widths=[float(width)], color=color), static=True)
+
+
+def log_spectrum_block(rec, ctx, title, doc_entity, signals):
+    """signals: [(entity, label, unit, values)] -> {"linear", "db", "db_full": [(entity, view name)]}
+    and the peak document (entity, view name), one for the block."""
+    nyquist = 0.5 / ctx.dt if ctx.dt > 0 else 0.0
+    band = band_limit_hz(ctx.info.characteristic_frequencies, nyquist)
+    charts = {"linear": [], "db": [], "db_full": []}
+    tables, method = [], None
+    for path, label, unit, values in signals:
         res = spectrum(ctx, values)
-        doc.append(f"### {label} [{unit}]")
+        tables.append(f"### {label} [{unit}]")
         if isinstance(res, str):
-            doc += ["", f"No spectrum: {res}", ""]
+            tables += ["", f"No spectrum: {res}", ""]
             continue
-        f, a, peaks = res
-        path = f"{base}/{part(leaf)}"
-        rec.log(path, rr.BarChart(a, abscissa=f, widths=[float(f[1] - f[0])],
-                                  color=DOF_COLORS.get(leaf, PALETTE[0])), static=True)
-        charts.append((path, f"{label} spectrum [{unit}] vs Hz"))
-        doc += ["", peak_table_markdown(peaks) if peaks else "No peaks.", ""]
-    doc_entity = f"{base}/peaks"
+        spec, peaks = res
+        method = method or spec
+        f, a, df = spec.freq_hz, spec.amplitude, spec.resolution_hz
+        color = DOF_COLORS.get(path.rsplit("/", 1)[-1], PALETTE[0])
+        ref, ref_name = DB_REFERENCES[unit]
+        in_band = f <= band * (1 + 1e-12)
+        resolved = in_band & (f >= (LINEAR_FROM_BINS - 1e-9) * df)
+        db = amplitude_db(a, ref)
+        _bars(rec, path, f[resolved], a[resolved], df, color, np.float64)
+        _bars(rec, f"{path}_db", f[in_band], db[in_band], df, color, np.float32)
+        f_full, db_full, width = peak_hold(f, db, MAX_FULL_BARS)
+        _bars(rec, f"{path}_db_full", f_full, db_full, width, color, np.float32)
+        hz = f"0-{band:.0f} Hz"
+        charts["linear"].append((path, f"{label} amplitude [{unit}] vs frequency [Hz], "
+                                       f"{format_hz(LINEAR_FROM_BINS * df, df)}-{band:.0f} Hz"))
+        charts["db"].append((f"{path}_db", f"{label} amplitude [dB re {ref_name}] vs frequency [Hz], {hz}"))
+        per = f", max per {width:.3g} Hz" if width > df * (1 + 1e-9) else ""
+        charts["db_full"].append((f"{path}_db_full", f"{label} [dB re {ref_name}], full band 0-{nyquist:.0f} Hz{per}"))
+        tables += ["", peak_table_markdown(peaks, resolution_hz=df, unit=unit) if peaks else "No peaks.", ""]
+    doc = [f"## {title}", ""]
+    if method is not None:
+        doc += [f"Spectra of t >= {ctx.t[ctx.i0]:.6g} s (the first {ctx.skip:.6g} s skipped, {ctx.skip_source}"
+                f"{ctx.skip_note}), {ctx.n - ctx.i0} samples; {method.method}; resolution "
+                f"{format_hz(method.resolution_hz, method.resolution_hz / 100)} Hz. Views: linear amplitude "
+                f"from {LINEAR_FROM_BINS} bins to {band:.0f} Hz ({_band_note(band, nyquist)}) and dB (floor 0 dB) "
+                f"0-{band:.0f} Hz; the full band "
+                f"0-{nyquist:.0f} Hz in dB in the tab \"full band (dB)\". Peaks over the full band, the largest "
+                f"first.", "",
+                f"Labels: {ctx.candidates.rules(method.resolution_hz)}. Candidate sets: "
+                + "; ".join(ctx.candidates.sets()) + ".", ""]
+    doc += tables
     rec.log(doc_entity, markdown("\n".join(doc)), static=True)
     return charts, (doc_entity, f"{title} peaks")
 
 
+def peak_hold(freq, values, most):
+    """(frequency of each group's first bin, the group's maximum, group width) of at most `most`
+    groups of adjacent bins: a full-band chart of a few thousand bars keeps every line's height."""
+    k = max(1, -(-freq.size // most))
+    n = -(-freq.size // k) * k
+    padded = np.full(n, -np.inf)
+    padded[:freq.size] = values
+    df = float(freq[1] - freq[0]) if freq.size > 1 else 1.0
+    return freq[::k], padded.reshape(-1, k).max(axis=1), k * df
+
+
+def _band_note(band, nyquist):
+    return "the Nyquist frequency" if band >= nyquist * (1 - 1e-12) else "3 x the highest mesh frequency"
+
+
 def log_spectra(rec, ctx):
-    """[(tab name, charts [(entity, view name)], docs [(entity, view name)])]"""
+    """[(tab name, charts {"linear", "db", "db_full": [(entity, view name)]}, docs [(entity, view name)])]"""
     out = []
     q = ctx.r.q
     for body in ctx.spectrum_targets():
         group, short = ctx.place(body)
+        base = ctx.path("spectra", group, short)
         signals = []
         for dof, j in ctx.body_dofs.get(body, []):
             if dof in SPECTRUM_DOFS:
                 unit = "urad" if dof == "theta" else "um"
-                signals.append((dof, ctx.r.dof_names[j], unit, q[:, j] * UNIT_FACTORS[unit]))
+                signals.append((f"{base}/{part(dof)}", ctx.r.dof_names[j], unit, q[:, j] * UNIT_FACTORS[unit]))
         if signals:
-            charts, doc = log_spectrum_block(rec, ctx, ctx.path("spectra", group, short), body, signals)
+            charts, doc = log_spectrum_block(rec, ctx, body, f"{base}/peaks", signals)
             out.append((body, charts, [doc]))
-    shafts = []
+    signals = []
     for name, f in ctx.r.support_force.items():
         con = ctx.info.connector(name)
         if con is not None and con.schematic == "link" and list(ctx.r.support_dofs.get(name, ["theta"])) == ["theta"]:
-            shafts.append((name, f))
-    if shafts:
-        charts, docs = [], []
-        for name, f in shafts:
-            c, d = log_spectrum_block(rec, ctx, ctx.path("spectra", "shaft_torques", name), f"{name} torque",
-                                      [("torque", f"{name} torque", "kN m",
-                                        np.asarray(f, dtype=float).reshape(ctx.n) * UNIT_FACTORS["kN m"])])
-            charts += c
-            docs.append(d)
-        out.append(("shaft torques", charts, docs))
+            signals.append((f"{ctx.path('spectra', 'shaft_torques', name)}/torque", f"{name} torque", "kN m",
+                            np.asarray(f, dtype=float).reshape(ctx.n) * UNIT_FACTORS["kN m"]))
+    if signals:
+        charts, doc = log_spectrum_block(rec, ctx, "shaft torques", "spectra/shaft_torques/peaks", signals)
+        out.append(("shaft torques", charts, [doc]))
     return out

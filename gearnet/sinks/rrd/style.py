@@ -1,7 +1,12 @@
 """How the recording shows values: display units and their factors, colours, entity names.
 
 Rerun draws no axis units, so the units are in the series, view and document names: a series
-named "... [um]" holds the SI value times `unit_factor("... [um]")`.
+named "... [um]" holds the SI value times `unit_factor("... [um]")`. One display unit per quantity
+across the recording: translations um, rotations urad or mrad, forces kN, torques kN m.
+
+Legends: a view of one series shows none (its name says what it is); a view of several shows its
+legend in the top right corner, above the data: the view's y range is the data's range extended by
+a headroom for the legend (`legend_axis`).
 """
 from __future__ import annotations
 
@@ -10,7 +15,10 @@ import rerun as rr
 
 APPLICATION_ID = "gearnet"
 TIMELINE = "time"
-UNIT_FACTORS = {"um": 1e6, "urad": 1e6, "mrad": 1e3, "kN": 1e-3, "kN m": 1e-3}
+UNIT_FACTORS = {"um": 1e6, "urad": 1e6, "mrad": 1e3, "kN": 1e-3, "kN m": 1e-3, "m/s": 1.0, "elements": 1.0}
+# dB references of the spectra, in the display unit: amplitudes below them show at 0 dB
+DB_REFERENCES = {"um": (1e-3, "1 nm"), "urad": (1e-3, "1 nrad"), "mrad": (1e-6, "1 nrad"),
+                 "kN m": (1e-3, "1 N m"), "kN": (1e-3, "1 N")}
 MRAD_ABOVE = 1e-3  # rad: a body whose |theta| reaches this shows theta in mrad, else urad
 
 DOF_COLORS = {"x": (228, 87, 61), "y": (62, 160, 85), "z": (66, 118, 220), "theta": (166, 92, 204)}
@@ -28,6 +36,35 @@ def unit_factor(name: str) -> float:
     """Display factor of a series named "... [unit]" (value shown = SI value * factor)."""
     unit = name.rsplit("[", 1)[1].rstrip("]") if "[" in name else ""
     return UNIT_FACTORS.get(unit, 1.0)
+
+
+def channel_unit(name: str) -> str:
+    """Display unit of a results channel (results.channels) by its name: load torques
+    ("loads.<load>") kN m, the wind speed m/s, a coupling's twist mrad or urad (see theta_unit),
+    a rolling bearing's loaded elements a count; else "" (SI, shown as it is)."""
+    if name.startswith("loads."):
+        return "kN m"
+    if name.startswith("wind.") and name.endswith("speed"):
+        return "m/s"
+    if name.endswith(".twist"):
+        return "mrad"
+    if name.endswith(".loaded_elements"):
+        return "elements"
+    return ""
+
+
+def legend_axis(lo, hi, series: int):
+    """(PlotLegend, ScalarAxis or None) of a time-series view: no legend for one series; else the
+    legend top right and the y range [lo, hi] extended upwards so that it sits above the data."""
+    import rerun.blueprint as rrb
+    if series <= 1:
+        return rrb.PlotLegend(visible=False), None
+    legend = rrb.PlotLegend(corner=rrb.Corner2D.RightTop, visible=True)
+    if not (np.isfinite(lo) and np.isfinite(hi)):
+        return legend, None
+    span = max(hi - lo, 1e-12 * max(abs(lo), abs(hi), 1e-300))
+    headroom = min(0.5, 0.12 + 0.07 * series) / (1.0 - min(0.5, 0.12 + 0.07 * series))  # share of the data's span
+    return legend, rrb.ScalarAxis(range=(float(lo - 0.04 * span), float(hi + headroom * span)))
 
 
 def theta_unit(values) -> str:

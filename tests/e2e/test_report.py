@@ -119,6 +119,32 @@ def test_peaks_of_every_stage_body(ren, report):
     assert report.window["df"] == pytest.approx(1 / (T_END - SKIP), rel=1e-3)
 
 
+def test_report_and_recording_read_the_same_peaks(ren, tmp_path):
+    """issue 8, requirement 3: one window, one spectrum, one labelling for `gearnet report` and the
+    recording: a channel's peaks read the same frequencies (and labels) in both."""
+    from rerun.chunk import RrdReader
+    from gearnet.analysis.peak_labels import format_hz
+    from gearnet.sinks.rrd import write_recording
+    model, results = ren
+    rep = build_report(model, results)  # the default window: the model's 1 s start-up skip
+    path = write_recording(results, tmp_path / "ren.rrd")
+    store = RrdReader(path).store()
+    for body, dof, unit in (("stage1.planet1", "y", "um"), ("gear3", "theta", "urad")):
+        stage = model.spec.bodies[body].stage
+        entity = f"/spectra/{stage or 'shafts'}/{body.split('.')[-1]}/peaks"
+        text = next(rb.column("TextDocument:text").to_pylist()[-1][0]
+                    for rb in (c.to_record_batch() for c in store.stream().filter(content=entity).to_chunks())
+                    if "TextDocument:text" in rb.schema.names)
+        assert f"t >= {rep.window['t_start']:.6g} s" in text
+        table = text.split(f"### {body}.{dof} [{unit}]")[1].split("###")[0]
+        rows = [ln.strip("| ").split(" | ") for ln in table.splitlines() if ln.startswith("| ") and ln[2].isdigit()]
+        channel = next(c for c in rep.peaks if c["body"] == body and c["dof"] == dof)
+        ours = [(format_hz(p["frequency_hz"], channel["df"]), p["label"] or ("not resolved" if p["unresolved"]
+                                                                              else "unexplained"))
+                for p in channel["peaks"]]
+        assert len(ours) >= 3 and [(r[0], r[2].split(" (or ")[0]) for r in rows[:len(ours)]] == ours
+
+
 def test_findings_have_verdicts_and_numbers(report):
     assert [f.key for f in report.findings] == ["torsion", "stage_order", "low_band", "vc"]
     text = report.to_text()

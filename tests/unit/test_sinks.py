@@ -64,6 +64,23 @@ def test_model_info_from_the_model(three_stage):
     assert len(info.graph_edges) == m.graph.number_of_edges()
 
 
+def test_model_info_natural_frequencies(three_stage, monkeypatch):
+    m, r = three_stage
+    freq = m.modes().frequency_hz
+    info = r.info
+    assert info.rigid_body_modes == int(np.sum(freq == 0)) >= 1
+    assert info.natural_frequencies == pytest.approx([f for f in freq if f > 0])
+    assert list(info.natural_frequencies) == sorted(info.natural_frequencies) and not info.natural_frequencies_note
+
+    def fail():
+        raise np.linalg.LinAlgError("singular")
+
+    monkeypatch.setattr(m, "modes", fail)
+    info = ModelInfo.from_model(m)  # the metadata survives a failing modal analysis, and says so
+    assert info.natural_frequencies == () and "LinAlgError: singular" in info.natural_frequencies_note
+    assert ModelInfo.from_dict(json.loads(json.dumps(info.to_dict()))) == info
+
+
 def test_model_info_json_round_trip(three_stage):
     info = three_stage[1].info
     assert ModelInfo.from_dict(json.loads(json.dumps(info.to_dict()))) == info

@@ -6,8 +6,9 @@ Candidate sets (`LabelCandidates`; `LabelCandidates.for_model(info)` builds the 
   `gearnet modes`), one term of order 1. They do not combine: a resonance responds at its own
   frequency, and mode +/- shaft combinations (parametric sidebands) would add a line every few
   tenths of a hertz and so name any peak.
-- harmonics: n f_c of each characteristic frequency (shaft, mesh, cage, VC), 1 <= n <= max_order;
-  one term, order n.
+- harmonics: n f_c of each characteristic frequency (shaft, mesh, cage, VC), 1 <= n <= max_order
+  (the model's mesh frequencies up to MESH_HARMONICS: the rectangular stiffness wave has strong
+  high harmonics); one term, order n.
 - two-term lines n f_a +/- m f_b: with `sidebands` given (the model's default) only the mesh
   sidebands, a mesh frequency's harmonics n <= max_order modulated by the shaft frequencies of the
   mesh's two gears, 1 <= m <= max_sideband; with `sidebands=None` every pair of names, each order
@@ -32,6 +33,7 @@ import numpy as np
 
 EXACT = 1e-6  # relative tolerance when neither a resolution nor a tolerance is given
 MAX_SIDEBAND = 3
+MESH_HARMONICS = 20
 UNEXPLAINED = "unexplained"
 UNRESOLVED = "not resolved"
 
@@ -85,8 +87,10 @@ class LabelCandidates:
     """
 
     def __init__(self, characteristic, natural=None, max_order=5, max_terms=2, sidebands=None,
-                 max_sideband=MAX_SIDEBAND, unresolved_bins=0):
+                 max_sideband=MAX_SIDEBAND, unresolved_bins=0, harmonic_orders=None):
         self.max_order = _positive_int(max_order, "max_order")
+        self.harmonic_orders = {str(n): _positive_int(k, f"harmonic_orders[{n!r}]")
+                                for n, k in (harmonic_orders or {}).items()}
         self.max_terms = _positive_int(max_terms, "max_terms")
         self.max_sideband = _positive_int(max_sideband, "max_sideband")
         self.unresolved_bins = float(unresolved_bins)
@@ -111,10 +115,12 @@ class LabelCandidates:
 
     # --- the model's ---------------------------------------------------------------------------
     @classmethod
-    def for_model(cls, info, max_order=5, max_sideband=MAX_SIDEBAND, unresolved_bins=2):
+    def for_model(cls, info, max_order=5, max_sideband=MAX_SIDEBAND, unresolved_bins=2,
+                  mesh_harmonics=MESH_HARMONICS):
         """The candidates of a model (a gearnet.model_info.ModelInfo): one name per distinct
-        characteristic frequency (the reference section's names preferred), the natural
-        frequencies, and each mesh's sidebands by its two gears' shaft frequencies."""
+        characteristic frequency (the reference section's names preferred) with its harmonics
+        (a mesh frequency's up to mesh_harmonics), the natural frequencies, and each mesh's
+        sidebands by its two gears' shaft frequencies."""
         groups = label_set(info.characteristic_frequencies, preferred=info.reference_frequencies)
         alias = {m: name for name, _, also in groups for m in [name, *also]}
         characteristic = {name: f for name, f, _ in groups}
@@ -129,8 +135,9 @@ class LabelCandidates:
                 m = alias.get(f"{body}.shaft")
                 if m is not None and m not in mods:
                     mods.append(m)
+        orders = {name: max(max_order, mesh_harmonics) for name in characteristic if name.endswith(".mesh")}
         return cls(characteristic, natural, max_order=max_order, max_terms=2, sidebands=sidebands,
-                   max_sideband=max_sideband, unresolved_bins=unresolved_bins)
+                   max_sideband=max_sideband, unresolved_bins=unresolved_bins, harmonic_orders=orders)
 
     # --- description -----------------------------------------------------------------------------
     @property
@@ -144,7 +151,13 @@ class LabelCandidates:
         if self.natural:
             out.append(f"natural frequencies: {len(self.natural)} modes of the model, each alone")
         if self.names:
-            out.append(f"harmonics n f of {len(self.names)} characteristic frequencies, n <= {self.max_order}")
+            text = f"harmonics n f of {len(self.names)} characteristic frequencies, n <= {self.max_order}"
+            higher = sorted({k for n, k in self.harmonic_orders.items() if n in self.names and k != self.max_order})
+            if higher and all(n.endswith(".mesh") for n in self.harmonic_orders):
+                text += f" (mesh frequencies n <= {', '.join(map(str, higher))})"
+            elif higher:
+                text += " (" + ", ".join(f"{n} n <= {k}" for n, k in self.harmonic_orders.items() if n in self.names) + ")"
+            out.append(text)
         if self.max_terms >= 2 and self.names:
             if self.sidebands is None:
                 out.append(f"combinations of up to {self.max_terms} of them, each order <= {self.max_order}")
@@ -203,7 +216,7 @@ class LabelCandidates:
         for name, f in self.natural.items():
             rows.append((f, 1, 1, name, [(1, name)], "mode"))
         for i, f in enumerate(self.freqs):
-            for n in range(1, self.max_order + 1):
+            for n in range(1, self.harmonic_orders.get(self.names[i], self.max_order) + 1):
                 comb = [(n, self.names[i])]
                 rows.append((n * f, 1, n, format_label(comb), comb, "harmonic"))
         if self.max_terms >= 2 and self.freqs.size >= 2:

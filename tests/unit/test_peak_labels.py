@@ -70,7 +70,7 @@ def test_every_label_of_known_lines_and_natural_frequencies():
     assert kinds["mode 2 (52.30 Hz)"] == "mode" and kinds["2 f_m.mesh"] == "harmonic"
     assert kinds["f_m.mesh + f_g1.shaft"] == "sideband"
     assert cand.sets() == ["natural frequencies: 2 modes of the model, each alone",
-                           "harmonics n f of 5 characteristic frequencies, n <= 5",
+                           "harmonics n f of 5 characteristic frequencies, n <= 5 (mesh frequencies n <= 20)",
                            "mesh sidebands n f_mesh +/- m f_shaft of the mesh's gears, n <= 5, m <= 3"]
 
 

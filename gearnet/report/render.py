@@ -46,14 +46,14 @@ def render_text(report) -> str:
                      f"the displacement at the base circle, comparable with x, y, z; "
                      f"{w.get('peak_spectrum') or 'Hann, linear detrend'}; the same spectrum, peaks and labels "
                      f"as the recording's)", "", "   "))
-    out.append(_wrap(f"labels: {LabelCandidates({}).rules(df)}, from these candidate sets: "
-                     + "; ".join(report.candidate_sets), "   ", "   "))
+    out.append(_wrap(f"labels: {LabelCandidates({}).rules(df)}. Candidate sets: "
+                     + "; ".join(report.candidate_sets) + ".", "   ", "   "))
     out.append(_indent(table(["label f_<name>", "Hz", "same frequency as"],
                               [[l["name"], f"{l['hz']:.4f}", _short(l["also"], 2)] for l in report.labels], "lrl")))
     if report.natural:
-        out.append(_wrap("natural frequencies (linearised at the static point, numbered as in gearnet modes): "
-                         + ", ".join(f"{n['name'].split(' (')[0]} {n['hz']:.2f}" for n in report.natural) + " Hz",
-                         "   ", "   "))
+        out.append(_wrap("natural frequencies (Hz; linearised at the static point; mode number as in gearnet "
+                         "modes): " + ", ".join(f"{n['name'].split(' (')[0].removeprefix('mode ')}: {n['hz']:.2f}"
+                                                for n in report.natural), "   ", "   "))
     rows = []
     for ch in report.peaks:
         res = ch.get("df") or df

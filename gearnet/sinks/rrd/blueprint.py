@@ -61,8 +61,9 @@ def _dof_views(s, items, mean):
         for kind, (vib, mm, vib_unit, mm_unit) in kinds.items():
             path, unit = (mm, mm_unit) if mean else (vib, vib_unit)
             dofs = s["dof_types"].get((body, kind), ())
-            axes = " (x radial, y tang.)" if s["planets"].get(body) and kind == "translation" else ""
-            views.append(series_view(s, path, f"{body} {', '.join(dofs)} {what} [{unit}]{axes}"))
+            if s["planets"].get(body):  # in the carrier frame
+                dofs = [{"x": "x rad", "y": "y tan"}.get(d, d) for d in dofs]
+            views.append(series_view(s, path, f"{body} {', '.join(dofs)} {what} [{unit}]"))
     return views
 
 

@@ -59,9 +59,8 @@ def log_orbits(rec, ctx):
             rec.log(f"{base}/scale", rr.LineStrips2D([[(x0, y0), (x0 + length, y0)]], colors=[(230, 230, 230)],
                                                      radii=rr.Radius.ui_points(1.5), labels=[f"{length:g} um"],
                                                      show_labels=True, draw_order=30.0), static=True)
-        scale = f"; bar = {bar[1]:g} um" if bar is not None else ""
-        out.append((base, f"{body} orbit: x-y vibration > {VIBRATION_CUTOFF_HZ:g} Hz [um]{axes}{where}{scale}",
-                    bounds))
+        scale = f", bar = {bar[1]:g} um" if bar is not None else ""
+        out.append((base, f"{body} orbit [um]{scale}: vibration > {VIBRATION_CUTOFF_HZ:g} Hz{axes}{where}", bounds))
     return out
 
 

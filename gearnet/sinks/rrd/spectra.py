@@ -81,7 +81,7 @@ def log_spectrum_block(rec, ctx, title, doc_entity, signals):
                                        f"{format_hz(LINEAR_FROM_BINS * df, df)}-{band:.0f} Hz"))
         charts["db"].append((f"{path}_db", f"{label} amplitude [dB re {ref_name}] vs frequency [Hz], {hz}"))
         per = f", max per {width:.3g} Hz" if width > df * (1 + 1e-9) else ""
-        charts["db_full"].append((f"{path}_db_full", f"{label} [dB re {ref_name}], full band 0-{nyquist:.0f} Hz{per}"))
+        charts["db_full"].append((f"{path}_db_full", f"{label} [dB re {ref_name}] 0-{nyquist:.0f} Hz{per}"))
         tables += ["", peak_table_markdown(peaks, resolution_hz=df, unit=unit) if peaks else "No peaks.", ""]
     doc = [f"## {title}", ""]
     if method is not None:

@@ -19,7 +19,7 @@ Typical use::
     json.dump(report.to_dict(), f)
 
 Modules: signals (the analysed window), frequencies (paper vs the model's kinematics), peaks
-(labelled spectral peaks), findings (the paper's checks), build (Report, build_report,
+(labelled spectral peaks, the recording's), findings (the paper's checks), build (Report, build_report,
 main_report), render (the text), text (tables, the CLI's too).
 
 Signals and conventions (all of them are printed in the report):
@@ -32,7 +32,10 @@ Signals and conventions (all of them are printed in the report):
 - "vibration": detrended, then a zero-phase 4th-order Butterworth high-pass at 5 Hz (sosfiltfilt,
   even padding: the edge transient costs < 0.5 % of a sine's RMS over a 1.5 s window).
 - spectra: gearnet.analysis.spectrum.amplitude_spectrum (Hann, one-sided amplitude) of the
-  linearly detrended window.
+  linearly detrended window for the findings; the peaks from gearnet.analysis.spectrum.spectrum_peaks
+  (the same, or Welch where the window allows) labelled with the model's candidate sets
+  (gearnet.analysis.peak_labels.LabelCandidates.for_model: natural frequencies, harmonics, mesh
+  sidebands; the simplest within one bin, else "unexplained"): what the recording shows.
 - a planet's x, y are in the carrier frame (radial, tangential); the lateral magnitude
   sqrt(x^2 + y^2) does not depend on the frame.
 """

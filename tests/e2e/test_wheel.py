@@ -32,8 +32,9 @@ def test_wheel_installs_and_runs_a_bundled_assembly(tmp_path):
     # files, the editable gearnet's among them, are not read); gearnet itself from the wheel.
     purelib = Path(run([py, "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"]).stdout.strip())
     (purelib / "deps.pth").write_text("\n".join(site.getsitepackages() + [sysconfig.get_paths()["purelib"]]) + "\n")
-    run([py, "-m", "pip", "install", "-q", "--no-deps", "--no-index", wheel])
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH",)}
+    # without PYTHONPATH: a repository on it (its gearnet.egg-info) reads as gearnet already installed
+    run([py, "-m", "pip", "install", "-q", "--no-deps", "--no-index", wheel], env=env)
     where = run([py, "-c", "import gearnet; print(gearnet.__file__)"], cwd=work, env=env).stdout.strip()
     assert Path(where).is_relative_to(purelib), where  # the wheel's copy, not the repository's
     gearnet = venv / "bin" / "gearnet"

@@ -145,6 +145,13 @@ class LabelCandidates:
         """The base lines a spectrum must separate: the characteristic and natural frequencies."""
         return sorted(set(self.freqs.tolist()) | set(self.natural.values()))
 
+    @property
+    def sideband_spacings_hz(self) -> list:
+        """The spacings a spectrum must resolve to tell a mesh line from its sidebands: the
+        modulating frequencies of `sidebands`."""
+        index = {n: i for i, n in enumerate(self.names)}
+        return sorted({float(self.freqs[index[m]]) for mods in (self.sidebands or {}).values() for m in mods})
+
     def sets(self) -> list:
         """The candidate sets, one line each, for the peak tables."""
         out = []

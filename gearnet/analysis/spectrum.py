@@ -17,13 +17,14 @@ A/sqrt(2) nor A^2/2), frequencies in Hz, amplitude in the unit of the signal.
 Which spectrum (`analysed_spectrum`): Welch's average (scipy.signal.welch, Hann segments, 50 %
 overlap, each segment linearly detrended) when the window holds at least MIN_WELCH_SEGMENTS
 segments long enough to separate the lines that matter, else the periodogram of the whole
-linearly detrended window (one Hann segment). The lines that matter are the label candidates'
-base lines (characteristic and natural frequencies) and 0 Hz; two adjacent lines are separated
-when they are two bins apart (the Hann main-lobe half-width); pairs closer than two bins of the
-whole window cannot be separated by any segment and set no requirement. Welch's power spectrum
-is scaled to amplitude: a = sqrt(2 P) ("spectrum" scaling, P the mean square per bin), so a
-sine of amplitude A still shows A; the averaging lowers the scatter of the broadband floor, not
-the lines.
+linearly detrended window (one Hann segment). The lines that matter: the label candidates' base
+lines (characteristic and natural frequencies) from SEPARATE_FROM_HZ (5 Hz, the vibration band:
+below it cage lines 0.003 Hz apart would ask for the whole of any window), and a mesh line from
+its sidebands (the spacing: the modulating shaft frequencies). Two lines are separated when two
+bins apart (the Hann main-lobe half-width); pairs closer than two bins of the whole window cannot
+be separated by any segment and set no requirement. Welch's power spectrum is scaled to
+amplitude: a = sqrt(2 P) ("spectrum" scaling, P the mean square per bin), so a sine of amplitude
+A still shows A; the averaging lowers the scatter of the broadband floor, not the lines.
 """
 from __future__ import annotations
 
@@ -44,6 +45,7 @@ _REFINES = ("log-parabola", "hann", None)
 MERGE_BINS = 2  # local maxima this close (the Hann main-lobe half-width) are one peak
 MIN_WELCH_SEGMENTS = 4
 SEPARATION_BINS = 2  # two lines are told apart when this many bins apart (Hann)
+SEPARATE_FROM_HZ = 5.0  # lines below (the mean motion's band, gearnet.analysis.vibration) set no segment length
 PEAK_MIN_RELATIVE = 1e-3  # peak prominence floor, relative to the largest (theta's wander is 100x the rest)
 BAND_MESH_MULTIPLE = 3  # the band with content: up to this many times the highest mesh frequency
 
@@ -239,13 +241,15 @@ def welch_amplitude_spectrum(x, dt, nperseg):
     return f, amp, 1 + (x.size - nperseg) // (nperseg - noverlap)
 
 
-def welch_segment(n, dt, lines_hz=(), min_segments=MIN_WELCH_SEGMENTS) -> int:
-    """Samples per segment: the shortest that separates the lines (module docstring) if the
-    window holds min_segments of them with 50 % overlap, else n (one segment: the periodogram)."""
+def welch_segment(n, dt, lines_hz=(), spacings_hz=(), min_segments=MIN_WELCH_SEGMENTS) -> int:
+    """Samples per segment: the shortest that separates the lines and the spacings (module
+    docstring) if the window holds min_segments of them with 50 % overlap, else n (one segment:
+    the periodogram)."""
     full_df = 1.0 / (n * dt)
     nyquist = 0.5 / dt
-    lines = sorted({0.0, *(abs(float(f)) for f in lines_hz if 0 < abs(float(f)) <= nyquist)})
-    gaps = [b - a for a, b in zip(lines, lines[1:]) if b - a >= SEPARATION_BINS * full_df]
+    lines = sorted({abs(float(f)) for f in lines_hz if SEPARATE_FROM_HZ <= abs(float(f)) <= nyquist})
+    gaps = [b - a for a, b in zip(lines, lines[1:])] + [abs(float(s)) for s in spacings_hz]
+    gaps = [g for g in gaps if g >= SEPARATION_BINS * full_df]  # the others no segment separates
     if not gaps:
         return n
     nperseg = math.ceil(SEPARATION_BINS / (min(gaps) * dt))
@@ -254,12 +258,12 @@ def welch_segment(n, dt, lines_hz=(), min_segments=MIN_WELCH_SEGMENTS) -> int:
     return nperseg
 
 
-def analysed_spectrum(x, dt, lines_hz=()) -> Spectrum:
+def analysed_spectrum(x, dt, lines_hz=(), spacings_hz=()) -> Spectrum:
     """The spectrum the peaks are read from: Welch where the window allows, else the periodogram
     of the linearly detrended window (module docstring). x: the analysed window only."""
     x = np.asarray(x, dtype=float)
     n = x.size
-    nperseg = welch_segment(n, dt, lines_hz) if n >= MIN_SAMPLES else n
+    nperseg = welch_segment(n, dt, lines_hz, spacings_hz) if n >= MIN_SAMPLES else n
     if nperseg >= n:
         f, a = amplitude_spectrum(x, dt, 0.0, detrend="linear")
         return Spectrum(f, a, float(f[1] - f[0]), 1, n * dt)
@@ -272,7 +276,7 @@ def analysed_spectrum(x, dt, lines_hz=()) -> Spectrum:
 def spectrum_peaks(x, dt, candidates, max_peaks, min_relative_height=PEAK_MIN_RELATIVE):
     """(Spectrum, labelled peaks, largest first): the analysed spectrum of the window x, its
     peaks and their labels from `candidates` (a LabelCandidates) within one bin."""
-    spec = analysed_spectrum(x, dt, candidates.lines_hz)
+    spec = analysed_spectrum(x, dt, candidates.lines_hz, candidates.sideband_spacings_hz)
     try:
         found = find_peaks(spec.freq_hz, spec.amplitude, max_peaks=max_peaks,
                            min_relative_height=min_relative_height)

@@ -7,6 +7,8 @@ Tolerances: refined Hann peak frequencies are within 0.02 bin of an isolated lin
 amplitude of a bin-centred sine is exact to 1e-7 (the per-segment detrend: measured 6e-9), 1 % off-bin (the log-parabola's
 amplitude correction, as for the periodogram).
 """
+import math
+
 import numpy as np
 import pytest
 
@@ -127,15 +129,19 @@ def test_maxima_within_the_main_lobe_are_one_peak():
 
 def test_welch_where_the_window_allows():
     x = _signal(t_end=60.0)
-    lines = LabelCandidates.for_model(INFO).lines_hz
-    nper = welch_segment(x.size, DT, lines)
-    # the closest lines the whole window separates: 0 Hz (the drift) and the cage's 0.7154 Hz,
-    # two bins apart
-    assert nper < x.size and 1 / (nper * DT) <= 0.7154 / 2
-    spec = analysed_spectrum(x, DT, lines)
+    cand = LabelCandidates.for_model(INFO)
+    assert cand.sideband_spacings_hz == [1.5, 7.25]
+    nper = welch_segment(x.size, DT, cand.lines_hz, cand.sideband_spacings_hz)
+    # the closest lines from 5 Hz: 52.3 and 61.7 Hz; a mesh line and its sidebands by gear 2's
+    # 1.5 Hz: the finer, two bins of 0.75 Hz
+    assert nper < x.size and 1 / (nper * DT) <= 1.5 / 2 and 1 / ((nper + 1) * DT) < 1.5 / 2 < 1 / ((nper - 1) * DT)
+    spec = analysed_spectrum(x, DT, cand.lines_hz, cand.sideband_spacings_hz)
     assert spec.segments >= 4 and "Welch" in spec.method and spec.resolution_hz == pytest.approx(1 / (nper * DT))
-    short = analysed_spectrum(_signal(t_end=4.0), DT, lines)  # 4 s cannot hold 4 such segments
-    assert short.segments == 1 and "periodogram" in short.method
+    short = analysed_spectrum(_signal(t_end=2.0), DT, cand.lines_hz, cand.sideband_spacings_hz)
+    assert short.segments == 1 and "periodogram" in short.method  # 2 s cannot hold 4 such segments
+    assert analysed_spectrum(x, DT).segments == 1  # no lines given: the periodogram
+    # lines below 5 Hz set no segment length (cage lines 0.003 Hz apart would take any window)
+    assert welch_segment(x.size, DT, [0.1322, 0.1355, 20.0, 40.0]) == math.ceil(2 / (20.0 * DT))
     # a sine of amplitude A shows A (bin-centred: exact)
     t = np.arange(40_000) * DT
     f, a, k = welch_amplitude_spectrum(2.5 * np.sin(2 * np.pi * 50.0 * t), DT, 4000)

@@ -21,17 +21,23 @@ def key_channels(channels, most=3):
     return [channels[i] for i in rank[:most]]
 
 
-def series_view(s, origin, name, members=None):
+def series_view(s, origin, name, members=None, legend_share=None):
     """A TimeSeriesView of one entity (members None) or of the listed entities under origin, with
     its legend placed by the members' display range and series count."""
     members = [origin] if members is None else list(members)
     ranges = [s["ranges"][m] for m in members if m in s["ranges"]]
     lo = min((r[0] for r in ranges), default=np.inf)
     hi = max((r[1] for r in ranges), default=-np.inf)
-    legend, axis = legend_axis(lo, hi, sum(r[2] for r in ranges))
+    legend, axis = legend_axis(lo, hi, sum(r[2] for r in ranges), legend_share)
     contents = ["$origin"] if members == [origin] else [f"/{m}" for m in members]
     kwargs = {"axis_y": axis} if axis is not None else {}
     return rrb.TimeSeriesView(origin=origin, name=name, contents=contents, plot_legend=legend, **kwargs)
+
+
+def _largest(s, path) -> float:
+    """The largest magnitude an entity reached (0 without finite samples)."""
+    lo, hi = s["ranges"].get(path, (np.inf, -np.inf, 0))[:2]
+    return max((abs(v) for v in (lo, hi) if np.isfinite(v)), default=0.0)
 
 
 def _overview(s):
@@ -39,18 +45,20 @@ def _overview(s):
     schematic_view = rrb.Spatial2DView(origin=sch["origin"], name=sch["name"], visual_bounds=sch["bounds"])
     side = [rrb.GraphView(origin="graph", name="Component graph (connectors as small nodes)")]
     reps = s.get("mesh_representatives") or []
-    if reps:
-        side.append(series_view(s, "meshes/force", "Mesh forces [kN] (one mesh per mesh frequency)", reps))
-    torques = [e for _, parts in s["supports"].get("shafts", []) for e, kind in parts if kind == "torque"]
-    if torques:
-        side.append(series_view(s, "supports/shafts", "Shaft torques [kN m]", torques))
+    if reps:  # a short view: the legend takes more of it
+        side.append(series_view(s, "meshes/force", "Mesh forces [kN] (one mesh per mesh frequency)", reps,
+                                legend_share=min(0.6, 0.15 + 0.12 * len(reps))))
+    torques = [(name, e) for name, parts in s["supports"].get("shafts", []) for e, kind in parts if kind == "torque"]
+    if torques:  # the largest alone: the shafts' torques differ a hundredfold (all in Meshes & bearings)
+        name, path = max(torques, key=lambda t: _largest(s, t[1]))
+        side.append(series_view(s, path, f"{name} torque [kN m] (the largest shaft torque)"))
     bottom = [rrb.TextDocumentView(origin="info", name="Run: frequencies, window, units")]
     key = key_channels(s["channels"])
     if key:
         bottom.append(rrb.Vertical(*[series_view(s, e, f"{name} [{unit}]" if unit else name)
                                      for e, name, unit in key]))
     side.append(rrb.Horizontal(*bottom))
-    return rrb.Horizontal(schematic_view, rrb.Vertical(*side, row_shares=[3, 2, 2, 3][:len(side)]),
+    return rrb.Horizontal(schematic_view, rrb.Vertical(*side, row_shares=[2, 3, 2, 3][:len(side)]),
                           column_shares=[3, 2], name="Overview")
 
 

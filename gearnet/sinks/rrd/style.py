@@ -53,9 +53,10 @@ def channel_unit(name: str) -> str:
     return ""
 
 
-def legend_axis(lo, hi, series: int):
+def legend_axis(lo, hi, series: int, share=None):
     """(PlotLegend, ScalarAxis or None) of a time-series view: no legend for one series; else the
-    legend top right and the y range [lo, hi] extended upwards so that it sits above the data."""
+    legend top right and the y range [lo, hi] extended upwards so that it sits above the data, in
+    the top `share` of the view (default: 0.12 + 0.07 per series, at most a half)."""
     import rerun.blueprint as rrb
     if series <= 1:
         return rrb.PlotLegend(visible=False), None
@@ -63,7 +64,8 @@ def legend_axis(lo, hi, series: int):
     if not (np.isfinite(lo) and np.isfinite(hi)):
         return legend, None
     span = max(hi - lo, 1e-12 * max(abs(lo), abs(hi), 1e-300))
-    headroom = min(0.5, 0.12 + 0.07 * series) / (1.0 - min(0.5, 0.12 + 0.07 * series))  # share of the data's span
+    share = min(0.5, 0.12 + 0.07 * series) if share is None else float(share)
+    headroom = share / (1.0 - share)  # in units of the data's span
     return legend, rrb.ScalarAxis(range=(float(lo - 0.04 * span), float(hi + headroom * span)))
 
 

@@ -338,3 +338,8 @@ def _positive_finite(v, what, where="amplitude_spectrum"):
     if v <= 0:
         raise ValueError(f"{where}: {what} must be > 0, got {v:g}")
     return v
+
+
+__all__ = ["LabelCandidates", "Peak", "Spectrum", "amplitude_db", "amplitude_spectrum", "analysed_spectrum",
+           "band_limit_hz", "find_peaks", "label_peaks", "label_set", "peak_table_markdown", "spectrum_peaks",
+           "welch_amplitude_spectrum", "welch_segment"]

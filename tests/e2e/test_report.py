@@ -97,8 +97,19 @@ def test_peaks_of_every_stage_body(ren, report):
         assert amps == sorted(amps, reverse=True) and amps[0] > 0
         for p in c["peaks"]:
             assert p["unresolved"] == (p["frequency_hz"] < 2 * report.window["df"])
-    labelled = [p for c in report.peaks for p in c["peaks"] if p["label"]]
-    assert len(labelled) > 0.8 * sum(not p["unresolved"] for c in report.peaks for p in c["peaks"])
+    # issue 8: honest labels. Every label's candidate lies within one bin of its peak; a peak with
+    # none is "unexplained" (the old rule, 20 frequencies combined two at a time within 0.5 %,
+    # labelled over 80 % of the peaks, and wrongly); the first torsional mode is named as such.
+    df = report.window["peak_df"]
+    for c in report.peaks:
+        for p in c["peaks"]:
+            if p["label"]:
+                assert abs(p["label_error_hz"]) <= df * (1 + 1e-9), p
+            else:
+                assert p["kind"] in ("unexplained", "unresolved"), p
+    torsion = next(c for c in report.peaks if c["body"] == "gear4" and c["dof"] == "theta")
+    assert torsion["peaks"][0]["label"] == "mode 2 (2.35 Hz)" and torsion["peaks"][0]["kind"] == "mode"
+    assert "3 f_gear1_bearing.cage" not in report.to_text()
     # the planetary mesh is seen in the planets' tangential spectra, under one name
     y = next(c for c in report.peaks if c["body"] == "stage1.planet1" and c["dof"] == "y")
     assert any(p["label"] == "f_stage1.sun_planet1.mesh" and abs(p["frequency_hz"] - 34.85) < 0.7
@@ -106,6 +117,32 @@ def test_peaks_of_every_stage_body(ren, report):
     text = report.to_text()
     assert "r_b*theta" in text and "gear3.r_b*theta" in text
     assert report.window["df"] == pytest.approx(1 / (T_END - SKIP), rel=1e-3)
+
+
+def test_report_and_recording_read_the_same_peaks(ren, tmp_path):
+    """issue 8, requirement 3: one window, one spectrum, one labelling for `gearnet report` and the
+    recording: a channel's peaks read the same frequencies (and labels) in both."""
+    from rerun.chunk import RrdReader
+    from gearnet.analysis.peak_labels import format_hz
+    from gearnet.sinks.rrd import write_recording
+    model, results = ren
+    rep = build_report(model, results)  # the default window: the model's 1 s start-up skip
+    path = write_recording(results, tmp_path / "ren.rrd")
+    store = RrdReader(path).store()
+    for body, dof, unit in (("stage1.planet1", "y", "um"), ("gear3", "theta", "urad")):
+        stage = model.spec.bodies[body].stage
+        entity = f"/spectra/{stage or 'shafts'}/{body.split('.')[-1]}/peaks"
+        text = next(rb.column("TextDocument:text").to_pylist()[-1][0]
+                    for rb in (c.to_record_batch() for c in store.stream().filter(content=entity).to_chunks())
+                    if "TextDocument:text" in rb.schema.names)
+        assert f"t >= {rep.window['t_start']:.6g} s" in text
+        table = text.split(f"### {body}.{dof} [{unit}]")[1].split("###")[0]
+        rows = [ln.strip("| ").split(" | ") for ln in table.splitlines() if ln.startswith("| ") and ln[2].isdigit()]
+        channel = next(c for c in rep.peaks if c["body"] == body and c["dof"] == dof)
+        ours = [(format_hz(p["frequency_hz"], channel["df"]), p["label"] or ("not resolved" if p["unresolved"]
+                                                                              else "unexplained"))
+                for p in channel["peaks"]]
+        assert len(ours) >= 3 and [(r[0], r[2].split(" (or ")[0]) for r in rows[:len(ours)]] == ours
 
 
 def test_findings_have_verdicts_and_numbers(report):

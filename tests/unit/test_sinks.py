@@ -64,6 +64,23 @@ def test_model_info_from_the_model(three_stage):
     assert len(info.graph_edges) == m.graph.number_of_edges()
 
 
+def test_model_info_natural_frequencies(three_stage, monkeypatch):
+    m, r = three_stage
+    freq = m.modes().frequency_hz
+    info = r.info
+    assert info.rigid_body_modes == int(np.sum(freq == 0)) >= 1
+    assert info.natural_frequencies == pytest.approx([f for f in freq if f > 0])
+    assert list(info.natural_frequencies) == sorted(info.natural_frequencies) and not info.natural_frequencies_note
+
+    def fail():
+        raise np.linalg.LinAlgError("singular")
+
+    monkeypatch.setattr(m, "modes", fail)
+    info = ModelInfo.from_model(m)  # the metadata survives a failing modal analysis, and says so
+    assert info.natural_frequencies == () and "LinAlgError: singular" in info.natural_frequencies_note
+    assert ModelInfo.from_dict(json.loads(json.dumps(info.to_dict()))) == info
+
+
 def test_model_info_json_round_trip(three_stage):
     info = three_stage[1].info
     assert ModelInfo.from_dict(json.loads(json.dumps(info.to_dict()))) == info
@@ -152,6 +169,7 @@ def test_failed_close_keeps_the_older_file(three_stage, tmp_path, monkeypatch):
 
 def test_rrd_sink_in_chunks(helical, tmp_path):
     from rerun.chunk import RrdReader
+    from gearnet.analysis.vibration import split_motion
     from gearnet.sinks.rrd import unit_factor
     m, r = helical
     path = tmp_path / "parts.rrd"
@@ -163,7 +181,7 @@ def test_rrd_sink_in_chunks(helical, tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["parts.rrd"]
     store = RrdReader(path).store()
     body = r.dof_names[0].rsplit(".", 1)[0]
-    entity = f"/dofs/shafts/{body}"
+    entity = f"/vibration/shafts/{body}/translation"  # logged at close, from every chunk
     times, values, names = [], [], None
     for c in store.stream().filter(content=entity).to_chunks():
         rb = c.to_record_batch()
@@ -177,8 +195,15 @@ def test_rrd_sink_in_chunks(helical, tmp_path):
     v = np.array(values)[order]
     assert np.array_equal(t[order], np.rint(r.time * 1e9).astype(np.int64))
     for k, label in enumerate(names):
-        j = r.dof_names.index(label.split(" [")[0])
-        assert np.array_equal(v[:, k], r.q[:, j] * unit_factor(label)), label
+        j = r.dof_names.index(label.split(" vibration [")[0])
+        assert np.array_equal(v[:, k], split_motion(r.q[:, j], 1e-4)[1] * unit_factor(label)), label
+    # the streamed series of every chunk: a mesh force
+    name = r.mesh_names[0]
+    times = [c.to_record_batch() for c in store.stream().filter(
+        content=f"/meshes/force/parallel/{name}").to_chunks()]
+    got = np.concatenate([np.asarray(rb.column("Scalars:scalars").to_pylist()).ravel() for rb in times
+                          if "Scalars:scalars" in rb.schema.names])
+    assert np.array_equal(np.sort(got), np.sort(r.mesh(name) * 1e-3))
     assert "/spectra/shafts/" + body + "/x" in set(store.schema().entity_paths())
 
 

@@ -53,6 +53,21 @@ _VECTOR_RE = re.compile(r"\s*\[(.*)\]\s*(.*?)\s*")
 
 _registry = None
 
+MAX_EXPRESSION = 200  # characters of a value with units
+MAX_EXPONENT = 100  # |n| of a power in a unit expression
+_EXPONENT_RE = re.compile(rf"\s*(?:\(\s*({_NUMBER})(?:\s*/\s*({_NUMBER}))?\s*\)|({_NUMBER}))")
+_POWER_OP_RE = re.compile(r"\*\*|\^")
+_STRAY_RE = re.compile(r"[^\w\s.+\-*/^()%°]")  # pint would read "1,2 mm" as 12 mm
+_INTEGER_RE = re.compile(r"(?<![\w.])(\d+)(?![\w.])")
+SHOWN = 60  # characters of a value quoted in a message
+
+
+def shown(value, limit=SHOWN) -> str:
+    """A value as quoted in a message, cut to `limit` characters (an alias bomb's expanded list
+    or a pasted table never floods the terminal)."""
+    text = value if isinstance(value, str) else repr(value) if not isinstance(value, (list, dict)) else str(value)
+    return text if len(text) <= limit else text[:limit - 3] + "..."
+
 
 class UnitError(ValueError):
     """A value whose unit is missing, unknown or of the wrong kind."""
@@ -117,16 +132,54 @@ def to_si(value, quantity) -> float:
     """
     _check_quantity(quantity)
     if isinstance(value, bool) or not isinstance(value, (numbers.Real, str)):
-        raise UnitError(f"'{value}' is not a number with a unit")
+        raise UnitError(f"'{shown(value)}' is not a number with a unit")
     if isinstance(value, str) and not _NUMBER_RE.fullmatch(value):
         return _convert(value, quantity)
-    result = float(value)
+    try:
+        result = float(value)
+    except OverflowError:
+        result = math.inf
     if not math.isfinite(result):
-        raise UnitError(f"'{value}' is not a finite number")
+        raise UnitError(f"'{shown(value)}' is not a finite number")
     return result
 
 
+def _check_expression(text):
+    """Refuse what pint would take long over before it sees it: long texts, powers of powers and
+    large or computed exponents (pint evaluates integer powers exactly: 9**9**9 never returns)."""
+    if len(text) > MAX_EXPRESSION:
+        raise UnitError(f"'{shown(text)}' is too long for a value with units (over {MAX_EXPRESSION} characters)")
+    stray = _STRAY_RE.search(text)
+    if stray:
+        raise UnitError(f"'{shown(text)}': {stray.group(0)!r} has no place in a number with units")
+    for op in _POWER_OP_RE.finditer(text):
+        m = _EXPONENT_RE.match(text, op.end())
+        if m is None:
+            raise UnitError(f"'{shown(text)}': an exponent must be a plain number, e.g. (38.7 mm)**2")
+        num, den, bare = m.groups()
+        try:
+            exponent = float(num) / float(den) if den else float(num if num is not None else bare)
+        except ZeroDivisionError:
+            exponent = math.inf
+        if not abs(exponent) <= MAX_EXPONENT:
+            raise UnitError(f"'{shown(text)}': the exponent {shown(m.group(0).strip(), 20)} is out of range "
+                            f"(at most {MAX_EXPONENT} in size)")
+        rest = text[m.end():].lstrip()
+        if rest.startswith(("**", "^")):
+            raise UnitError(f"'{shown(text)}': a power of a power is not supported")
+
+
 def _convert(text, quantity):
+    _check_expression(text)
+    try:
+        return _convert_checked(text, quantity)
+    except UnitError:
+        raise
+    except Exception:  # overflow, a complex or array magnitude, a unit pint cannot convert
+        raise UnitError(f"'{shown(text)}' is not a valid number with a unit") from None
+
+
+def _convert_checked(text, quantity):
     match = _QUANTITY_RE.fullmatch(text)
     ureg = _ureg()
     if match and match.group(2):
@@ -140,27 +193,37 @@ def _convert(text, quantity):
     if target == "":
         # q.unitless would also let "5 mm/m" through
         if q.units in (ureg.dimensionless, ureg.percent):
-            return float(q.to("dimensionless").magnitude)
-        raise UnitError(f"'{text}' has a unit, {_expected(quantity)}")
+            return _finite(q.to("dimensionless").magnitude, text)
+        raise UnitError(f"'{shown(text)}' has a unit, {_expected(quantity)}")
     if quantity in _IMPLICIT_PER_RADIAN and q.dimensionality == ureg.get_dimensionality(target + "*rad"):
         q = q / ureg.radian
     if q.dimensionality != ureg.get_dimensionality(target):
-        raise UnitError(f"'{text}' {_kind(q.dimensionality)}, {_expected(quantity)}")
-    result = float(q.to(target).magnitude)
+        raise UnitError(f"'{shown(text)}' {_kind(q.dimensionality)}, {_expected(quantity)}")
+    return _finite(q.to(target).magnitude, text)
+
+
+def _finite(magnitude, text) -> float:
+    if isinstance(magnitude, complex) or not isinstance(magnitude, numbers.Real):
+        raise UnitError(f"'{shown(text)}' is not a real number")
+    try:
+        result = float(magnitude)
+    except OverflowError:
+        result = math.inf
     if not math.isfinite(result):
-        raise UnitError(f"'{text}' is not a finite number")
+        raise UnitError(f"'{shown(text)}' is not a finite number")
     return result
 
 
 def _expression(text, ureg):
-    """Arithmetic of quantities, e.g. "0.39 kg * (38.7 mm)**2", evaluated by pint's own parser."""
+    """Arithmetic of quantities, e.g. "0.39 kg * (38.7 mm)**2", evaluated by pint's own parser
+    with every integer made a float (so that no exact big-integer arithmetic can run long)."""
     if not any(ch.isdigit() for ch in text):
-        raise UnitError(f"'{text}' is not a number with a unit")
+        raise UnitError(f"'{shown(text)}' is not a number with a unit")
     try:
-        q = ureg.parse_expression(text)
+        q = ureg.parse_expression(_INTEGER_RE.sub(r"\1.0", text))
     except Exception:  # pint raises many kinds for malformed expressions
-        raise UnitError(f"'{text}' has an unknown unit or is not a valid expression") from None
-    return q if isinstance(q, ureg.Quantity) else ureg.Quantity(float(q))
+        raise UnitError(f"'{shown(text)}' has an unknown unit or is not a valid expression") from None
+    return q if isinstance(q, ureg.Quantity) else ureg.Quantity(_finite(q, text))
 
 
 def to_si_vector(values, quantity) -> list[float]:
@@ -169,12 +232,12 @@ def to_si_vector(values, quantity) -> list[float]:
     if isinstance(values, str):
         match = _VECTOR_RE.fullmatch(values)
         if not match:
-            raise UnitError(f"'{values}' is not a list of numbers")
+            raise UnitError(f"'{shown(values)}' is not a list of numbers")
         inner, unit = match.groups()
         items = [item.strip() for item in inner.split(",")] if inner.strip() else []
         for item in items:
             if not _NUMBER_RE.fullmatch(item):
-                raise UnitError(f"'{values}': '{item}' is not a number")
+                raise UnitError(f"'{shown(values)}': '{shown(item, 20)}' is not a number")
         return [to_si(f"{item} {unit}" if unit else item, quantity) for item in items]
     if isinstance(values, (list, tuple)):
         result = []
@@ -184,7 +247,7 @@ def to_si_vector(values, quantity) -> list[float]:
             except UnitError as exc:
                 raise UnitError(f"item {i}: {exc}") from None
         return result
-    raise UnitError(f"'{values}' is not a list")
+    raise UnitError(f"'{shown(values)}' is not a list")
 
 
 def format_si(value, quantity) -> str:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import stat
 
 import yaml
 from yaml.nodes import MappingNode, SequenceNode
@@ -18,6 +19,9 @@ _MAP_TAG = "tag:yaml.org,2002:map"
 _SEQ_TAG = "tag:yaml.org,2002:seq"
 _MERGE_TAG = "tag:yaml.org,2002:merge"
 _MERGE = object()  # stands for '<<' in duplicate detection, distinct from a quoted "<<" key
+MAX_FILE_BYTES = 10 * 1024 * 1024  # an input file larger than this is not a drivetrain
+MAX_VALUES = 200_000  # mappings, lists and values of a file once its aliases are expanded
+TOP = "<top>"  # the key of a problem with the file as a whole (it has no key of its own)
 
 
 def _join(path, key):
@@ -103,12 +107,22 @@ class _Builder:
     occurrence of an alias its own path, and leaves the nodes unmodified.
     """
 
-    def __init__(self, loader, file):
+    def __init__(self, loader, file, budget=MAX_VALUES):
         self.loader = loader
         self.file = file
         self.active = set()
+        self.budget = budget
+
+    def _spend(self, node, path):
+        """Count one value built; a file whose aliases expand past the budget is refused (a
+        "billion laughs" file is small and expands to 1e9 values)."""
+        self.budget -= 1
+        if self.budget < 0:
+            raise SpecError(f"the file expands to more than {MAX_VALUES} values (aliases of aliases?); "
+                            f"the limit is {MAX_VALUES}", self.file, _line(node), path or TOP)
 
     def build(self, node, path):
+        self._spend(node, path)
         if isinstance(node, MappingNode) and node.tag == _MAP_TAG:
             return self._map(node, path)
         if isinstance(node, SequenceNode) and node.tag == _SEQ_TAG:
@@ -117,7 +131,7 @@ class _Builder:
 
     def _enter(self, node, path):
         if id(node) in self.active:
-            raise SpecError("recursive alias is not supported", self.file, _line(node), path or None)
+            raise SpecError("recursive alias is not supported", self.file, _line(node), path or TOP)
         self.active.add(id(node))
 
     def _map(self, node, path):
@@ -141,6 +155,7 @@ class _Builder:
         """key -> (key_node, value_node) with '<<' merges applied as SafeLoader does."""
         merged, explicit, first_line = {}, {}, {}
         for key_node, value_node in node.value:
+            self._spend(key_node, path)
             if key_node.tag == _MERGE_TAG:
                 key = _MERGE
                 for source in self._merge_sources(value_node, path):
@@ -172,7 +187,7 @@ class _Builder:
         try:
             hash(key)
         except TypeError:
-            raise SpecError("mapping key must be a scalar", self.file, _line(node), path or None) from None
+            raise SpecError("mapping key must be a scalar", self.file, _line(node), path or TOP) from None
         return key
 
 
@@ -180,9 +195,9 @@ def _one_line(text):
     return " ".join(str(text).split())
 
 
-def _yaml_error(exc, file):
+def _yaml_error(exc, file, text):
     if not isinstance(exc, yaml.MarkedYAMLError):
-        return SpecError(_one_line(exc), file=file)
+        return SpecError(_one_line(exc)[:200], file, 1, TOP)
     mark = exc.problem_mark or exc.context_mark
     message = exc.problem or exc.context or "invalid YAML"
     if exc.problem and exc.context:
@@ -190,7 +205,52 @@ def _yaml_error(exc, file):
         if exc.context_mark is not None and exc.context_mark.line != mark.line:
             context += f" at line {exc.context_mark.line + 1}"
         message += f" ({context})"
-    return SpecError(_one_line(message), file, mark.line + 1 if mark else None)
+    return SpecError(_one_line(message)[:200], file, mark.line + 1 if mark else 1, _path_before_error(text))
+
+
+def _path_before_error(text) -> str:
+    """The dotted key of the mapping or list being read when the YAML parser stopped (the key of
+    a syntax error), from the parser's events up to the error; TOP at the top of the file."""
+    stack = []  # [kind, key or index, expecting a key]
+    try:
+        for event in yaml.parse(text, Loader=_Loader):
+            top = stack[-1] if stack else None
+            if isinstance(event, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
+                if stack:
+                    stack.pop()
+                _advance(stack[-1] if stack else None)
+                continue
+            if top is not None and top[0] == "map" and top[2]:
+                top[1] = event.value if isinstance(event, yaml.ScalarEvent) else "?"
+                top[2] = False
+                if not isinstance(event, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
+                    continue
+            if isinstance(event, yaml.MappingStartEvent):
+                stack.append(["map", None, True])
+            elif isinstance(event, yaml.SequenceStartEvent):
+                stack.append(["seq", 0, False])
+            elif isinstance(event, (yaml.ScalarEvent, yaml.AliasEvent)):
+                _advance(top)
+    except yaml.YAMLError:
+        pass
+    parts = []
+    for kind, key, expecting in stack:
+        if kind == "map" and key is not None:  # inside its value, or just after it
+            parts.append(f".{key}")
+        elif kind == "seq":
+            parts.append(f"[{key}]")
+    path = "".join(parts).lstrip(".")
+    return " ".join(path.split())[:120] or TOP
+
+
+def _advance(top):
+    """A value of the container `top` is complete: a mapping expects its next key, a list counts."""
+    if top is None:
+        return
+    if top[0] == "map":
+        top[2] = True
+    else:
+        top[1] += 1
 
 
 def parse_yaml(text, file="<string>"):
@@ -200,22 +260,43 @@ def parse_yaml(text, file="<string>"):
         node = loader.get_single_node()
         return None if node is None else _Builder(loader, file).build(node, "")
     except yaml.YAMLError as exc:
-        raise _yaml_error(exc, file) from None
+        raise _yaml_error(exc, file, text) from None
+    except RecursionError:  # nesting deeper than Python's stack (thousands of levels)
+        raise SpecError("the file nests mappings or lists too deeply", file, 1, TOP) from None
     finally:
         loader.dispose()
+
+
+def read_input_file(path, limit=MAX_FILE_BYTES, what="file") -> bytes:
+    """The bytes of an input file: a regular file of at most `limit` bytes (never /dev/zero, a
+    pipe or a folder), else a SpecError naming the file."""
+    file = os.fspath(path)
+    try:
+        info = os.stat(file)
+    except FileNotFoundError:
+        raise SpecError("file not found", file=file) from None
+    except OSError as exc:
+        raise SpecError(_one_line(exc.strerror or exc), file=file) from None
+    if not stat.S_ISREG(info.st_mode):
+        kind = "a folder" if stat.S_ISDIR(info.st_mode) else "not a regular file"
+        raise SpecError(f"is {kind}: expected a {what}", file=file)
+    if info.st_size > limit:
+        raise SpecError(f"is {info.st_size / 1e6:.1f} MB, over the limit of {limit / 1e6:.0f} MB for a {what}",
+                        file=file)
+    try:
+        with open(file, "rb") as f:
+            data = f.read(limit + 1)
+    except OSError as exc:
+        raise SpecError(_one_line(exc.strerror or exc), file=file) from None
+    if len(data) > limit:
+        raise SpecError(f"is over the limit of {limit / 1e6:.0f} MB for a {what}", file=file)
+    return data
 
 
 def load_yaml(path):
     """Read a YAML file with SafeLoader semantics into LocatedMap/LocatedList trees."""
     file = os.fspath(path)
-    try:
-        with open(file, "rb") as f:
-            data = f.read()
-    except FileNotFoundError:
-        raise SpecError("file not found", file=file) from None
-    except OSError as exc:
-        raise SpecError(_one_line(exc.strerror or exc), file=file) from None
-    return parse_yaml(data, file)
+    return parse_yaml(read_input_file(file, what="YAML file"), file)
 
 
 def _wrap(obj, file, path):

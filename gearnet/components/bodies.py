@@ -9,11 +9,15 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from ..input.params import REQUIRED, Param, angle_between, nonnegative, positive, positive_int
+from ..input.params import REQUIRED, Param, angle_between, int_within, nonnegative, positive, within
 from ..physics import gear_geometry as geo
 from .base import Component, SinkHint
 
 STEEL_DENSITY = 7850.0
+MASS_FLOOR = 1e-9  # kg: a lighter body makes the mass matrix numerically singular
+INERTIA_FLOOR = 1e-12  # kg m^2
+MAX_TEETH = 10000
+BASE_RADIUS_TOL = 1e-4  # relative: a base_radius beside teeth and module must be theirs
 
 
 @dataclass
@@ -80,8 +84,18 @@ class Body(Component):
         problems = []
         if any(d in self.dofs for d in ("x", "y", "z")) and not self.mass > 0:
             problems.append(("mass", "must be positive for a body with translational DOFs"))
+        elif any(d in self.dofs for d in ("x", "y", "z")) and not self.mass >= MASS_FLOOR:
+            problems.append(("mass", f"{self.mass:g} kg is below the floor of {MASS_FLOOR:g} kg of a body "
+                                     "with translational DOFs"))
         if "theta" in self.dofs and not self.inertia > 0:
             problems.append(("inertia", "must be positive for a body with a theta DOF"))
+        elif "theta" in self.dofs and not self.inertia >= INERTIA_FLOOR:
+            problems.append(("inertia", f"{self.inertia:g} kg*m^2 is below the floor of {INERTIA_FLOOR:g} kg*m^2 "
+                                        "of a body with a theta DOF"))
+        if self.mass > 1e7:  # a mass derived from a huge blank; a given one is checked when read
+            problems.append(("mass", f"{self.mass:g} kg is above the limit of 1e+07 kg"))
+        if self.inertia > 1e10:
+            problems.append(("inertia", f"{self.inertia:g} kg*m^2 is above the limit of 1e+10 kg*m^2"))
         if ("x" in self.dofs) != ("y" in self.dofs):
             problems.append(("dofs", "x and y come together (planar translation)"))
         if self.eccentricity and "x" not in self.dofs:
@@ -90,25 +104,28 @@ class Body(Component):
 
 
 MASS_PARAMS = {
-    "mass": Param("mass", None, check=positive, doc="kg; derived from geometry and density if absent"),
-    "inertia": Param("inertia", None, check=positive, doc="polar moment of inertia about z, kg m^2"),
+    "mass": Param("mass", None, check=within(MASS_FLOOR, None, "kg"),
+                  doc="kg; derived from geometry and density if absent"),
+    "inertia": Param("inertia", None, check=within(INERTIA_FLOOR, None, "kg*m^2"),
+                     doc="polar moment of inertia about z, kg m^2"),
     "density": Param("density", STEEL_DENSITY, check=positive),
     "dofs": Param(kind="dofs", default=None),
-    "eccentricity": Param("length", 0.0, check=nonnegative, doc="mass eccentricity rho (unbalance), m"),
-    "eccentricity_phase": Param("angle", 0.0),
-    "runout": Param("length", 0.0, check=nonnegative, doc="geometric eccentricity of the pitch circle, m"),
-    "runout_phase": Param("angle", 0.0),
+    "eccentricity": Param("length", 0.0, check=within(0, 0.1, "m"), doc="mass eccentricity rho (unbalance), m"),
+    "eccentricity_phase": Param("angle", 0.0, check=angle_between(-360, 360)),
+    "runout": Param("length", 0.0, check=within(0, 0.01, "m"), doc="geometric eccentricity of the pitch circle, m"),
+    "runout_phase": Param("angle", 0.0, check=angle_between(-360, 360)),
 }
 
 GEAR_PARAMS = {
-    "teeth": Param(kind="int", default=None, check=positive_int),
-    "module": Param("length", None, check=positive, doc="normal module m_n"),
+    "teeth": Param(kind="int", default=None, check=int_within(1, MAX_TEETH, "teeth")),
+    "module": Param("length", None, check=within(0, 0.1, "m", lo_open=True), doc="normal module m_n"),
     "pressure_angle": Param("angle", REQUIRED, check=angle_between(5, 45), doc="normal pressure angle"),
     "helix_angle": Param("angle", 0.0, check=angle_between(0, 45)),
     "hand": Param(kind="choice", default=None, choices=("right", "left")),
-    "face_width": Param("length", None, check=positive),
-    "base_radius": Param("length", None, check=positive, doc="overrides the one from teeth and module"),
-    "bore_diameter": Param("length", 0.0, check=nonnegative),
+    "face_width": Param("length", None, check=within(0, 10, "m", lo_open=True)),
+    "base_radius": Param("length", None, check=within(0, 100, "m", lo_open=True),
+                         doc="of a gear without teeth; with teeth and module, it must be theirs"),
+    "bore_diameter": Param("length", 0.0, check=nonnegative, doc="smaller than the pitch diameter"),
     "outer_diameter": Param("length", None, check=positive, doc="ring rim outer diameter"),
     **MASS_PARAMS,
 }
@@ -178,6 +195,13 @@ class Gear(Body):
             problems.append(("teeth", "give teeth (with module) or base_radius"))
         if self.teeth and not self.module:
             problems.append(("module", "teeth need a module"))
+        elif self.teeth and self.base_radius_override is not None:
+            # speeds follow the teeth, the mesh geometry the radius: the two must agree
+            own = geo.base_radius(self.teeth, self.module, self.pressure_angle, self.helix_angle)
+            if abs(self.base_radius_override - own) > BASE_RADIUS_TOL * own:
+                problems.append(("base_radius", f"{1e3 * self.base_radius_override:.6g} mm does not match teeth "
+                                                f"and module (their base radius is {1e3 * own:.6g} mm): give "
+                                                "base_radius or teeth and module, not both"))
         return problems
 
 
@@ -231,8 +255,8 @@ class Carrier(Body):
 
 
 INERTIA_PARAMS = {
-    "inertia": Param("inertia", REQUIRED, check=positive),
-    "mass": Param("mass", 0.0, check=nonnegative),
+    "inertia": Param("inertia", REQUIRED, check=MASS_PARAMS["inertia"].check),
+    "mass": Param("mass", 0.0, check=nonnegative, doc="needed (>= 1e-9 kg) with translational DOFs"),
     "dofs": Param(kind="dofs", default=("theta",)),
     "eccentricity": MASS_PARAMS["eccentricity"],
     "eccentricity_phase": MASS_PARAMS["eccentricity_phase"],
@@ -254,15 +278,31 @@ class Inertia(Body):
                    eccentricity_phase=p["eccentricity_phase"])
 
 
+def _at(spec, key, message):
+    """A SpecError at `key` of the body's mapping, or at the mapping naming the key."""
+    return spec.error(key, message) if key in spec else spec.error_here(f"{key}: {message}")
+
+
 def _derive_gear_mass(body: Gear, p, spec, errors):
     """(m, J) of the gear blank: a disc of the pitch radius, or the ring rim up to its outer diameter."""
     if body.face_width is None:
         errors.append(spec.error_here("give mass and inertia, or face_width to derive them from the geometry"))
         return None
     r = body.pitch_radius
+    if not r > 0:
+        errors.append(_at(spec, "module", "teeth need a module") if body.teeth else
+                      _at(spec, "teeth", "give teeth (with module) or base_radius: mass and inertia are derived "
+                                         "from the pitch radius"))
+        return None
     if body.internal:
         if p["outer_diameter"] is None:
             errors.append(spec.error_here("a ring needs mass and inertia, or outer_diameter to derive them"))
             return None
+        if not p["outer_diameter"] / 2 > r:
+            errors.append(_at(spec, "outer_diameter", f"must exceed the ring's pitch diameter ({2e3 * r:.6g} mm)"))
+            return None
         return geo.mass_inertia_disc(p["outer_diameter"] / 2, body.face_width, p["density"], bore_radius=r)
+    if not p["bore_diameter"] / 2 < r:
+        errors.append(_at(spec, "bore_diameter", f"must be smaller than the pitch diameter ({2e3 * r:.6g} mm)"))
+        return None
     return geo.mass_inertia_disc(r, body.face_width, p["density"], bore_radius=p["bore_diameter"] / 2)

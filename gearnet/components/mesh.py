@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..assembly.layout import Layout, combine
-from ..input.params import Param, nonnegative, positive, read_params
+from ..input.params import Param, angle_between, nonnegative, positive, read_params, within
 from ..kernel.laws import dead_band, in_contact
 from ..kernel.mesh import TABLE_POINTS, mesh_channels_series
 from ..physics import gear_geometry as geo
@@ -29,23 +29,24 @@ MESH_PARAMS = {
     "stiffness": Param("stiffness", None, check=positive, doc="mean; default ISO 6336-1 from face width"),
     "damping": Param("damping", None, check=nonnegative),
     "damping_ratio": Param("dimensionless", 0.05, check=nonnegative),
-    "center_line_angle": Param("angle", 0.0),
+    "center_line_angle": Param("angle", 0.0, check=angle_between(-360, 360)),
     "flank": Param(kind="choice", default="auto", choices=("auto", 1, -1)),
-    "varying_stiffness": Param(kind="choice", default="constant", choices=("constant", "rectangular", "fourier")),
+    "varying_stiffness": Param(kind="choice", default=None, choices=("constant", "rectangular", "fourier"),
+                               doc="default: rectangular (from the contact ratio) when both gears have teeth "
+                                   "counts, else constant"),
     "fourier": Param(kind="any", default=None, doc="[[a1, b1], [a2, b2], ...] of k/k_mean"),
-    "double_to_single": Param("dimensionless", 2.0, check=positive),
-    "edge_width": Param("dimensionless", 0.02, check=positive),
+    "double_to_single": Param("dimensionless", 2.0, check=within(0, 100, lo_open=True)),
+    "edge_width": Param("dimensionless", 0.02, check=within(0, 0.5, lo_open=True)),
     "transmission_error": Param(kind="map", default=None, doc="{mean, amplitude, phase}"),
-    "backlash": Param("length", 0.0, check=nonnegative),
-    "phase": Param("dimensionless", 0.0, doc="mesh-cycle lag, cycles"),
+    "backlash": Param("length", 0.0, check=within(0, 0.01, "m")),
+    "phase": Param("dimensionless", 0.0, check=within(-100, 100), doc="mesh-cycle lag, cycles"),
 }
 TE_PARAMS = {
-    "mean": Param("length", 0.0),
-    "amplitude": Param("length", 0.0, check=nonnegative),
-    "phase": Param("angle", 0.0),
+    "mean": Param("length", 0.0, check=within(-1e-3, 1e-3, "m")),
+    "amplitude": Param("length", 0.0, check=within(0, 1e-3, "m")),
+    "phase": Param("angle", 0.0, check=angle_between(-360, 360)),
 }
-
-
+MAX_HARMONICS = 100  # Fourier terms of a stiffness wave (the kernel's table has 2048 points)
 
 
 FLANK_TOL = 1e-9  # N: a mesh force below minus this is carried by the other flank
@@ -61,7 +62,7 @@ class Mesh(Connector):
     damping_ratio: float = 0.05
     center_line_angle: float = 0.0  # direction of the line from gear i to gear j (ring to planet if internal)
     flank: int = 0  # +1/-1; 0: from the transmitted torque (static solution); unloaded +1 external, -1 internal
-    varying: str = "constant"  # constant | rectangular | fourier
+    varying: str | None = None  # constant | rectangular | fourier; None: rectangular with teeth counts
     fourier: list | None = None
     double_to_single: float = 2.0
     edge_width: float = 0.02
@@ -100,12 +101,7 @@ class Mesh(Connector):
                 te = read_params(p["transmission_error"], TE_PARAMS, errors)
         fourier = None
         if p.get("varying_stiffness") == "fourier":
-            try:
-                fourier = [(float(a), float(b)) for a, b in (p["fourier"] or [])]
-                if not fourier:
-                    raise ValueError
-            except (TypeError, ValueError):
-                errors.append(spec.error("fourier", "expected a list of [a_l, b_l] pairs"))
+            fourier = _fourier(p["fourier"], spec, errors)
         if len(errors) > n_err:
             return None
         return cls(name=name, gear_i=gears[0], gear_j=gears[1], stiffness=p["stiffness"], damping=p["damping"],
@@ -120,6 +116,13 @@ class Mesh(Connector):
         return (self.gear_i, self.gear_j)
 
     # --- assembly ----------------------------------------------------------------------------
+    def stiffness_variation(self, bodies) -> str:
+        """The stiffness law: as given, else rectangular when both gears have teeth counts."""
+        if self.varying is not None:
+            return self.varying
+        gi, gj = bodies[self.gear_i], bodies[self.gear_j]
+        return "rectangular" if getattr(gi, "teeth", 0) and getattr(gj, "teeth", 0) else "constant"
+
     def check(self, bodies) -> list:
         gi, gj = bodies[self.gear_i], bodies[self.gear_j]
         out = [("between", f"{b.name!r} is a {b.kind}, not a gear") for b in (gi, gj) if not hasattr(b, "teeth")]
@@ -147,7 +150,31 @@ class Mesh(Connector):
             out.append(("varying_stiffness", "a rectangular wave needs the teeth counts"))
         if self.stiffness is None and (gi.face_width is None or gj.face_width is None or not (gi.teeth and gj.teeth)):
             out.append(("stiffness", "give the mesh stiffness, or teeth and face widths for ISO 6336"))
-        return out
+        if out:
+            return out
+        given = self.varying is not None
+        self.varying = self.stiffness_variation(bodies)
+        return self._check_contact(gi, gj, given)
+
+    def _check_contact(self, gi, gj, given) -> list:
+        """The contact ratio of gears with teeth counts exists, and a rectangular wave fits it."""
+        if not (gi.teeth and gj.teeth):
+            return []
+        try:
+            eps = self._contact_ratio(gi, gj)
+        except ValueError as exc:
+            return [("between", f"no contact ratio: {exc}")]
+        if self.varying != "rectangular":
+            return []
+        how = "" if given else " (the default with teeth counts; give varying_stiffness: constant or fourier)"
+        if not 1.0 < eps < 2.0:
+            return [("varying_stiffness", f"a rectangular wave needs a contact ratio in 1..2, the gears' is "
+                                          f"{eps:.4g}{how}")]
+        room = min(eps - 1.0, 2.0 - eps)
+        if self.edge_width > room:
+            return [("edge_width", f"{self.edge_width:g} is wider than the contact ratio {eps:.4g} allows "
+                                   f"({room:.4g} of the cycle){how}")]
+        return []
 
     def speed_constraint(self, bodies) -> dict:
         """z_i (W_i - W_c) = -s z_j (W_j - W_c) as pitch radii (docs/model.md section 5), scaled to 1."""
@@ -225,6 +252,10 @@ class Mesh(Connector):
         gi, gj = layout.bodies[self.gear_i], layout.bodies[self.gear_j]
         if not (gi.teeth and gj.teeth):
             return None
+        return self._contact_ratio(gi, gj)
+
+    @staticmethod
+    def _contact_ratio(gi, gj) -> float:
         return geo.transverse_contact_ratio(gi.teeth, gj.teeth, gi.module, gi.pressure_angle, gi.helix_angle,
                                             internal=gj.internal)
 
@@ -246,9 +277,10 @@ class Mesh(Connector):
                                 self.damping_ratio)
 
     def stiffness_table(self, layout: Layout, n_points: int) -> np.ndarray:
-        if self.varying == "constant":
+        varying = self.stiffness_variation(layout.bodies)
+        if varying == "constant":
             return geo.stiffness_table("constant", n_points)
-        if self.varying == "fourier":
+        if varying == "fourier":
             return geo.stiffness_table("fourier", n_points, fourier=self.fourier)
         return geo.stiffness_table("rectangular", n_points, eps_alpha=self.contact_ratio(layout),
                                    double_to_single=self.double_to_single, edge_width=self.edge_width)
@@ -338,3 +370,29 @@ class Mesh(Connector):
             rel = layout.speed(gear) - (layout.speed(self.carrier) if self.carrier else 0.0)
             lag += float(geo.planet_mesh_lag(layout.bodies[gear].teeth, psi, -1.0 if rel < 0 else 1.0))
         return lag - math.floor(lag)
+
+
+def _fourier(raw, spec, errors):
+    """[(a_l, b_l), ...] of a Fourier stiffness wave (finite numbers, a positive stiffness), or None
+    with the problem in errors."""
+    bad = "expected a list of [a_l, b_l] pairs of numbers"
+    if not isinstance(raw, list) or not raw:
+        errors.append(spec.error("fourier", bad))
+        return None
+    if len(raw) > MAX_HARMONICS:
+        errors.append(spec.error("fourier", f"{len(raw)} harmonics, over the limit of {MAX_HARMONICS}"))
+        return None
+    pairs = []
+    for pair in raw:
+        if not (isinstance(pair, list) and len(pair) == 2 and all(
+                isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) and abs(x) <= 1e3
+                for x in pair)):
+            errors.append(spec.error("fourier", bad + " (each within +/-1000)"))
+            return None
+        pairs.append((float(pair[0]), float(pair[1])))
+    try:
+        geo.stiffness_table("fourier", TABLE_POINTS, fourier=pairs)
+    except ValueError as exc:
+        errors.append(spec.error("fourier", str(exc)))
+        return None
+    return pairs

@@ -7,10 +7,20 @@ from typing import Any, Callable
 
 from ..errors import SpecError
 from .suggest import did_you_mean
-from .units import UnitError, to_si
+from .units import UnitError, shown, to_si
 
 REQUIRED = object()
 DOF_TYPES = ("x", "y", "z", "theta")
+
+# The largest magnitude (SI) a value of each quantity may have: far beyond any drivetrain's, and
+# where the analyses still compute (a mass of 1e40 kg, a stiffness of 1e300 N/m are typing slips).
+# Keys whose physical range is narrower check it themselves (an eccentricity, a Poisson's ratio).
+QUANTITY_LIMITS = {
+    "length": 1e3, "angle": 1e3, "angular_velocity": 1e5, "frequency": 1e7, "time": 1e7, "mass": 1e7,
+    "inertia": 1e10, "stiffness": 1e15, "torsional_stiffness": 1e15, "damping": 1e10, "torsional_damping": 1e10,
+    "force": 1e10, "torque": 1e10, "density": 1e5, "pressure": 1e13, "speed": 1e3, "power": 1e10,
+    "acceleration": 1e4, "mesh_stiffness_per_width": 1e15, "dimensionless": 1e6, "ratio": 1e6,
+}
 
 
 @dataclass(frozen=True)
@@ -61,6 +71,49 @@ def positive_int(x):
     return None if x > 0 else "must be a positive integer"
 
 
+def _limit(x, unit):
+    return f"{x:g} {unit}".rstrip()
+
+
+def within(lo, hi, unit="", *, lo_open=False, why=""):
+    """A check of lo <= x <= hi (lo < x with lo_open; None: no bound), SI values, `unit` the SI
+    unit the message prints them in; `why` says what the upper bound stands for."""
+    if lo is None:
+        text = f"must be <= {_limit(hi, unit)}"
+    elif hi is None:
+        text = f"must be {'>' if lo_open else '>='} {_limit(lo, unit)}"
+    else:
+        text = f"must be {'>' if lo_open else '>='} {_limit(lo, unit)} and <= {_limit(hi, unit)}"
+    bounds = {} if lo is None else {"exclusiveMinimum" if lo_open else "minimum": lo}
+    if hi is not None:
+        bounds["maximum"] = hi
+
+    @described(text, **bounds)
+    def check(x):
+        if lo is not None and (x <= lo if lo_open else x < lo):
+            if lo == 0:
+                return "must be positive" if lo_open else "must not be negative"
+            if x <= 0 < lo:
+                return f"must be positive (at least {_limit(lo, unit)})"
+            return f"{_limit(x, unit)} is below the minimum of {_limit(lo, unit)}"
+        if hi is not None and x > hi:
+            return f"{_limit(x, unit)} is above the limit of {_limit(hi, unit)}{why}"
+        return None
+    return check
+
+
+def int_within(lo, hi, what=""):
+    """A check of an integer lo <= n <= hi; `what` names the limit ("planets per stage")."""
+    @described(f"must be an integer from {lo} to {hi}", minimum=lo, maximum=hi)
+    def check(n):
+        if n < lo:
+            return f"must be at least {lo}" if lo != 1 else "must be a positive integer"
+        if n > hi:
+            return f"{n if abs(n) < 1e12 else f'{n:.3g}'} is above the limit of {hi}{' ' + what if what else ''}"
+        return None
+    return check
+
+
 _PROBES = (0.0, -1.0, 1e12, 0.5, 3.0)
 
 
@@ -84,42 +137,67 @@ def describe_check(check) -> str:
     return messages.pop() if len(messages) == 1 else "checked when read"
 
 
+def in_limits(x, quantity):
+    """None if |x| is within the quantity's limit (QUANTITY_LIMITS), else the message."""
+    limit = QUANTITY_LIMITS.get(quantity)
+    if limit is None or abs(x) <= limit:
+        return None
+    from .units import QUANTITIES
+    unit = QUANTITIES[quantity]
+    return f"{_limit(x, unit)} is out of range: a {quantity.replace('_', ' ')} is at most {_limit(limit, unit)} in size"
+
+
+def quantity(value, quantity_name) -> float:
+    """to_si within the quantity's limit; UnitError otherwise."""
+    x = to_si(value, quantity_name)
+    msg = in_limits(x, quantity_name)
+    if msg:
+        raise UnitError(msg)
+    return x
+
+
 def _convert_one(value, p: Param, where):
     file, line, key = where
     try:
         if p.kind in ("float",):
-            return to_si(value, p.quantity or "dimensionless")
+            return quantity(value, p.quantity or "dimensionless")
         if p.kind == "int":
             if isinstance(value, bool) or not isinstance(value, int):
-                raise UnitError(f"{value!r} is not an integer")
+                raise UnitError(f"{shown(value)} is not an integer")
             return int(value)
         if p.kind == "bool":
             if isinstance(value, bool):
                 return value
             if isinstance(value, str) and value.lower() in ("on", "off", "yes", "no", "true", "false"):
                 return value.lower() in ("on", "yes", "true")
-            raise UnitError(f"{value!r} is not true/false")
+            raise UnitError(f"{shown(value)} is not true/false")
         if p.kind == "str":
             if not isinstance(value, str):
-                raise UnitError(f"{value!r} is not a string")
+                raise UnitError(f"{shown(value)} is not a string")
             return value
         if p.kind == "choice":
-            if value not in p.choices:
-                raise UnitError(f"{value!r} is not one of {', '.join(map(str, p.choices))}")
+            # a YAML true is no flank +1: booleans pass only where they are among the choices
+            if not any(value == c and isinstance(value, bool) == isinstance(c, bool) for c in p.choices):
+                raise UnitError(f"{shown(value)} is not one of {', '.join(map(str, p.choices))}")
             return value
         if p.kind == "dofs":
             items = [value] if isinstance(value, str) else value
             if not isinstance(items, list) or not items:
                 raise UnitError("expected a list of DOFs, e.g. [x, y, theta]")
-            bad = [d for d in items if d not in DOF_TYPES]
+            bad = [d for d in items if not isinstance(d, str) or d not in DOF_TYPES]
             if bad:
-                raise UnitError(f"unknown DOF {bad[0]!r}; DOFs are x, y, z, theta")
+                raise UnitError(f"unknown DOF {shown(bad[0], 20)}; DOFs are x, y, z, theta")
             if len(set(items)) != len(items):
                 raise UnitError("a DOF is listed twice")
             return tuple(d for d in DOF_TYPES if d in items)
         if p.kind == "list":
             from .units import to_si_vector
-            return [float(v) for v in to_si_vector(value, p.quantity or "dimensionless")]
+            values = [float(v) for v in to_si_vector(value, p.quantity or "dimensionless")]
+            for i, v in enumerate(values):
+                msg = in_limits(v, p.quantity or "dimensionless")
+                if msg:
+                    raise UnitError(f"item {i}: {msg}")
+            return values
         if p.kind in ("map", "any"):
             return value
     except UnitError as exc:
@@ -137,7 +215,7 @@ def read_params(spec, schema: dict[str, Param], errors: list, ignore=()) -> dict
     for key in spec:
         if key in schema or key in ignore:
             continue
-        hint = did_you_mean(key, schema)
+        hint = did_you_mean(key, [*schema, *ignore])  # the closest of every key the mapping may have
         errors.append(spec.error(key, f"unknown key{hint}"))
     for key, p in schema.items():
         if key not in spec or spec[key] is None:
@@ -170,20 +248,22 @@ def read_per_dof(value, p: Param, parent, key) -> dict:
     torsional = {"stiffness": "torsional_stiffness", "damping": "torsional_damping"}
     if not hasattr(value, "items"):
         v = _convert_one(value, Param(p.quantity), parent.where(key))
-        _check_nonneg(v, parent.where(key))
+        _check_range(v, p.quantity, parent.where(key))
         return {"x": v, "y": v}
     out = {}
     for dof, raw in value.items():
-        where = value.where(dof)
+        where = value.where(dof) if hasattr(value, "where") else parent.where(key)
         if dof not in DOF_TYPES:
-            raise SpecError(f"unknown DOF {dof!r}; DOFs are x, y, z, theta", *where)
+            raise SpecError(f"unknown DOF {shown(dof, 20)}; DOFs are x, y, z, theta", *where)
+        if raw is None:
+            raise SpecError("expected a number (with units)", *where)
         q = torsional.get(p.quantity, p.quantity) if dof == "theta" else p.quantity
         v = _convert_one(raw, Param(q), where)
-        _check_nonneg(v, where)
+        _check_range(v, q, where)
         out[dof] = v
     return out
 
 
-def _check_nonneg(v, where):
+def _check_range(v, quantity, where):
     if v < 0:
         raise SpecError("must not be negative", *where)

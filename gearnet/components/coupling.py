@@ -10,11 +10,12 @@ with free play, and shares the shaft's ports, checks, speed constraint and dampi
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from ..input.params import Param, nonnegative
+from ..input.params import Param, within
 from ..kernel.coupling import CP_NPAR, CP_PLAY, coupling_channels_series
 from ..kernel.laws import dead_band, in_contact
 from .base import Group, PostPass, SinkHint
@@ -22,7 +23,8 @@ from .shaft import SHAFT_PARAMS, Shaft
 
 COUPLING_PARAMS = {
     **SHAFT_PARAMS,
-    "dead_band": Param("angle", 0.0, check=nonnegative, doc="half-width b of the free play (total 2 b)"),
+    "dead_band": Param("angle", 0.0, check=within(0, math.pi, "rad"),
+                       doc="half-width b of the free play (total 2 b), at most half a turn"),
 }
 
 

@@ -19,10 +19,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..input.params import Param, positive
+from ..input.params import Param, angle_between, int_within, positive, quantity, within
 from ..input.series import read_series_csv
-from ..input.units import UnitError, to_si
+from ..input.units import UnitError, convert_to, shown, to_si
+from ..physics import wind as wind_model
 from .base import Load, SinkHint
+
+MAX_SERIES_SAMPLES = 10_000_000  # samples of a load's time series on its uniform grid
 
 
 @dataclass(frozen=True)
@@ -36,14 +39,26 @@ class LoadPart:
     wind: tuple | None = None  # (t, v) of the wind speed, for the post-pass
 
 
+def grid_samples(t, dt=None) -> float:
+    """Samples of the uniform grid `uniform` puts (t, values) on (a float: it may be huge)."""
+    t = np.asarray(t, float)
+    dt = np.diff(t).min() if dt is None else dt
+    return (t[-1] - t[0]) / dt + 1.0
+
+
 def uniform(t, values, dt=None):
-    """(t0, dt, values) of (t, values) resampled onto a uniform grid (the grid of t if it is one)."""
+    """(t0, dt, values) of (t, values) resampled onto a uniform grid (the grid of t if it is one)
+    of at most MAX_SERIES_SAMPLES samples (ValueError beyond)."""
     t = np.asarray(t, float)
     steps = np.diff(t)
     if dt is None:
         dt = steps.min()
     if np.allclose(steps, dt, rtol=1e-9, atol=0):
         return float(t[0]), float(dt), np.asarray(values, float)
+    n = grid_samples(t, dt)
+    if not n <= MAX_SERIES_SAMPLES:
+        raise ValueError(f"uneven times resampled at their smallest step ({dt:g} s) need {n:.3g} samples, "
+                         f"over the limit of {MAX_SERIES_SAMPLES:.0e}")
     grid = np.arange(t[0], t[-1] + 0.5 * dt, dt)
     return float(t[0]), float(dt), np.interp(grid, t, values)
 
@@ -56,6 +71,9 @@ def _value_or_balance(spec, key, raw, convert, errors):
         return True, convert(raw)
     except UnitError as exc:
         errors.append(spec.error(key, f"{exc} (or 'balance')"))
+        return False, None
+    except (ValueError, TypeError):
+        errors.append(spec.error(key, f"{shown(raw)} is not a number with a unit (or 'balance')"))
         return False, None
 
 
@@ -97,7 +115,7 @@ class Torque(_TorqueLoad):
         p = cls.read(spec, errors, ignore=("type",))
         if p is None:
             return None
-        ok, value = _value_or_balance(spec, "value", p["value"], lambda v: to_si(v, "torque"), errors)
+        ok, value = _value_or_balance(spec, "value", p["value"], lambda v: quantity(v, "torque"), errors)
         return cls(name=name, body=p["body"], value=value, sense=p["sense"]) if ok else None
 
     @property
@@ -130,7 +148,8 @@ class TorqueSeries(_TorqueLoad):
     summary = "torque time series from a two-column CSV file (time s, torque N m), linearly interpolated"
     schema = {
         "body": Param(kind="str"),
-        "file": Param(kind="str", doc="CSV path, relative to the YAML file"),
+        "file": Param(kind="str", doc="CSV path, relative to the YAML file; uneven times are resampled at "
+                                      f"their smallest step, to at most {MAX_SERIES_SAMPLES:.0e} samples"),
         "scale": Param("dimensionless", 1.0),
     }
 
@@ -146,19 +165,33 @@ class TorqueSeries(_TorqueLoad):
         except (OSError, ValueError) as exc:
             errors.append(spec.error("file", str(exc)))
             return None
+        n = grid_samples(t)
+        if not n <= MAX_SERIES_SAMPLES:
+            errors.append(spec.error("file", f"{path}: uneven times resampled at their smallest step "
+                                             f"({np.diff(t).min():g} s) need {n:.3g} samples, over the limit of "
+                                             f"{MAX_SERIES_SAMPLES:.0e}: write the series on an even time grid"))
+            return None
         return cls(name=name, body=p["body"], time=t, torque=p["scale"] * torque, file=str(path))
 
     def lowered(self, speed):
         return LoadPart(mean=float(np.mean(self.torque)), series=uniform(self.time, self.torque))
 
 
-def _k_omega2(text):
-    """k of a k omega^2 law from a string with units, e.g. '1.4 N*m*s^2/rad^2'."""
-    from ..input.units import _ureg
-    try:
-        return float(_ureg().parse_expression(text).to("N*m*s**2/rad**2").magnitude)
-    except Exception:
-        raise UnitError(f"'{text}' is not a k of a k omega^2 law (N*m*s^2/rad^2)") from None
+MAX_K = 1e12  # N m s^2/rad^2 of a k omega^2 law
+
+
+def _k_omega2(value):
+    """k of a k omega^2 law, a bare number (SI) or a string with units, e.g. '1.4 N*m*s^2/rad^2'."""
+    if isinstance(value, str):
+        try:
+            k = convert_to(value, "N*m*s**2/rad**2")
+        except UnitError:
+            raise UnitError(f"'{shown(value)}' is not a k of a k omega^2 law (N*m*s^2/rad^2)") from None
+    else:
+        k = to_si(value, "dimensionless")
+    if not 0 < k <= MAX_K:
+        raise UnitError(f"k must be positive and at most {MAX_K:g} N*m*s^2/rad^2")
+    return k
 
 
 @dataclass
@@ -179,8 +212,7 @@ class GeneratorTorque(_TorqueLoad):
         p = cls.read(spec, errors, ignore=("type",))
         if p is None:
             return None
-        ok, k = _value_or_balance(spec, "k", p["k"], lambda v: to_si(v, "dimensionless")
-                                  if isinstance(v, (int, float)) else _k_omega2(v), errors)
+        ok, k = _value_or_balance(spec, "k", p["k"], _k_omega2, errors)
         return cls(name=name, body=p["body"], k=k) if ok else None
 
     @property
@@ -195,14 +227,15 @@ class GeneratorTorque(_TorqueLoad):
 
 
 WIND_PROCESS_PARAMS = {
-    "mean": Param("speed", check=positive),
+    "mean": Param("speed", check=within(1, 100, "m/s")),
     "class": Param(kind="choice", default="B", choices=("A", "B", "C")),
-    "intensity": Param("dimensionless", None, check=positive),
-    "hub_height": Param("length", 90.0, check=positive),
-    "duration": Param("time", 600.0, check=positive),
-    "dt": Param("time", 0.05, check=positive),
-    "order": Param(kind="int", default=None),
-    "seed": Param(kind="int", default=0),
+    "intensity": Param("dimensionless", None, check=within(0, 2, lo_open=True)),
+    "hub_height": Param("length", 90.0, check=within(0, 1000, "m", lo_open=True)),
+    "duration": Param("time", 600.0, check=positive,
+                      doc=f"at most {wind_model.MAX_SAMPLES:.0e} samples of dt"),
+    "dt": Param("time", 0.05, check=within(wind_model.MIN_DT, 10, "s")),
+    "order": Param(kind="int", default=None, check=int_within(1, wind_model.MAX_ORDER, "(the AR order)")),
+    "seed": Param(kind="int", default=0, check=int_within(0, 2**63 - 1)),
 }
 
 
@@ -226,10 +259,10 @@ class WindTorque(_TorqueLoad):
     summary = "aerodynamic rotor torque P / Omega of a turbulent (Kaimal AR) hub wind"
     schema = {
         "body": Param(kind="str"),
-        "rotor_radius": Param("length", check=positive),
+        "rotor_radius": Param("length", check=within(0, 500, "m", lo_open=True)),
         "power_coefficient": Param("dimensionless", check=lambda x: None if 0 < x <= 16 / 27 else
                                    "must be in (0, 16/27], the Betz limit"),
-        "air_density": Param("density", 1.225, check=positive),
+        "air_density": Param("density", 1.225, check=within(0, 100, "kg/m^3", lo_open=True)),
         "wind": Param(kind="map", doc="the wind process: " + ", ".join(WIND_PROCESS_PARAMS)),
     }
     nested = {"wind": WIND_PROCESS_PARAMS}  # schemas of nested mappings (docs, JSON Schema)
@@ -246,6 +279,10 @@ class WindTorque(_TorqueLoad):
         from ..input.params import read_params
         w = read_params(p["wind"], WIND_PROCESS_PARAMS, errors)
         if len(errors) > n_err:
+            return None
+        problem = wind_model.series_problem(w["duration"], w["dt"])
+        if problem:
+            errors.append(p["wind"].error(problem[0], problem[1]))
             return None
         return cls(name=name, body=p["body"], rotor_radius=p["rotor_radius"],
                    power_coefficient=p["power_coefficient"], air_density=p["air_density"], mean_speed=w["mean"],

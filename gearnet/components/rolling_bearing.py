@@ -16,35 +16,43 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..assembly.layout import GROUND, Layout, combine
-from ..input.params import Param, nonnegative, positive, positive_int
+from ..input.params import Param, angle_between, described, int_within, within
+from ..input.units import UnitError, to_si
 from ..kernel.rolling import RB_NINT, RB_NPAR, RB_ROWS, RB_Z, cage_angle, pack_rb_par, rolling_channels_series
 from ..physics import rolling_contact as rolling
 from ..physics.frames import J
 from .base import Connector, Group, PostPass, SinkHint, pack_rows
 
 
+@described("must exceed 0.5 and be <= 1", exclusiveMinimum=0.5, maximum=1.0)
+def _conformity(f):
+    return None if 0.5 < f <= 1.0 else "must exceed 0.5 (and be at most 1)"
+
+
+MAX_ELEMENTS = 1000  # rolling elements per row
+
 ROLLING_PARAMS = {
     "body": Param(kind="str", default=None),
     "other": Param(kind="str", default=GROUND),
     "kind": Param(kind="choice", default="ball", choices=("ball", "roller")),
-    "elements": Param(kind="int", check=positive_int),
-    "element_diameter": Param("length", check=positive),
-    "pitch_diameter": Param("length", check=positive),
+    "elements": Param(kind="int", check=int_within(1, MAX_ELEMENTS, "rolling elements per row")),
+    "element_diameter": Param("length", check=within(0, 1, "m", lo_open=True)),
+    "pitch_diameter": Param("length", check=within(0, 20, "m", lo_open=True)),
     "contact_angle": Param("angle", 0.0, check=lambda a: None if abs(a) < math.radians(60) else
                            "must be within +/-60 deg (negative: the axial load taken the other way)"),
-    "clearance": Param("length", 0.0, check=nonnegative, doc="radial clearance c_r"),
-    "load_constant": Param(kind="any", default=None, doc="K_c in N/m^1.5 (ball) or N/m^(10/9) (roller)"),
-    "inner_conformity": Param("dimensionless", 0.52, check=lambda f: None if f > 0.5 else "must exceed 0.5"),
-    "outer_conformity": Param("dimensionless", 0.52, check=lambda f: None if f > 0.5 else "must exceed 0.5"),
-    "roller_length": Param("length", None, check=positive),
-    "youngs_modulus": Param("pressure", rolling.E_STEEL, check=positive),
-    "poisson_ratio": Param("dimensionless", rolling.NU_STEEL),
+    "clearance": Param("length", 0.0, check=within(0, 0.01, "m"), doc="radial clearance c_r"),
+    "load_constant": Param(kind="any", default=None, doc="K_c in N/m^1.5 (ball) or N/m^(10/9) (roller), SI"),
+    "inner_conformity": Param("dimensionless", 0.52, check=_conformity),
+    "outer_conformity": Param("dimensionless", 0.52, check=_conformity),
+    "roller_length": Param("length", None, check=within(0, 10, "m", lo_open=True)),
+    "youngs_modulus": Param("pressure", rolling.E_STEEL, check=within(1e6, 1e13, "Pa")),
+    "poisson_ratio": Param("dimensionless", rolling.NU_STEEL, check=within(-1, 0.5, lo_open=True, hi_open=True)),
     "damping": Param("damping", None, kind="per_dof"),
     "inner_race": Param(kind="choice", default="body", choices=("body", "other")),
-    "cage_phase": Param("angle", 0.0),
+    "cage_phase": Param("angle", 0.0, check=angle_between(-360, 360)),
     "rows": Param(kind="int", default=1, check=lambda r: None if r in (1, 2) else "must be 1 or 2"),
 }
-
+MAX_LOAD_CONSTANT = 1e15
 
 
 @dataclass
@@ -253,11 +261,12 @@ class RollingBearing(Connector):
         kc = p["load_constant"]
         if kc is not None:
             try:
-                kc = float(kc)
-                if kc <= 0:
-                    raise ValueError
-            except (TypeError, ValueError):
-                errors.append(spec.error("load_constant", "must be a positive number in SI (N/m^1.5 or N/m^(10/9))"))
+                kc = to_si(kc, "dimensionless")  # a number (SI): no bool, no NaN, no unit
+            except UnitError:
+                kc = math.nan
+            if not 0 < kc <= MAX_LOAD_CONSTANT:
+                errors.append(spec.error("load_constant", f"must be a positive number in SI (N/m^1.5 or "
+                                                          f"N/m^(10/9)), at most {MAX_LOAD_CONSTANT:g}"))
                 return None
         if p["kind"] == "roller" and kc is None and p["roller_length"] is None:
             errors.append(spec.error_here("a roller bearing needs load_constant or roller_length"))
@@ -276,7 +285,7 @@ class RollingBearing(Connector):
             if d not in ("x", "y", "z"):
                 errors.append(spec.error("damping", "rolling-bearing damping is radial (x = y) and axial (z)"))
                 return None
-        return cls(name=name, body=body, other=other or p["other"], kind=p["kind"], elements=p["elements"],
+        bearing = cls(name=name, body=body, other=other or p["other"], kind=p["kind"], elements=p["elements"],
                               element_diameter=p["element_diameter"], pitch_diameter=p["pitch_diameter"],
                               contact_angle=p["contact_angle"], clearance=p["clearance"], load_constant=kc,
                               inner_conformity=p["inner_conformity"], outer_conformity=p["outer_conformity"],
@@ -284,3 +293,18 @@ class RollingBearing(Connector):
                               poisson_ratio=p["poisson_ratio"], damping_radial=damping.get("x", damping.get("y", 0.0)),
                               damping_axial=damping.get("z", 0.0), inner_race=inner_race or p["inner_race"],
                               cage_phase=p["cage_phase"], n_rows=p["rows"])
+        return bearing if bearing._check_contact(spec, errors) else None
+
+    def _check_contact(self, spec, errors) -> bool:
+        """The Hertz load constant exists for this geometry (a located error otherwise)."""
+        try:
+            with np.errstate(all="ignore"):
+                kc = self.hertz_constant()
+        except (ValueError, ArithmeticError) as exc:
+            kc, why = math.nan, f": {exc}"
+        else:
+            why = ""
+        if not (math.isfinite(kc) and kc > 0):
+            errors.append(spec.error_here(f"no Hertz load constant from this geometry{why}; give load_constant"))
+            return False
+        return True

@@ -75,18 +75,19 @@ def _limit(x, unit):
     return f"{x:g} {unit}".rstrip()
 
 
-def within(lo, hi, unit="", *, lo_open=False, why=""):
-    """A check of lo <= x <= hi (lo < x with lo_open; None: no bound), SI values, `unit` the SI
-    unit the message prints them in; `why` says what the upper bound stands for."""
+def within(lo, hi, unit="", *, lo_open=False, hi_open=False, why=""):
+    """A check of lo <= x <= hi (lo < x with lo_open, x < hi with hi_open; None: no bound), SI
+    values, `unit` the SI unit the message prints them in; `why` says what the upper bound stands for."""
+    above = f"{'<' if hi_open else '<='} {'' if hi is None else _limit(hi, unit)}"
     if lo is None:
-        text = f"must be <= {_limit(hi, unit)}"
+        text = f"must be {above}"
     elif hi is None:
         text = f"must be {'>' if lo_open else '>='} {_limit(lo, unit)}"
     else:
-        text = f"must be {'>' if lo_open else '>='} {_limit(lo, unit)} and <= {_limit(hi, unit)}"
+        text = f"must be {'>' if lo_open else '>='} {_limit(lo, unit)} and {above}"
     bounds = {} if lo is None else {"exclusiveMinimum" if lo_open else "minimum": lo}
     if hi is not None:
-        bounds["maximum"] = hi
+        bounds["exclusiveMaximum" if hi_open else "maximum"] = hi
 
     @described(text, **bounds)
     def check(x):
@@ -96,8 +97,8 @@ def within(lo, hi, unit="", *, lo_open=False, why=""):
             if x <= 0 < lo:
                 return f"must be positive (at least {_limit(lo, unit)})"
             return f"{_limit(x, unit)} is below the minimum of {_limit(lo, unit)}"
-        if hi is not None and x > hi:
-            return f"{_limit(x, unit)} is above the limit of {_limit(hi, unit)}{why}"
+        if hi is not None and (x >= hi if hi_open else x > hi):
+            return f"{_limit(x, unit)} is {'not below' if hi_open else 'above'} the limit of {_limit(hi, unit)}{why}"
         return None
     return check
 

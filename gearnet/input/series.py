@@ -17,17 +17,26 @@ from ..physics.wind import check_series
 WIND_CSV_HEADER = "time,speed"
 
 
+MAX_CSV_BYTES = 200 * 1024 * 1024  # a series file larger than this is refused before it is read
+
+
 def read_series_csv(path):
-    """(t, value) from a two-column CSV with a header line; t strictly increasing."""
+    """(t, value) from a two-column CSV with a header line; t strictly increasing, all finite.
+    A regular file of at most MAX_CSV_BYTES only."""
     path = Path(path)
     if not path.is_file():
-        raise ValueError(f"file not found: {path}")
+        raise ValueError(f"file not found: {path}" if not path.exists() else f"{path}: not a regular file")
+    size = path.stat().st_size
+    if size > MAX_CSV_BYTES:
+        raise ValueError(f"{path}: {size / 1e6:.0f} MB, over the limit of {MAX_CSV_BYTES / 1e6:.0f} MB of a series file")
     with open(path, newline="") as fh:
         rows = list(csv.reader(fh))
     try:
-        data = np.array([[float(r[0]), float(r[1])] for r in rows[1:] if r], dtype=float)
-    except (ValueError, IndexError):
+        data = np.array([[float(r[0]), float(r[1])] for r in rows[1:] if r], dtype=float).reshape(-1, 2)
+    except (ValueError, IndexError, OverflowError):
         raise ValueError(f"{path}: expected a header line, then rows of two numbers (time, value)") from None
+    if not np.all(np.isfinite(data)):
+        raise ValueError(f"{path}: every time and value must be a finite number")
     if len(data) < 2 or np.any(np.diff(data[:, 0]) <= 0):
         raise ValueError(f"{path}: needs at least two rows with strictly increasing time")
     return data[:, 0], data[:, 1]

@@ -226,6 +226,22 @@ def _expression(text, ureg):
     return q if isinstance(q, ureg.Quantity) else ureg.Quantity(_finite(q, text))
 
 
+def convert_to(text: str, unit: str) -> float:
+    """A string with units in `unit` (a pint unit expression), with to_si's checks; UnitError
+    when it has another dimension."""
+    _check_expression(text)
+    try:
+        ureg = _ureg()
+        q = _expression(text, ureg)
+        if q.dimensionality != ureg.get_dimensionality(unit):
+            raise UnitError(f"'{shown(text)}' {_kind(q.dimensionality)}, expected {unit}")
+        return _finite(q.to(unit).magnitude, text)
+    except UnitError:
+        raise
+    except Exception:
+        raise UnitError(f"'{shown(text)}' is not a valid number with a unit") from None
+
+
 def to_si_vector(values, quantity) -> list[float]:
     """Convert each element of a list, or a "[0, 120, 240] deg" string, to SI floats."""
     _check_quantity(quantity)

@@ -66,6 +66,8 @@ ORDER_BAND = (0.005, 1.0)
 ORDER_TOL_DB = 0.5
 #: Largest order tried by the automatic order selection.
 MAX_ORDER = 4096
+MAX_SAMPLES = 10_000_000  # of a generated series
+MIN_DT = 0.01  # s: finer steps need AR orders past MAX_ORDER (and add nothing below the rotor's band)
 
 _ORDER_LADDER = tuple(sorted({1, 2, 3} | {m * 2 ** k for k in range(13) for m in (4, 6)}))
 _ORDER_LADDER = tuple(p for p in _ORDER_LADDER if p <= MAX_ORDER)
@@ -285,6 +287,9 @@ def generate_wind(mean_speed, duration, dt, turbulence_class="B", intensity=None
                              or seed < 0):
         raise ValueError(f"seed must be a non-negative integer or None, got {seed!r}")
 
+    problem = series_problem(duration, dt)
+    if problem:
+        raise ValueError(f"{problem[0]}: {problem[1]}")
     n = int(math.floor(duration / dt * (1.0 + 1e-12))) + 1
     phi, nv_unit, _ = _fit_cached(dt, order, length / v_mean)
     if not nv_unit > 0.0:
@@ -311,6 +316,17 @@ def _stationary_factor(dt, order, scale):
     """Lower Cholesky factor of the stationary covariance of p consecutive unit-variance samples."""
     phi, _, r = _fit_cached(dt, order, scale)
     return np.linalg.cholesky(linalg.toeplitz(r[:phi.size]))
+
+
+def series_problem(duration, dt):
+    """(key, message) of a wind series too long or too finely sampled to generate, else None."""
+    if dt < MIN_DT:
+        return "dt", f"{dt:g} s is below the limit of {MIN_DT:g} s of the wind model"
+    n = duration / dt + 1
+    if n > MAX_SAMPLES:
+        return "duration", (f"{duration:g} s at dt = {dt:g} s is {n:.3g} samples, over the limit of "
+                            f"{MAX_SAMPLES:.0e} samples")
+    return None
 
 
 def check_series(t, v, what):

@@ -11,24 +11,27 @@ from pathlib import Path
 from ..components import registry
 from ..errors import SpecError, SpecErrors
 from ..input.suggest import did_you_mean
-from ..input.params import Param, read_params
+from ..input.params import Param, nonnegative, read_params, within
+from ..input.units import shown
 from ..input.yamlio import LocatedMap, deep_merge, load_yaml, located_from_python
 from .bundled import LIBRARY_DIR, resolve_assembly
 from .layout import GROUND
-from .planetary import expand_planetary
+from .planetary import drop_free_axial, expand_planetary
 
 TOP_KEYS = {"name", "description", "library", "options", "speed", "bodies", "stages", "connectors", "loads", "run",
             "reference"}
 RUN_PARAMS = {
-    "t_end": Param("time", 1.0, check=lambda t: None if t > 0 else "must be positive"),
-    "dt": Param("time", 1e-5, check=lambda t: None if t > 0 else "must be positive"),
-    "output_dt": Param("time", 1e-4, check=lambda t: None if t > 0 else "must be positive"),
-    "spectrum_skip": Param("time", None, doc="start-up time left out of spectra"),
+    "t_end": Param("time", 1.0, check=within(0, 1e5, "s", lo_open=True)),
+    "dt": Param("time", 1e-5, check=within(1e-9, 0.1, "s")),
+    "output_dt": Param("time", 1e-4, check=within(1e-9, 100, "s")),
+    "spectrum_skip": Param("time", None, check=nonnegative, doc="start-up time left out of spectra"),
 }
+MAX_RUN_STEPS = 1e11  # steps of dt in t_end
+MAX_RUN_SAMPLES = 1e7  # output samples in t_end
 OPTION_PARAMS = {
     "gravity": Param(kind="bool", default=True),
     "dofs": Param(kind="dofs", default=("x", "y", "z", "theta")),
-    "gravity_acceleration": Param("acceleration", 9.81),
+    "gravity_acceleration": Param("acceleration", 9.81, check=within(0, 1000, "m/s^2")),
 }
 SPEED_PARAMS = {"body": Param(kind="str"), "value": Param("angular_velocity")}
 
@@ -68,16 +71,24 @@ class Library:
                 for name, spec in parts.items():
                     self.parts[f"{path.stem}.{name}"] = spec
 
-    def resolve(self, spec, errors):
+    def resolve(self, spec, errors, _through=()):
         """The spec with its `part` expanded (overrides applied), or None if the part is unknown."""
         if not isinstance(spec, LocatedMap) or "part" not in spec:
             return spec
         ref = spec["part"]
-        if ref not in self.parts:
-            hint = did_you_mean(ref, self.parts)
-            errors.append(spec.error("part", f"unknown part {ref!r}{hint}"))
+        if not isinstance(ref, str) or ref not in self.parts:
+            hint = did_you_mean(ref, self.parts) if isinstance(ref, str) else ""
+            errors.append(spec.error("part", f"unknown part {shown(ref)!r}{hint}" if isinstance(ref, str) else
+                                     f"{shown(ref)} is not a part name (<file>.<name>)"))
             return None
-        base = self.resolve(self.parts[ref], errors)
+        if ref in _through:
+            errors.append(spec.error("part", f"part {ref!r} refers to itself (through {' -> '.join(_through)})"))
+            return None
+        part = self.parts[ref]
+        if not isinstance(part, LocatedMap):
+            errors.append(spec.error("part", f"part {ref!r} is not a mapping"))
+            return None
+        base = self.resolve(part, errors, (*_through, ref))
         if base is None:
             return None
         merged = deep_merge(base, spec)
@@ -103,7 +114,8 @@ def load_spec(source, file: str | None = None, errors: list | None = None) -> Sp
     errors = errors if collect else []
     for key in doc:
         if key not in TOP_KEYS:
-            errors.append(doc.error(key, f"unknown top-level key; expected one of {', '.join(sorted(TOP_KEYS))}"))
+            hint = did_you_mean(key, TOP_KEYS)
+            errors.append(doc.error(key, f"unknown top-level key{hint}; expected one of {', '.join(sorted(TOP_KEYS))}"))
     dirs = [LIBRARY_DIR]
     for extra in _as_list(doc.get("library")):
         dirs.append(Path(file).parent / str(extra))
@@ -115,7 +127,11 @@ def load_spec(source, file: str | None = None, errors: list | None = None) -> Sp
 
     def add(kind, table, name, obj, where, name_at):
         """name_at: (file, line, key) where the name is written."""
-        if name in spec.bodies or name in spec.connectors or name in spec.loads or name == GROUND:
+        if name == GROUND:
+            errors.append(SpecError(f"{GROUND!r} is the fixed frame, not a name for a {kind}", *name_at))
+            spec.failed.add(name)
+            return
+        if name in spec.bodies or name in spec.connectors or name in spec.loads:
             errors.append(SpecError(f"duplicate name {name!r}", *name_at))
             return
         if obj is None:
@@ -126,10 +142,12 @@ def load_spec(source, file: str | None = None, errors: list | None = None) -> Sp
         spec.name_where[name] = name_at
 
     bodies = _map(doc, "bodies", errors)
-    for name, raw in bodies.items():
+    for name, raw in _named(bodies, errors):
         body_spec = library.resolve(raw, errors) if isinstance(raw, LocatedMap) else None
-        if raw is not None and not isinstance(raw, LocatedMap):
-            errors.append(bodies.error(name, "expected a mapping"))
+        if not isinstance(raw, LocatedMap):
+            errors.append(bodies.error(name, "expected a mapping" if raw is not None else
+                                       "an empty body: expected a mapping {type: ..., ...} or {part: ...}"))
+            spec.failed.add(name)
             continue
         if body_spec is None:
             spec.failed.add(name)
@@ -142,7 +160,7 @@ def load_spec(source, file: str | None = None, errors: list | None = None) -> Sp
             bodies.where(name))
 
     stages = _map(doc, "stages", errors)
-    for stage_name, raw in stages.items():
+    for stage_name, raw in _named(stages, errors):
         if not isinstance(raw, LocatedMap):
             errors.append(stages.error(stage_name, "expected a mapping"))
             continue
@@ -162,13 +180,16 @@ def load_spec(source, file: str | None = None, errors: list | None = None) -> Sp
             add("connector", spec.connectors, name, obj, where, stages.where(stage_name))
 
     connectors = _map(doc, "connectors", errors)
-    for name, raw in connectors.items():
+    for name, raw in _named(connectors, errors):
         con_spec = library.resolve(raw, errors) if isinstance(raw, LocatedMap) else None
         if con_spec is None:
-            if raw is not None and not isinstance(raw, LocatedMap):
-                errors.append(connectors.error(name, "expected a mapping"))
+            if not isinstance(raw, LocatedMap):
+                errors.append(connectors.error(name, "expected a mapping" if raw is not None else
+                                               "an empty connector: expected a mapping {type: ..., ...}"))
             else:
                 spec.failed_ports.update(raw[k] for k in ("body", "other") if isinstance(raw.get(k), str))
+                pair = raw.get("between")
+                spec.failed_ports.update(p for p in (pair if isinstance(pair, list) else []) if isinstance(p, str))
             spec.failed.add(name)
             continue
         cls = _registered("connector", con_spec, "between", errors)
@@ -179,8 +200,10 @@ def load_spec(source, file: str | None = None, errors: list | None = None) -> Sp
             spec.failed_ports.update(con_spec[k] for k in ("body", "other") if isinstance(con_spec.get(k), str))
         add("connector", spec.connectors, name, con, con_spec, connectors.where(name))
 
+    drop_free_axial(spec)
+
     loads = _map(doc, "loads", errors)
-    for name, raw in loads.items():
+    for name, raw in _named(loads, errors):
         if not isinstance(raw, LocatedMap):
             errors.append(loads.error(name, "expected a mapping"))
             continue
@@ -192,11 +215,39 @@ def load_spec(source, file: str | None = None, errors: list | None = None) -> Sp
         if "body" in sp and "value" in sp:
             spec.input_speed = (sp["body"], sp["value"])
             spec.where["<speed>"] = doc["speed"]
-    spec.run = read_params(_map(doc, "run", errors), RUN_PARAMS, errors)
+    if not bodies and not stages and not any(isinstance(doc.get(k), dict) and doc[k] for k in ("bodies", "stages")):
+        where = doc.where("bodies") if "bodies" in doc else (file, 1, "bodies")
+        errors.append(SpecError("an assembly needs bodies (or a planetary stage): there are none", *where))
+    run_map = _map(doc, "run", errors)
+    spec.run = read_params(run_map, RUN_PARAMS, errors)
+    _check_run(spec.run, run_map, errors)
     spec.reference = _plain(_map(doc, "reference", errors))
     if errors and not collect:
         raise SpecErrors(errors)
     return spec
+
+
+def _named(section, errors):
+    """(name, value) of a section's entries whose names are text (a YAML 1: or null: is refused)."""
+    for name, raw in section.items():
+        if isinstance(name, str) and name:
+            yield name, raw
+        else:
+            errors.append(section.error(name, f"{shown(name)!r} is not a name: names are text"))
+
+
+def _check_run(run, where, errors):
+    """The run's step and output counts stay within what a run can hold."""
+    if not {"t_end", "dt", "output_dt"} <= set(run):
+        return
+    t_end, dt, out = run["t_end"], run["dt"], run["output_dt"]
+    key = "dt" if "dt" in where else "t_end"
+    if t_end / dt > MAX_RUN_STEPS:
+        errors.append(where.error(key, f"t_end / dt = {t_end / dt:.3g} steps, over the limit of {MAX_RUN_STEPS:.0e}"))
+    elif t_end / max(out, dt) > MAX_RUN_SAMPLES:
+        errors.append(where.error("output_dt" if "output_dt" in where else key,
+                                  f"t_end / output_dt = {t_end / max(out, dt):.3g} output samples, over the limit "
+                                  f"of {MAX_RUN_SAMPLES:.0e}"))
 
 
 def _plain(obj):
@@ -212,9 +263,11 @@ def _registered(role, spec, fallback_key, errors):
     """The registered class named by the mapping's `type`, or None (the problem in errors)."""
     types = registry(role)
     type_name = spec.get("type")
-    if type_name not in types:
+    if not isinstance(type_name, str) or type_name not in types:
+        hint = did_you_mean(type_name, types) if isinstance(type_name, str) else ""
+        named = f" {shown(type_name)!r}" if "type" in spec else ": no type given"
         errors.append(spec.error("type" if "type" in spec else fallback_key,
-                                 f"unknown {role} type {type_name!r}; one of {', '.join(types)}"))
+                                 f"unknown {role} type{named}{hint}; one of {', '.join(types)}"))
         return None
     return types[type_name]
 

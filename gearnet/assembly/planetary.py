@@ -11,15 +11,18 @@ from dataclasses import dataclass
 
 from ..components import registry
 from ..physics import gear_geometry as geo
-from ..input.params import Param, positive_int, read_params
+from ..input.params import Param, int_within, read_params, within
 from ..input.yamlio import LocatedMap
 from .layout import GROUND
 
+MAX_PLANETS = 64
+
 STAGE_PARAMS = {
     "type": Param(kind="str", default="Planetary"),
-    "planets": Param(kind="int", check=positive_int),
-    "planet_angles": Param("angle", None, kind="list", doc="default: equally spaced"),
-    "ring_mesh_phase": Param("dimensionless", 0.0, doc="ring-planet mesh lag behind the sun-planet mesh, cycles"),
+    "planets": Param(kind="int", check=int_within(1, MAX_PLANETS, "planets per stage")),
+    "planet_angles": Param("angle", None, kind="list", doc="default: equally spaced; each within -360..360 deg"),
+    "ring_mesh_phase": Param("dimensionless", 0.0, check=within(-100, 100),
+                             doc="ring-planet mesh lag behind the sun-planet mesh, cycles"),
 }
 MEMBERS = {"sun": "Sun", "ring": "Ring", "carrier": "Carrier", "planet": "Planet"}
 SUB_SPECS = ("sun_mesh", "ring_mesh", "planet_bearing", "sun_support", "ring_support", "carrier_support")
@@ -49,9 +52,12 @@ class StageInfo:
     carrier: str
     planets: list
     planet_angles: list
+    default_dofs: tuple = ()  # members whose DOFs come from options.dofs (their axial DOF may go)
 
 
 def expand_planetary(stage, raw: LocatedMap, library, errors, default_dofs):
+    """(StageInfo, {name: (Body, spec)}, {name: (Connector, spec)}) of a stage, or None with every
+    problem of the stage in `errors`: each member and sub-spec is read even when another fails."""
     n_err = len(errors)
     p = read_params(raw, STAGE_PARAMS, errors, ignore=tuple(MEMBERS) + SUB_SPECS)
     subs = {}
@@ -67,95 +73,193 @@ def expand_planetary(stage, raw: LocatedMap, library, errors, default_dofs):
         resolved = library.resolve(value, errors)
         if resolved is not None:
             subs[key] = resolved
-    if len(errors) > n_err:
-        return None
-    n = p["planets"]
-    psi = p["planet_angles"] if p["planet_angles"] is not None else list(geo.equally_spaced(n))
-    if len(psi) != n:
-        errors.append(raw.error("planet_angles", f"gives {len(psi)} angles for {n} planets"))
-        return None
-
     names = {m: f"{stage}.{m}" for m in ("sun", "ring", "carrier")}
-    made = {}
-    for member, type_name in MEMBERS.items():
-        spec = subs[member]
-        if "type" in spec and spec["type"] != type_name:
-            errors.append(spec.error("type", f"the stage's {member} is a {type_name}"))
-            continue
-        if member == "planet":
-            made[member] = spec
-            continue
-        body = registry("body")[type_name].from_spec(names[member], spec, errors, default_dofs=default_dofs)
-        if body is not None:
-            made[member] = (body, spec)
+    n = p.get("planets")
+    made = _members(stage, names, subs, errors, default_dofs, n or 1)
+    first = _first_connectors(stage, names, subs, errors)  # each sub-spec read once, for its errors
+    psi = _planet_angles(raw, p, n, errors) if n else None
     if len(errors) > n_err:
         return None
     sun, ring, carrier = made["sun"][0], made["ring"][0], made["carrier"][0]
-    planets = []
-    for k in range(n):
-        body = registry("body")["Planet"].from_spec(f"{stage}.planet{k + 1}", made["planet"], errors,
-                                                   default_dofs=default_dofs)
-        if body is None:
-            return None
-        planets.append(body)
-
-    radius = carrier.radius
-    if radius is None:
-        if not (sun.teeth and planets[0].teeth):
-            errors.append(subs["carrier"].error_here("give the carrier radius (the gears have no teeth counts)"))
-            return None
-        radius = sun.pitch_radius + planets[0].pitch_radius
-        carrier.radius = radius
-    if sun.teeth and ring.teeth and planets[0].teeth:
-        ring_distance = ring.pitch_radius - planets[0].pitch_radius
-        if abs(ring_distance - (sun.pitch_radius + planets[0].pitch_radius)) > 1e-6 * radius:
-            errors.append(raw.error_here(
-                f"sun-planet and ring-planet centre distances differ ({1e3 * (sun.pitch_radius + planets[0].pitch_radius):.3f}"
-                f" vs {1e3 * ring_distance:.3f} mm): teeth must satisfy z_ring = z_sun + 2 z_planet"))
-            return None
-        rel = [a - psi[0] for a in psi]
-        if not geo.planet_assembly_ok(sun.teeth, ring.teeth, rel):
-            errors.append(raw.error("planet_angles" if "planet_angles" in raw else "planets",
-                                    f"planets cannot be assembled at these angles: (z_sun + z_ring) psi / 2 pi "
-                                    f"must be an integer (z_sun + z_ring = {sun.teeth + ring.teeth})"))
-            return None
+    planets = made["planets"]
+    if not _place(raw, subs, sun, ring, carrier, planets, psi, errors):
+        return None
 
     frame = names["carrier"]
     for b in (sun, ring, carrier):
         b.frame, b.stage = frame, stage
     for k, b in enumerate(planets):
         b.frame, b.stage, b.axis_angle = frame, stage, psi[k]
-        b.position = (radius * math.cos(psi[k]), radius * math.sin(psi[k]))
+        b.position = (carrier.radius * math.cos(psi[k]), carrier.radius * math.sin(psi[k]))
 
     bodies = {b.name: (b, made[m][1]) for m, b in (("sun", sun), ("ring", ring), ("carrier", carrier))}
     connectors = {}
     for k, planet in enumerate(planets):
-        bodies[planet.name] = (planet, made["planet"])
+        bodies[planet.name] = (planet, subs["planet"])
         rel = psi[k] - psi[0]
         for key, gi, gj, gear, extra in (("sun_mesh", sun.name, planet.name, sun.name, 0.0),
                                          ("ring_mesh", planet.name, ring.name, ring.name, p["ring_mesh_phase"])):
-            mesh = registry("connector")["Mesh"].from_spec(f"{stage}.{key.split('_')[0]}_planet{k + 1}", subs[key],
-                                                           errors, gears=(gi, gj))
-            if mesh is None:
-                return None
+            mesh = _mesh(stage, key, k, subs[key], errors, gi, gj) if k else first[key]
             mesh.center_line_angle = psi[k]
             mesh.carrier = frame
             mesh.phase += extra
             mesh.phasing = (gear, rel)
             connectors[mesh.name] = (mesh, subs[key])
-        bearing = _support(f"{stage}.planet{k + 1}_bearing", subs["planet_bearing"], errors, planet.name, frame)
-        if bearing is None:
-            return None
+        bearing = (_support(f"{stage}.planet{k + 1}_bearing", subs["planet_bearing"], errors, planet.name, frame)
+                   if k else first["planet_bearing"])
         connectors[bearing.name] = (bearing, subs["planet_bearing"])
     for member in ("sun", "ring", "carrier"):
         key = f"{member}_support"
         if key in subs:
-            b = _support(f"{stage}.{key}", subs[key], errors, names[member], GROUND)
-            if b is None:
-                return None
-            connectors[b.name] = (b, subs[key])
-    info = StageInfo(stage, names["sun"], names["ring"], frame, [b.name for b in planets], list(psi))
+            connectors[first[key].name] = (first[key], subs[key])
+    auto = [b.name for m, b in (("sun", sun), ("ring", ring), ("carrier", carrier)) if not _dofs_given(subs[m])]
+    auto += [b.name for b in planets if not _dofs_given(subs["planet"])]
+    info = StageInfo(stage, names["sun"], names["ring"], frame, [b.name for b in planets], list(psi), tuple(auto))
     return info, bodies, connectors
+
+
+def _dofs_given(spec) -> bool:
+    return spec.get("dofs") is not None
+
+
+def _members(stage, names, subs, errors, default_dofs, n) -> dict:
+    """{sun, ring, carrier: (Body, spec), planets: [Body]} of the members that could be built."""
+    made = {"planets": []}
+    for member, type_name in MEMBERS.items():
+        spec = subs.get(member)
+        if spec is None:
+            continue
+        if "type" in spec and spec["type"] != type_name:
+            errors.append(spec.error("type", f"the stage's {member} is a {type_name}"))
+            continue
+        cls = registry("body")[type_name]
+        if member != "planet":
+            body = cls.from_spec(names[member], spec, errors, default_dofs=default_dofs)
+            if body is not None:
+                made[member] = (body, spec)
+            continue
+        first = cls.from_spec(f"{stage}.planet1", spec, errors, default_dofs=default_dofs)
+        if first is not None:  # the others are read from the same spec: they cannot fail
+            made["planets"] = [first] + [cls.from_spec(f"{stage}.planet{k + 1}", spec, [], default_dofs=default_dofs)
+                                         for k in range(1, n)]
+    return made
+
+
+def _mesh(stage, key, k, spec, errors, gi, gj):
+    return registry("connector")["Mesh"].from_spec(f"{stage}.{key.split('_')[0]}_planet{k + 1}", spec, errors,
+                                                   gears=(gi, gj))
+
+
+def _first_connectors(stage, names, subs, errors) -> dict:
+    """Planet 1's meshes and bearing and the supports, each sub-spec read once (its errors reported
+    whatever else failed); {key: connector} of those that could be built."""
+    out = {}
+    planet = f"{stage}.planet1"
+    for key, gi, gj in (("sun_mesh", names["sun"], planet), ("ring_mesh", planet, names["ring"])):
+        if key in subs:
+            out[key] = _mesh(stage, key, 0, subs[key], errors, gi, gj)
+    if "planet_bearing" in subs:
+        out["planet_bearing"] = _support(f"{stage}.planet1_bearing", subs["planet_bearing"], errors, planet,
+                                         names["carrier"])
+    for member in ("sun", "ring", "carrier"):
+        key = f"{member}_support"
+        if key in subs:
+            out[key] = _support(f"{stage}.{key}", subs[key], errors, names[member], GROUND)
+    return {k: v for k, v in out.items() if v is not None}
+
+
+def _planet_angles(raw, p, n, errors):
+    """The planet angles (rad): as given (as many as planets, each in range, no two at one place
+    on the carrier), else equally spaced; None with the problem in errors."""
+    if p.get("planet_angles") is None:
+        return list(geo.equally_spaced(n))
+    psi = p["planet_angles"]
+    if len(psi) != n:
+        errors.append(raw.error("planet_angles", f"gives {len(psi)} angles for {n} planets"))
+        return None
+    for k, a in enumerate(psi):
+        if abs(a) > 2 * math.pi * (1 + 1e-12):
+            errors.append(raw.error("planet_angles", f"planet {k + 1} at {math.degrees(a):.6g} deg is outside "
+                                                     "-360..360 deg (a bare number is radians: write e.g. \"[0, 120, 240] deg\")"))
+            return None
+    for i in range(n):
+        for j in range(i):
+            gap = abs(math.remainder(psi[i] - psi[j], 2 * math.pi))
+            if gap < 1e-9:
+                errors.append(raw.error("planet_angles", f"planets {j + 1} and {i + 1} are both at "
+                                                         f"{math.degrees(psi[j]) % 360:.6g} deg"))
+                return None
+    return list(psi)
+
+
+def _place(raw, subs, sun, ring, carrier, planets, psi, errors) -> bool:
+    """The carrier radius, the stage geometry and the assembly condition (False: problem in errors)."""
+    planet = planets[0]
+    radius = carrier.radius
+    if radius is None:
+        if not (sun.teeth and planet.teeth):
+            errors.append(subs["carrier"].error_here("give the carrier radius (the gears have no teeth counts)"))
+            return False
+        radius = sun.pitch_radius + planet.pitch_radius
+        carrier.radius = radius
+    if sun.teeth and ring.teeth and planet.teeth:
+        ring_distance = ring.pitch_radius - planet.pitch_radius
+        if abs(ring_distance - (sun.pitch_radius + planet.pitch_radius)) > 1e-6 * radius:
+            errors.append(raw.error_here(
+                f"sun-planet and ring-planet centre distances differ ({1e3 * (sun.pitch_radius + planet.pitch_radius):.3f}"
+                f" vs {1e3 * ring_distance:.3f} mm): teeth must satisfy z_ring = z_sun + 2 z_planet"))
+            return False
+        if not geo.planet_assembly_ok(sun.teeth, ring.teeth, [a - psi[0] for a in psi]):
+            outer = _outer_radius(planet)
+            errors.append(raw.error("planet_angles" if "planet_angles" in raw else "planets",
+                                    assembly_message(sun.teeth, ring.teeth, psi, "planet_angles" in raw,
+                                                     lambda k: k == 1 or radius * math.sin(math.pi / k) >= outer)))
+            return False
+    return _no_overlap(raw, planet, radius, psi, errors)
+
+
+def _outer_radius(planet) -> float:
+    """The tip radius of a planet with teeth counts, else its base radius."""
+    return geo.tip_radius(planet.teeth, planet.module, planet.helix_angle) if planet.teeth else planet.base_radius
+
+
+def _no_overlap(raw, planet, radius, psi, errors) -> bool:
+    """Neighbouring planets do not overlap: their centres are at least two outer radii apart (the
+    tip radius with teeth counts, else the base radius)."""
+    outer = _outer_radius(planet)
+    n = len(psi)
+    for i in range(n):
+        for j in range(i):
+            gap = 2 * radius * abs(math.sin(0.5 * (psi[i] - psi[j])))
+            if gap < 2 * outer * (1 - 1e-9):
+                key = "planet_angles" if "planet_angles" in raw else "planets"
+                fit = max((k for k in range(1, MAX_PLANETS + 1) if k == 1 or radius * math.sin(math.pi / k) >= outer))
+                errors.append(raw.error(key, f"planets {j + 1} and {i + 1} overlap: their centres are "
+                                             f"{1e3 * gap:.4g} mm apart on the carrier, their outer diameter is "
+                                             f"{2e3 * outer:.4g} mm (at most {fit} such planets fit, equally spaced)"))
+                return False
+    return True
+
+
+def assembly_message(z_sun, z_ring, psi, given, fits=lambda n: True) -> str:
+    """Why the planets do not assemble, and the fix: the planet counts that assemble equally spaced
+    with these teeth (of those that `fits`, without overlapping), and the `planet_angles` nearest the
+    intended ones that do."""
+    total = z_sun + z_ring
+    n = len(psi)
+    counts = [k for k in range(1, MAX_PLANETS + 1) if total % k == 0 and fits(k)]
+    step = 360.0 / total
+    if given:
+        intended = [math.degrees(a - psi[0]) for a in psi]
+        what = f"the planets cannot be assembled at these planet_angles"
+    else:
+        intended = [360.0 * k / n for k in range(n)]
+        what = f"{n} planets equally spaced cannot be assembled"
+    near = [round(a / step) * step for a in intended]
+    text = ", ".join(f"{a:.6g}" for a in near)
+    return (f"{what}: (z_sun + z_ring) psi / 360 deg must be a whole number (z_sun + z_ring = {total}); with these "
+            f"teeth {', '.join(map(str, counts))} planets assemble equally spaced, or give planet_angles at "
+            f"multiples of 360/{total} = {step:.6g} deg, e.g. planet_angles: \"[{text}] deg\"")
 
 
 def _support(name, spec, errors, body, other):
@@ -169,3 +273,16 @@ def _support(name, spec, errors, body, other):
     if type_name == "RollingBearing" and other != GROUND:
         given["inner_race"] = "other"
     return registry("connector")[type_name].from_spec(name, spec, errors, **given)
+
+
+def drop_free_axial(spec):
+    """A planetary member whose DOFs come from options.dofs keeps z only where something couples it
+    axially (a helical mesh, an axial bearing stiffness or damping): a spur stage on radial bearings
+    has no axial modes at 0 Hz. Run once every connector of the spec is built."""
+    for info in spec.stages.values():
+        for name in info.default_dofs:
+            body = spec.bodies.get(name)
+            if body is None or "z" not in body.dofs:
+                continue
+            if not any(name in con.ports and con.couples_axially(spec.bodies) for con in spec.connectors.values()):
+                body.dofs = tuple(d for d in body.dofs if d != "z")

@@ -151,6 +151,11 @@ class Connector(Component):
         """{body: c} with sum c Omega_body = 0 on the nominal speeds, or None (no constraint)."""
         return None
 
+    def couples_axially(self, bodies: dict) -> bool:
+        """Whether the connector acts on its bodies' z (a helical mesh, an axial bearing): a
+        planetary member that nothing couples axially gets no z DOF (gearnet.assembly.planetary)."""
+        return False
+
     def centre_offset(self, bodies: dict):
         """Nominal centre of port b minus that of port a in the inertial plane (a 2-vector), for
         connectors that fix where their bodies sit relative to each other; None otherwise."""

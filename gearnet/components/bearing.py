@@ -82,6 +82,9 @@ class Bearing(Connector):
                     break
         return out
 
+    def couples_axially(self, bodies) -> bool:
+        return "z" in self.stiffness or "z" in self.damping
+
     def speed_constraint(self, bodies):
         """A torsional bearing ties the nominal speeds (to 0 against ground: a fixed member)."""
         if "theta" not in self.stiffness:

@@ -176,6 +176,10 @@ class Mesh(Connector):
                                    f"({room:.4g} of the cycle){how}")]
         return []
 
+    def couples_axially(self, bodies) -> bool:
+        """A helical mesh pushes its gears along z."""
+        return any(getattr(bodies.get(g), "helix_angle", 0.0) for g in self.ports)
+
     def speed_constraint(self, bodies) -> dict:
         """z_i (W_i - W_c) = -s z_j (W_j - W_c) as pitch radii (docs/model.md section 5), scaled to 1."""
         gi, gj = bodies[self.gear_i], bodies[self.gear_j]

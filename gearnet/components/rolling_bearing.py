@@ -105,6 +105,11 @@ class RollingBearing(Connector):
             out.append(("other", f"{self.body!r} and {self.other!r} are in different frames"))
         return out
 
+    def couples_axially(self, bodies) -> bool:
+        """An angular-contact bearing takes axial load; a radial one (contact angle 0) has no axial
+        stiffness at rest, unless it is damped axially."""
+        return bool(self.contact_angle) or self.damping_axial > 0
+
     def radial_stiffness(self) -> float:
         return math.inf  # a Hertzian contact holds any centrifugal load (its preload factor is 1)
 

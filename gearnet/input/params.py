@@ -145,7 +145,9 @@ def in_limits(x, quantity):
         return None
     from .units import QUANTITIES
     unit = QUANTITIES[quantity]
-    return f"{_limit(x, unit)} is out of range: a {quantity.replace('_', ' ')} is at most {_limit(limit, unit)} in size"
+    name = quantity.replace("_", " ")
+    return (f"{_limit(x, unit)} is out of range: {'an' if name[0] in 'aeiou' else 'a'} {name} is at most "
+            f"{_limit(limit, unit)} in size")
 
 
 def quantity(value, quantity_name) -> float:

@@ -22,8 +22,13 @@ def divergence_limits(dof_names) -> np.ndarray:
     return np.array(lim + [np.inf] * len(lim))
 
 
+MAX_STEPS = 1e12  # steps of one run
+MAX_OUTPUT_BYTES = 8e9  # the array of output samples
+
+
 def run_rk4(cm, y0, t_end, dt, output_dt=None, t0=0.0, progress=None):
     """(times, Y, status): fixed-step RK4 from t0 to t_end, output every output_dt (a multiple of dt)."""
+    _check_steps(t_end - t0, dt, output_dt or dt, len(y0))
     n_steps = int(round((t_end - t0) / dt))
     if n_steps < 1:
         raise ValueError("t_end must exceed the start time by at least one step")
@@ -54,6 +59,19 @@ def run_rk4(cm, y0, t_end, dt, output_dt=None, t0=0.0, progress=None):
     return times, out[:count], status or "ok"
 
 
+def _check_steps(span, dt, output_dt, width):
+    """ValueError, before any work, for a run whose step count or output would not fit (dt = 1e-300 s)."""
+    for name, value in (("t_end", span), ("dt", dt), ("output_dt", output_dt)):
+        if not (math.isfinite(value) and value > 0):
+            raise ValueError(f"{name} must be a positive finite time, got {value!r}")
+    if span / dt > MAX_STEPS:
+        raise ValueError(f"t_end / dt = {span / dt:.3g} steps, over the limit of {MAX_STEPS:.0e}: raise dt")
+    samples = span / max(output_dt, dt) + 1
+    if samples * width * 8 > MAX_OUTPUT_BYTES:
+        raise ValueError(f"{samples:.3g} output samples of {width} values need {samples * width * 8 / 1e9:.3g} GB, "
+                         f"over the limit of {MAX_OUTPUT_BYTES / 1e9:.0f} GB: raise output_dt")
+
+
 def run_adaptive(cm, y0, t_end, output_dt, method="DOP853", t0=0.0, rtol=1e-8, atol=None):
     """(times, Y, status) from scipy's solve_ivp over the compiled right-hand side."""
     d = cm.kernel
@@ -64,6 +82,7 @@ def run_adaptive(cm, y0, t_end, output_dt, method="DOP853", t0=0.0, rtol=1e-8, a
         dy = np.empty(n2)
         state_derivative(t, y, d, dy)
         return dy
+    _check_steps(t_end - t0, output_dt, output_dt, n2)
     times = t0 + np.arange(int(math.floor((t_end - t0) / output_dt + 1e-9)) + 1) * output_dt
     sol = solve_ivp(fun, (t0, times[-1]), y0, method=method, t_eval=times, rtol=rtol, atol=atol)
     status = "ok" if sol.success else f"solver stopped: {sol.message}"

@@ -8,6 +8,7 @@ rigid-body motion; an unbalanced load's rigid-body acceleration is reported rath
 """
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -71,8 +72,12 @@ def static_loads(cm, q) -> dict:
 def rigid_body_modes(M, K, left=False):
     """Basis (n x r) of the motions that K does not resist (K V = 0), M-orthonormal when K is
     symmetric; with left=True also the left null space U (U' K = 0) that decides solvability."""
-    s = 1.0 / np.sqrt(np.diag(M))
-    Kt = s[:, None] * K * s[None, :]
+    with np.errstate(all="ignore"):
+        s = 1.0 / np.sqrt(np.diag(M))
+        Kt = s[:, None] * K * s[None, :]
+    if not np.all(np.isfinite(Kt)):  # LAPACK's SVD may never return on infinities or NaN
+        raise ValueError("the mass and stiffness matrices are not finite (a mass or inertia of 0, or values "
+                         "out of range): no static solution")
     W, sig, Zt = np.linalg.svd(Kt)
     null = sig < RIGID_TOL * max(sig.max(initial=0.0), 1e-300)
     V = s[:, None] * Zt[null].T
@@ -85,8 +90,18 @@ def solve_static(cm, max_iter=60, tol=1e-10) -> StaticResult:
     """Newton iteration on the compiled force law at rest, the rigid-body part projected out.
 
     Nonlinear connectors (rolling bearings with clearance, backlash) are handled by a damped
-    Newton step with a stiffness floor while the tangent is singular.
+    Newton step with a stiffness floor while the tangent is singular. Floating-point warnings of
+    an ill-conditioned model are not printed: a state that is not finite is an error.
     """
+    with warnings.catch_warnings(), np.errstate(all="ignore"):
+        warnings.simplefilter("ignore", scipy.linalg.LinAlgWarning)
+        result = _solve_static(cm, max_iter, tol)
+    if not np.all(np.isfinite(result.q)):
+        raise ValueError("the static solve diverged (the state is not finite): check the stiffnesses and loads")
+    return result
+
+
+def _solve_static(cm, max_iter, tol) -> StaticResult:
     M = cm.M
     n = len(cm.dof_names)
     d = mean_kernel(cm)

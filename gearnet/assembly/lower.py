@@ -90,7 +90,7 @@ def lower(spec, layout: Layout, choices: dict) -> CompiledModel:
         arrays.update(block_arrays)
         groups[cls.type_name] = group
     _centrifugal_preload(spec, layout, K)
-    loads = lower_loads(list(spec.loads.values()), layout.speeds)
+    loads = lower_loads(list(spec.loads.values()), layout.speeds, spec.where)
     for body, T in loads.constant.items():
         f[layout.dof(body, "theta")] += T
     inv_mass = np.zeros(n)

@@ -6,6 +6,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import SpecErrors
+
+MAX_SERIES_SAMPLES = 10_000_000  # of the balancing torque's grid (gearnet.components.loads has the same)
+
 
 @dataclass(frozen=True)
 class LoweredLoads:
@@ -28,6 +32,9 @@ def _balancing_series(parts: dict, loads: list, speeds: dict, w: float):
     dt = min(s[1] for _, s in varying)
     t0 = min(s[0] for _, s in varying)
     t1 = max(s[0] + s[1] * (len(s[2]) - 1) for _, s in varying)
+    if (t1 - t0) / dt + 1 > MAX_SERIES_SAMPLES:
+        raise ValueError(f"balancing the varying loads needs {(t1 - t0) / dt + 1:.3g} samples (their finest step "
+                         f"{dt:g} s over {t1 - t0:g} s), over the limit of {MAX_SERIES_SAMPLES:.0e}")
     grid = np.arange(t0, t1 + 0.5 * dt, dt)
     p = np.zeros_like(grid)
     steady = sum(part.mean * speeds.get(ld.body, 0.0) for ld in loads if ld.name in parts
@@ -37,18 +44,37 @@ def _balancing_series(parts: dict, loads: list, speeds: dict, w: float):
     return float(t0), float(dt), -(p + steady) / w
 
 
-def lower_loads(loads: list, speeds: dict) -> LoweredLoads:
-    """Constant, series and speed parts of every load; `balance` loads resolved by power."""
-    parts = {ld.name: ld.lowered(speeds.get(ld.body, 0.0)) for ld in loads if not ld.balance}
+def lower_loads(loads: list, speeds: dict, where: dict | None = None) -> LoweredLoads:
+    """Constant, series and speed parts of every load; `balance` loads resolved by power.
+
+    With `where` ({load name: its located mapping}) a load that cannot be lowered is a SpecErrors
+    located at it; without, a ValueError."""
+    def fail(ld, key, message):
+        spec = (where or {}).get(ld.name)
+        if spec is None or not hasattr(spec, "error"):
+            raise ValueError(f"load {ld.name!r}: {message}")
+        raise SpecErrors([spec.error(key, message) if key in spec else spec.error_here(message)])
+
+    parts = {}
+    for ld in loads:
+        if not ld.balance:
+            try:
+                parts[ld.name] = ld.lowered(speeds.get(ld.body, 0.0))
+            except ValueError as exc:
+                fail(ld, "body", str(exc).removeprefix(f"load {ld.name!r}: "))
     balancing = [ld for ld in loads if ld.balance]
     if len(balancing) > 1:
-        raise ValueError(f"only one load may be 'balance' ({', '.join(ld.name for ld in balancing)})")
+        fail(balancing[1], "value", f"only one load may be 'balance' ({', '.join(ld.name for ld in balancing)})")
     for ld in balancing:
         w = speeds.get(ld.body, 0.0)
         if w == 0.0:
-            raise ValueError(f"load {ld.name!r}: 'balance' needs a body with a nominal speed")
+            fail(ld, "body", "'balance' needs a body with a nominal speed")
         power = sum(parts[o.name].mean * speeds.get(o.body, 0.0) for o in loads if o is not ld)
-        parts[ld.name] = ld.balanced(-power / w, w, _balancing_series(parts, loads, speeds, w))
+        try:
+            series = _balancing_series(parts, loads, speeds, w)
+        except ValueError as exc:
+            fail(ld, "value", str(exc))
+        parts[ld.name] = ld.balanced(-power / w, w, series)
     constant, series, speed, channels = {}, [], [], {}
     wind = None
     for ld in balancing + [ld for ld in loads if not ld.balance]:

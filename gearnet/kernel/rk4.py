@@ -17,11 +17,16 @@ RUNAWAY = 2
 
 @nb.njit(cache=True, _nrt=False)
 def _check(y, limit):
-    """-1 if y is finite and within `limit`, else the index of the first offending entry."""
+    """-1 if y is finite and within `limit`, else the index of the worst offender: the first entry
+    that is not finite, else the one furthest beyond its limit (largest |y| / limit)."""
+    worst, ratio = -1, 1.0
     for i in range(limit.shape[0]):
-        if not np.isfinite(y[i]) or abs(y[i]) > limit[i]:
+        if not np.isfinite(y[i]):
             return i
-    return -1
+        r = abs(y[i]) / limit[i]
+        if r > ratio:
+            worst, ratio = i, r
+    return worst
 
 
 @nb.njit(cache=True, _nrt=False)

@@ -19,8 +19,9 @@ stages:
     ring:    {mass: 2.35 kg, inertia: 3.00 kg * (137.5 mm)**2,  base_radius: 137.5 mm, pressure_angle: 24.6 deg}
     planet:  {mass: 0.66 kg, inertia: 0.61 kg * (50.15 mm)**2,  base_radius: 50.15 mm, pressure_angle: 24.6 deg}
     carrier: {mass: 5.43 kg, inertia: 6.29 kg * (88.4 mm)**2,   radius: 88.4 mm}
-    sun_mesh:  {stiffness: 5e8 N/m, damping: 0}
-    ring_mesh: {stiffness: 5e8 N/m, damping: 0}
+    # Lin & Parker's frequencies are for a constant mean mesh stiffness (also the default here: no teeth counts)
+    sun_mesh:  {stiffness: 5e8 N/m, damping: 0, varying_stiffness: constant}
+    ring_mesh: {stiffness: 5e8 N/m, damping: 0, varying_stiffness: constant}
     planet_bearing: {stiffness: {x: 1e8 N/m, y: 1e8 N/m}}
     sun_support:     {stiffness: {x: 1e8 N/m, y: 1e8 N/m}}
     carrier_support: {stiffness: {x: 1e8 N/m, y: 1e8 N/m}}

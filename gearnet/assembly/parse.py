@@ -13,7 +13,7 @@ from ..errors import SpecError, SpecErrors
 from ..input.suggest import did_you_mean
 from ..input.params import Param, nonnegative, read_params, within
 from ..input.units import shown
-from ..input.yamlio import LocatedMap, deep_merge, load_yaml, located_from_python
+from ..input.yamlio import TOP, LocatedMap, deep_merge, load_yaml, located_from_python
 from .bundled import LIBRARY_DIR, resolve_assembly
 from .layout import GROUND
 from .planetary import drop_free_axial, expand_planetary
@@ -110,7 +110,7 @@ def load_spec(source, file: str | None = None, errors: list | None = None) -> Sp
         file = file or "<dict>"
         doc = located_from_python(source, file)
     if not isinstance(doc, LocatedMap):
-        raise SpecErrors([SpecError("expected a mapping at the top of the file", file, 1)])
+        raise SpecErrors([SpecError("expected a mapping at the top of the file", file, getattr(doc, "line", 1) or 1, TOP)])
     errors = errors if collect else []
     for key in doc:
         if key not in TOP_KEYS:

@@ -25,7 +25,12 @@ TOP = "<top>"  # the key of a problem with the file as a whole (it has no key of
 
 
 def _join(path, key):
-    return f"{path}.{key}" if path else str(key)
+    """The dotted path of `key` under `path`; a key holding spaces, dots, colons or quotes is
+    written quoted (and cut), so that a message's key stays one readable token."""
+    key = str(key)
+    if not key or any(ch.isspace() or ch in ".:'\"" for ch in key):
+        key = "'" + key.replace("'", "").replace("\n", " ")[:40] + "'"
+    return f"{path}.{key}" if path else key
 
 
 class LocatedMap(dict):

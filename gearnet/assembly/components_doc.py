@@ -110,6 +110,31 @@ def _top_section() -> list:
     return out + [""]
 
 
+def _ranges_section() -> list:
+    """The limits every value and file is read within (input.params, input.yamlio, the bodies,
+    the stage, the series)."""
+    from ..components.bodies import INERTIA_FLOOR, MASS_FLOOR
+    from ..components.loads import MAX_SERIES_SAMPLES
+    from ..components.rolling_bearing import MAX_ELEMENTS
+    from ..input.params import QUANTITY_LIMITS
+    from ..input.units import MAX_EXPONENT, MAX_EXPRESSION, QUANTITIES
+    from ..input.yamlio import MAX_FILE_BYTES, MAX_VALUES
+    from ..physics.wind import MAX_SAMPLES
+    out = ["## Ranges", "",
+           "Every value is read within a range, and a value outside it is an error located at its key. Beyond "
+           "the checks above, each quantity has a largest size (SI), far beyond any drivetrain's:", ""]
+    rows = [[name.replace("_", " "), f"{limit:g} {QUANTITIES[name]}".rstrip()] for name, limit in QUANTITY_LIMITS.items()]
+    out += _table(["Quantity", "At most (in size)"], rows)
+    out += ["", f"A body with translational DOFs has a mass of at least {MASS_FLOOR:g} kg, one with a theta DOF an "
+            f"inertia of at least {INERTIA_FLOOR:g} kg m^2 (derived ones too). Sizes: at most {planetary.MAX_PLANETS} "
+            f"planets a stage, {MAX_ELEMENTS} rolling elements a row, {MAX_SAMPLES:.0e} samples of a wind series "
+            f"and {MAX_SERIES_SAMPLES:.0e} of a torque series on its uniform grid. A value with units has at most "
+            f"{MAX_EXPRESSION} characters and plain-number exponents of at most {MAX_EXPONENT}; an input file is a "
+            f"regular file of at most {MAX_FILE_BYTES // 2**20} MB that expands (aliases included) to at most "
+            f"{MAX_VALUES} values.", ""]
+    return out
+
+
 def components_markdown() -> str:
     """docs/components.md."""
     check_tables()
@@ -119,7 +144,7 @@ def components_markdown() -> str:
         types = ", ".join(f"[{name}](#{_anchor(name)})" for name in registry(role))
         toc.append(f"- [{title}](#{_anchor(title)}): {types}")
     toc += ["- [Planetary stage](#planetary-stage)", "- [Top-level keys](#top-level-keys): "
-            + ", ".join(f"[{key}](#{key})" for key in SECTIONS)]
+            + ", ".join(f"[{key}](#{key})" for key in SECTIONS), "- [Ranges](#ranges)"]
     out += toc + [""]
     for role, title, _ in ROLES:
         out += [f"## {title}", ""]
@@ -127,4 +152,5 @@ def components_markdown() -> str:
             out += _type_section(cls)
     out += _stage_section()
     out += _top_section()
+    out += _ranges_section()
     return "\n".join(out).rstrip("\n") + "\n"

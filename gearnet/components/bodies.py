@@ -125,8 +125,8 @@ GEAR_PARAMS = {
     "face_width": Param("length", None, check=within(0, 10, "m", lo_open=True)),
     "base_radius": Param("length", None, check=within(0, 100, "m", lo_open=True),
                          doc="of a gear without teeth; with teeth and module, it must be theirs"),
-    "bore_diameter": Param("length", 0.0, check=nonnegative, doc="smaller than the pitch diameter"),
-    "outer_diameter": Param("length", None, check=positive, doc="ring rim outer diameter"),
+    "bore_diameter": Param("length", 0.0, check=within(0, 200, "m"), doc="smaller than the pitch diameter"),
+    "outer_diameter": Param("length", None, check=within(0, 200, "m", lo_open=True), doc="ring rim outer diameter"),
     **MASS_PARAMS,
 }
 
@@ -223,9 +223,10 @@ class Ring(Gear):
 
 
 CARRIER_PARAMS = {
-    "radius": Param("length", None, check=positive, doc="planet centre radius; default sun + planet pitch radii"),
-    "diameter": Param("length", None, check=positive, doc="plate diameter, to derive mass/inertia"),
-    "width": Param("length", None, check=positive, doc="plate width, to derive mass/inertia"),
+    "radius": Param("length", None, check=within(0, 100, "m", lo_open=True),
+                    doc="planet centre radius; default sun + planet pitch radii"),
+    "diameter": Param("length", None, check=within(0, 200, "m", lo_open=True), doc="plate diameter, to derive mass/inertia"),
+    "width": Param("length", None, check=within(0, 10, "m", lo_open=True), doc="plate width, to derive mass/inertia"),
     **MASS_PARAMS,
 }
 

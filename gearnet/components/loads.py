@@ -150,7 +150,7 @@ class TorqueSeries(_TorqueLoad):
         "body": Param(kind="str"),
         "file": Param(kind="str", doc="CSV path, relative to the YAML file; uneven times are resampled at "
                                       f"their smallest step, to at most {MAX_SERIES_SAMPLES:.0e} samples"),
-        "scale": Param("dimensionless", 1.0),
+        "scale": Param("dimensionless", 1.0, check=within(-1e6, 1e6)),
     }
 
     @classmethod

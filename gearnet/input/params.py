@@ -82,9 +82,9 @@ def within(lo, hi, unit="", *, lo_open=False, hi_open=False, why=""):
     if lo is None:
         text = f"must be {above}"
     elif hi is None:
-        text = f"must be {'>' if lo_open else '>='} {_limit(lo, unit)}"
+        text = f"must be {'>' if lo_open else '>='} {_limit(lo, unit) if lo else 0}"
     else:
-        text = f"must be {'>' if lo_open else '>='} {_limit(lo, unit)} and {above}"
+        text = f"must be {'>' if lo_open else '>='} {_limit(lo, unit) if lo else 0} and {above}"
     bounds = {} if lo is None else {"exclusiveMinimum" if lo_open else "minimum": lo}
     if hi is not None:
         bounds["exclusiveMaximum" if hi_open else "maximum"] = hi

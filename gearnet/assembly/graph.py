@@ -8,6 +8,7 @@ import networkx as nx
 
 from ..errors import SpecError, SpecErrors
 from ..input.suggest import did_you_mean
+from ..input.units import shown
 from .layout import GROUND
 
 
@@ -50,7 +51,7 @@ def validate(spec, errors: list | None = None) -> nx.MultiGraph:
                 if port in spec.failed:
                     continue  # its own error is reported already
                 hint = did_you_mean(port, bodies)
-                errors.append(_err(spec, name, key, f"unknown body {port!r}{hint}"))
+                errors.append(_err(spec, name, key, f"unknown body {shown(port)!r}{hint}"))
         if bad:
             continue
         if con.ports[0] == con.ports[1]:
@@ -61,14 +62,14 @@ def validate(spec, errors: list | None = None) -> nx.MultiGraph:
     for name, ld in spec.loads.items():
         if ld.body not in bodies:
             if ld.body not in spec.failed:
-                errors.append(_err(spec, name, "body", f"unknown body {ld.body!r}"))
+                errors.append(_err(spec, name, "body", f"unknown body {shown(ld.body)!r}"))
         elif "theta" not in bodies[ld.body].dofs:
             errors.append(_err(spec, name, "body", f"body {ld.body!r} has no theta DOF for a torque"))
     for name, body in bodies.items():
         if body.eccentricity and body.frame is not None:
             errors.append(_err(spec, name, "eccentricity", "unbalance is modelled for bodies in fixed axes only"))
     if spec.input_speed is not None and spec.input_speed[0] not in bodies and spec.input_speed[0] not in spec.failed:
-        errors.append(spec.where["<speed>"].error("body", f"unknown body {spec.input_speed[0]!r}"))
+        errors.append(spec.where["<speed>"].error("body", f"unknown body {shown(spec.input_speed[0])!r}"))
     g = build_graph(spec, valid)
     connected = {p for con in spec.connectors.values() for p in con.ports}  # incl. connectors that failed checks
     for name in bodies:

@@ -37,7 +37,8 @@ def nominal_speeds(spec) -> dict:
     body, value = spec.input_speed
     add({body: 1.0}, value)
     A, b = np.array(rows), np.array(rhs)
-    omega, *_ = np.linalg.lstsq(A, b, rcond=None)
+    with np.errstate(all="ignore"):  # values are in range (input.params): no overflow to report
+        omega, *_ = np.linalg.lstsq(A, b, rcond=None)
     where = spec.where["<speed>"]
     if np.linalg.norm(A @ omega - b) > 1e-9 * max(1.0, abs(value)):
         raise SpecErrors([where.error("value", "the gear train locks: its speed constraints are inconsistent "

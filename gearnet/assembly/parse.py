@@ -82,11 +82,11 @@ class Library:
                                      f"{shown(ref)} is not a part name (<file>.<name>)"))
             return None
         if ref in _through:
-            errors.append(spec.error("part", f"part {ref!r} refers to itself (through {' -> '.join(_through)})"))
+            errors.append(spec.error("part", f"part {shown(ref)!r} refers to itself (through {' -> '.join(_through)})"))
             return None
         part = self.parts[ref]
         if not isinstance(part, LocatedMap):
-            errors.append(spec.error("part", f"part {ref!r} is not a mapping"))
+            errors.append(spec.error("part", f"part {shown(ref)!r} is not a mapping"))
             return None
         base = self.resolve(part, errors, (*_through, ref))
         if base is None:
@@ -132,7 +132,7 @@ def load_spec(source, file: str | None = None, errors: list | None = None) -> Sp
             spec.failed.add(name)
             return
         if name in spec.bodies or name in spec.connectors or name in spec.loads:
-            errors.append(SpecError(f"duplicate name {name!r}", *name_at))
+            errors.append(SpecError(f"duplicate name {shown(name)!r}", *name_at))
             return
         if obj is None:
             spec.failed.add(name)

@@ -23,7 +23,6 @@ from ..physics import gear_geometry as geo
 from ..physics.frames import rot
 from .base import Connector, Group, PostPass, SinkHint, between_ports, pack_rows
 
-
 MESH_PARAMS = {
     "between": Param(kind="any", default=None),
     "stiffness": Param("stiffness", None, check=positive, doc="mean; default ISO 6336-1 from face width"),
@@ -47,8 +46,6 @@ TE_PARAMS = {
     "phase": Param("angle", 0.0, check=angle_between(-360, 360)),
 }
 MAX_HARMONICS = 100  # Fourier terms of a stiffness wave (the kernel's table has 2048 points)
-
-
 FLANK_TOL = 1e-9  # N: a mesh force below minus this is carried by the other flank
 
 

@@ -64,9 +64,22 @@ SHOWN = 60  # characters of a value quoted in a message
 
 def shown(value, limit=SHOWN) -> str:
     """A value as quoted in a message, cut to `limit` characters (an alias bomb's expanded list
-    or a pasted table never floods the terminal)."""
-    text = value if isinstance(value, str) else repr(value) if not isinstance(value, (list, dict)) else str(value)
+    or a pasted table never floods the terminal, and is never written out whole)."""
+    text = value if isinstance(value, str) else _brief(value, limit)
     return text if len(text) <= limit else text[:limit - 3] + "..."
+
+
+def _brief(value, limit, depth=0) -> str:
+    """repr of a value, but of at most 6 items of each list or mapping (nested ones too)."""
+    if depth > 3:
+        return "..."
+    if isinstance(value, dict):
+        items = [f"{_brief(k, limit, depth + 1)}: {_brief(v, limit, depth + 1)}" for k, v in list(value.items())[:6]]
+        return "{" + ", ".join(items + (["..."] if len(value) > 6 else [])) + "}"
+    if isinstance(value, (list, tuple)):
+        items = [_brief(v, limit, depth + 1) for v in value[:6]]
+        return "[" + ", ".join(items + (["..."] if len(value) > 6 else [])) + "]"
+    return repr(value)[:limit] if not isinstance(value, str) else repr(value[:limit])
 
 
 class UnitError(ValueError):

@@ -28,8 +28,10 @@ def _join(path, key):
     """The dotted path of `key` under `path`; a key holding spaces, dots, colons or quotes is
     written quoted (and cut), so that a message's key stays one readable token."""
     key = str(key)
+    if len(key) > 60:
+        key = key[:57] + "..."
     if not key or any(ch.isspace() or ch in ".:'\"" for ch in key):
-        key = "'" + key.replace("'", "").replace("\n", " ")[:40] + "'"
+        key = "'" + " ".join(key.replace("'", "").split()) + "'"
     return f"{path}.{key}" if path else key
 
 

@@ -17,7 +17,7 @@ import numpy as np
 
 from ..assembly.layout import GROUND, Layout, combine
 from ..input.params import Param, angle_between, described, int_within, within
-from ..input.units import UnitError, to_si
+from ..input.units import UnitError, shown, to_si
 from ..kernel.rolling import RB_NINT, RB_NPAR, RB_ROWS, RB_Z, cage_angle, pack_rb_par, rolling_channels_series
 from ..physics import rolling_contact as rolling
 from ..physics.frames import J
@@ -263,15 +263,16 @@ class RollingBearing(Connector):
         if body is None:
             errors.append(spec.error_here("missing key 'body'"))
             return None
-        kc = p["load_constant"]
+        kc = raw = p["load_constant"]
         if kc is not None:
             try:
                 kc = to_si(kc, "dimensionless")  # a number (SI): no bool, no NaN, no unit
             except UnitError:
                 kc = math.nan
             if not 0 < kc <= MAX_LOAD_CONSTANT:
-                errors.append(spec.error("load_constant", f"must be a positive number in SI (N/m^1.5 or "
-                                                          f"N/m^(10/9)), at most {MAX_LOAD_CONSTANT:g}"))
+                got = str(raw).lower() if isinstance(raw, (bool, float)) else shown(raw)
+                errors.append(spec.error("load_constant", f"{got} is not a positive number in SI (N/m^1.5 or "
+                                                          f"N/m^(10/9)) of at most {MAX_LOAD_CONSTANT:g}"))
                 return None
         if p["kind"] == "roller" and kc is None and p["roller_length"] is None:
             errors.append(spec.error_here("a roller bearing needs load_constant or roller_length"))

@@ -181,7 +181,8 @@ def _convert_one(value, p: Param, where):
         if p.kind == "choice":
             # a YAML true is no flank +1: booleans pass only where they are among the choices
             if not any(value == c and isinstance(value, bool) == isinstance(c, bool) for c in p.choices):
-                raise UnitError(f"{shown(value)} is not one of {', '.join(map(str, p.choices))}")
+                what = f"{str(value).lower()} (a boolean)" if isinstance(value, bool) else shown(value)
+                raise UnitError(f"{what} is not one of {', '.join(map(str, p.choices))}")
             return value
         if p.kind == "dofs":
             items = [value] if isinstance(value, str) else value

@@ -125,8 +125,8 @@ class _Builder:
         "billion laughs" file is small and expands to 1e9 values)."""
         self.budget -= 1
         if self.budget < 0:
-            raise SpecError(f"the file expands to more than {MAX_VALUES} values (aliases of aliases?); "
-                            f"the limit is {MAX_VALUES}", self.file, _line(node), path or TOP)
+            raise SpecError(f"the file expands to more than {MAX_VALUES} values, the limit (aliases repeating "
+                            "aliases?)", self.file, _line(node), path or TOP)
 
     def build(self, node, path):
         self._spend(node, path)

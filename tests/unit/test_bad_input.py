@@ -136,7 +136,7 @@ def test_alias_bomb_is_refused_quickly_and_briefly(capsys, tmp_path):
     start = time.perf_counter()
     code, lines = info(capsys, tmp_path, bomb + HELICAL.split("\n", 1)[1])
     assert time.perf_counter() - start < 5
-    assert code == 2 and len(lines) == 1 and "expands to more than 200000 values" in lines[0]
+    assert code == 2 and len(lines) == 1 and "expands to more than 200000 values, the limit" in lines[0]
 
 
 def test_long_values_are_cut_in_messages(capsys, tmp_path):

@@ -116,11 +116,13 @@ class Model:
         return results
 
 
-def load(source) -> Model:
+def load(source, overrides=None) -> Model:
     """Assemble a drivetrain from a YAML file (or a dict with the same layout).
 
+    `overrides` change keys as editing the file would: `["loads.rotor_torque.wind.seed=3"]` (the
+    command line's `--set`) or `{"loads.rotor_torque.wind.mean": "9 m/s"}` (gearnet.input.overrides).
     Every problem in the file is reported at once (SpecErrors), parse and graph problems alike.
     """
     errors: list = []
-    spec = load_spec(source, errors=errors)
+    spec = load_spec(source, errors=errors, overrides=overrides)
     return Model(spec, errors)

@@ -12,6 +12,7 @@ from ..components import registry
 from ..errors import SpecError, SpecErrors
 from ..input.suggest import did_you_mean
 from ..input.params import Param, read_params
+from ..input.overrides import apply_overrides
 from ..input.yamlio import LocatedMap, deep_merge, load_yaml, located_from_python
 from .bundled import LIBRARY_DIR, resolve_assembly
 from .layout import GROUND
@@ -85,8 +86,11 @@ class Library:
         return merged
 
 
-def load_spec(source, file: str | None = None, errors: list | None = None) -> Spec:
+def load_spec(source, file: str | None = None, errors: list | None = None, overrides=None) -> Spec:
     """Parse a drivetrain from a YAML path or a Python dict into component objects.
+
+    `overrides` (`KEY=VALUE` strings, a {key: value} mapping or gearnet.input.overrides.Override
+    objects) change the YAML tree first, as editing the file would.
 
     With `errors` given, problems are appended to it and the spec of what did parse is returned
     (so that graph validation can report its own problems too); otherwise they are raised.
@@ -101,6 +105,8 @@ def load_spec(source, file: str | None = None, errors: list | None = None) -> Sp
     if not isinstance(doc, LocatedMap):
         raise SpecErrors([SpecError("expected a mapping at the top of the file", file, 1)])
     errors = errors if collect else []
+    if overrides:
+        doc = apply_overrides(doc, overrides, errors, TOP_KEYS)
     for key in doc:
         if key not in TOP_KEYS:
             errors.append(doc.error(key, f"unknown top-level key; expected one of {', '.join(sorted(TOP_KEYS))}"))

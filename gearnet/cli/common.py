@@ -25,9 +25,16 @@ def positive(value, quantity, option):
     return v
 
 
-def load_model(path):
+def add_set_option(parser):
+    """`--set KEY=VALUE`, repeatable: change any key of the assembly as editing the file would."""
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                        help="change a key of the assembly, e.g. --set loads.rotor_torque.wind.mean='9 m/s' "
+                             "(repeatable; VALUE as in YAML, units allowed)")
+
+
+def load_model(path, overrides=None):
     from .. import model
-    return model.load(path)
+    return model.load(path, overrides=overrides)
 
 
 def clean(x, scale):

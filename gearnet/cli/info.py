@@ -6,11 +6,13 @@ import math
 
 from ..report.text import table
 from .common import clean, g, load_model
+from .common import add_set_option  # --set KEY=VALUE (gearnet.input.overrides)
 
 
 def add_parser(sub):
     s = sub.add_parser("info", help="DOFs, nominal speeds, mesh frequencies and loads of a model")
     s.add_argument("file", help="drivetrain YAML")
+    add_set_option(s)
     s.add_argument("--json", action="store_true", help="print one JSON object")
     s.set_defaults(func=run)
 
@@ -50,7 +52,7 @@ def info_data(m, path):
 
 
 def run(args):
-    m = load_model(args.file)
+    m = load_model(args.file, args.set)
     data = info_data(m, m.spec.file)
     if args.json:
         print(json.dumps(data, indent=2))

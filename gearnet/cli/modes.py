@@ -5,11 +5,13 @@ import json
 
 from ..report.text import table
 from .common import UsageError, load_model
+from .common import add_set_option  # --set KEY=VALUE (gearnet.input.overrides)
 
 
 def add_parser(sub):
     s = sub.add_parser("modes", help="natural frequencies and modal energy")
     s.add_argument("file", help="drivetrain YAML")
+    add_set_option(s)
     s.add_argument("--json", action="store_true", help="print one JSON object")
     s.add_argument("--count", type=int, default=None, metavar="N", help="show the first N modes")
     s.set_defaults(func=run)
@@ -18,7 +20,7 @@ def add_parser(sub):
 def run(args):
     if args.count is not None and args.count < 1:
         raise UsageError("--count: must be at least 1")
-    m = load_model(args.file)
+    m = load_model(args.file, args.set)
     modes = m.modes()
     data = modes.to_json()
     data = {"model": m.name, **data}

@@ -8,6 +8,7 @@ import time
 from pathlib import Path
 
 from .common import UsageError, load_model, positive, progress_bar
+from .common import add_set_option  # --set KEY=VALUE (gearnet.input.overrides)
 
 METHODS = ("rk4", "DOP853", "Radau", "RK45", "LSODA")
 DEFAULT_SUFFIX = ".rrd"
@@ -22,6 +23,7 @@ def add_parser(sub):
     s.add_argument("--dt", default=None, metavar="DT", help="rk4 step (default: run.dt, else 1e-5 s)")
     s.add_argument("--output-dt", default=None, metavar="DT",
                    help="output interval (default: run.output_dt, else 1e-4 s; a multiple of --dt for rk4)")
+    add_set_option(s)
     s.add_argument("--method", choices=METHODS, default="rk4",
                    help="rk4 (compiled fixed step) or a scipy solve_ivp method")
     s.add_argument("-o", "--output", default=None, metavar="PATH",
@@ -65,7 +67,7 @@ def run(args):
     from ..sinks.base import write_all
     sink = _output_sink(args)
     out = sink.path
-    m = load_model(args.file)
+    m = load_model(args.file, args.set)
     t_end, dt, output_dt = _settings(args, m.spec.run)
     progress = progress_bar(sys.stderr) if (args.method == "rk4" and sys.stderr.isatty()) else None
     start = time.perf_counter()

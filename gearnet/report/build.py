@@ -136,12 +136,12 @@ def build_report(model, results, skip=None, max_peaks=MAX_PEAKS) -> Report:
                   peaks=peaks, findings=findings, notes=notes)
 
 
-def main_report(path, results_path=None, t_end=None) -> str:
+def main_report(path, results_path=None, t_end=None, overrides=None) -> str:
     """The report's text for a model file: from saved results (.npz), or from a run with the
     model's run defaults (spec.run: t_end, dt, output_dt; t_end overridable, s or '2 s')."""
     from .. import load
     from ..results import Results
-    model = load(path)
+    model = load(path, overrides=overrides)
     if results_path is not None:
         results = Results.load(results_path)
     else:

@@ -1,8 +1,9 @@
-"""The parts library and the assemblies that ship with gearnet.
+"""The parts library, the assemblies and the sweeps that ship with gearnet.
 
-They live at the top of the repository (library/, assemblies/) and are installed inside the
-package as gearnet.library and gearnet.assemblies (setup.py). An installed or editable gearnet
-finds them through the import system; a source checkout run without installing, beside the package.
+They live at the top of the repository (library/, assemblies/, sweeps/) and are installed inside
+the package as gearnet.library, gearnet.assemblies and gearnet.sweeps (setup.py). An installed or
+editable gearnet finds them through the import system; a source checkout run without installing,
+beside the package.
 """
 from __future__ import annotations
 
@@ -24,6 +25,7 @@ def _data_dir(name: str) -> Path:
 
 LIBRARY_DIR = _data_dir("library")
 ASSEMBLY_DIR = _data_dir("assemblies")
+SWEEP_DIR = _data_dir("sweeps")
 
 
 def bundled_assemblies() -> dict:
@@ -39,3 +41,13 @@ def resolve_assembly(path) -> str:
         return str(path)
     found = bundled_assemblies().get(p.stem if p.suffix in (".yaml", ".yml") else p.name)
     return str(found) if found is not None else str(path)
+
+
+def resolve_sweep(path) -> str:
+    """`path` itself when it exists or names a folder; else the bundled sweep of that name
+    (`gearnet sweep ren2015_smoke`)."""
+    p = Path(path)
+    if p.exists() or len(p.parts) != 1:
+        return str(path)
+    found = SWEEP_DIR / (p.name if p.suffix in (".yaml", ".yml") else f"{p.name}.yaml")
+    return str(found) if found.is_file() else str(path)

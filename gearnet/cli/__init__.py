@@ -13,9 +13,11 @@ import argparse
 import sys
 
 from . import info, modes, report, run, schema, wind
+from . import sweep  # gearnet sweep (gearnet.sweep)
 from .common import UsageError
 
 COMMANDS = (info, modes, run, report, wind, schema)
+COMMANDS += (sweep,)
 
 __all__ = ["UsageError", "build_parser", "main"]
 

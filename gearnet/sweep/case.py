@@ -1,0 +1,160 @@
+"""A case's resolved inputs and their hash.
+
+Resolving reads the base assembly with the case's overrides (so that a wrong key is reported
+before anything runs, located in the sweep file) and settles the run settings: the case's or the
+sweep's `run:`, else the assembly's `run:` section after the overrides, else gearnet's defaults.
+
+The hash keys a case in the table: sha256 of a canonical JSON of the base file's text, the
+parts library's files, the overrides (key and value as written, in the order they apply), the
+resolved run settings, the analysed window, the outputs and gearnet's version. A case whose hash
+is in the table (finished, or diverged) is not run again; changing any of these makes a new case.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+from .. import __version__
+from ..assembly.bundled import LIBRARY_DIR
+from ..assembly.parse import load_spec
+from ..errors import SpecError, SpecErrors
+from ..input.overrides import plain
+from ..input.yamlio import parse_yaml
+from .spec import SweepSpec
+
+DEFAULT_RUN = {"t_end": 1.0, "dt": 1e-5, "output_dt": 1e-4, "method": "rk4"}  # as gearnet run
+DEFAULT_CHANNELS = ("*",)
+
+
+@dataclass
+class Case:
+    index: int
+    label: str
+    hash: str
+    overrides: list  # [(key, value, file, line, prefix)], plain values
+    values: dict  # {varied key: value as written}
+    run: dict  # t_end, dt, output_dt (s), method
+    skip: float | None  # start-up time left out of the statistics (None: the assembly's spectrum_skip rule)
+    channels: list  # name patterns of the table's channels
+    store: bool
+
+    def payload(self, sweep: SweepSpec, store_path: str | None) -> dict:
+        """What a worker needs to run the case (plain data: it travels to the cluster)."""
+        return {"index": self.index, "label": self.label, "hash": self.hash, "base_file": sweep.base,
+                "base_text": sweep.base_text, "overrides": self.overrides, "run": dict(self.run),
+                "skip": self.skip, "channels": list(self.channels), "store": store_path}
+
+
+def resolve_cases(sweep: SweepSpec) -> list:
+    """Every case of the sweep resolved and hashed; SpecErrors with every problem of every case."""
+    errors: list = []
+    base_doc = parse_yaml(sweep.base_text, sweep.base)
+    library = library_digest(sweep.base, base_doc)
+    cases, seen = [], {}
+    for c in sweep.cases:
+        n_err = len(errors)
+        spec = load_spec(base_doc, file=sweep.base, errors=errors, overrides=c.overrides)
+        run = _run_settings(c, spec.run, errors)
+        if len(errors) > n_err:
+            continue
+        skip = c.analysis.get("skip")
+        skip = spec.run.get("spectrum_skip") if skip is None else skip
+        channels = [str(p) for p in plain(c.outputs.get("channels") or DEFAULT_CHANNELS)]
+        store = bool(c.outputs.get("store"))
+        overrides = [(o.key, o.value, o.file, o.line, o.prefix) for o in c.overrides]
+        h = case_hash(sweep.base_text, library, overrides, run, skip, channels, store)
+        if h in seen:
+            errors.append(SpecError(f"the same case as case {seen[h]} (identical inputs)", *c.where))
+            continue
+        seen[h] = c.index
+        cases.append(Case(c.index, c.label, h, overrides, dict(c.values), run, skip, channels, store))
+    if errors:
+        raise SpecErrors(errors)
+    return cases
+
+
+def _run_settings(c, assembly_run: dict, errors) -> dict:
+    """t_end, dt, output_dt and method of a case, checked as `gearnet run` checks its options."""
+    run = {k: c.run.get(k) if c.run.get(k) is not None else assembly_run.get(k) for k in ("t_end", "dt", "output_dt")}
+    run["method"] = c.run.get("method")
+    run = {k: v if v is not None else DEFAULT_RUN[k] for k, v in run.items()}
+    file, line, _ = c.where
+    where = (file, line, f"case {c.index} ({c.label}): run")
+    t_end, dt, output_dt = run["t_end"], run["dt"], run["output_dt"]
+    if run["method"] == "rk4":
+        ratio = output_dt / dt
+        if output_dt < dt * (1 - 1e-9) or abs(ratio - round(ratio)) > 1e-6 * ratio:
+            errors.append(SpecError(f"output_dt ({output_dt:g} s) must be a multiple of dt ({dt:g} s)", *where))
+        if t_end < dt:
+            errors.append(SpecError(f"t_end ({t_end:g} s) must be at least one step dt ({dt:g} s)", *where))
+    elif t_end < output_dt:
+        errors.append(SpecError(f"t_end ({t_end:g} s) must be at least one output_dt ({output_dt:g} s)", *where))
+    return run
+
+
+def library_digest(base_file: str, doc) -> str:
+    """sha256 over the parts library files the assembly can use (the bundled ones and its own)."""
+    dirs = [Path(LIBRARY_DIR)]
+    extra = doc.get("library") if isinstance(doc, dict) else None
+    for d in ([] if extra is None else extra if isinstance(extra, list) else [extra]):
+        dirs.append(Path(base_file).parent / str(d))
+    h = hashlib.sha256()
+    for d in dirs:
+        for p in sorted(d.glob("*.yaml")) if d.is_dir() else []:
+            h.update(p.name.encode() + b"\0" + p.read_bytes() + b"\0")
+    return h.hexdigest()
+
+
+def case_hash(base_text, library, overrides, run, skip, channels, store) -> str:
+    doc = {"gearnet": __version__, "base": hashlib.sha256(base_text.encode()).hexdigest(), "library": library,
+           "overrides": [[k, v] for k, v, *_ in overrides], "run": run, "skip": skip,
+           "outputs": {"channels": list(channels), "store": store}}
+    text = json.dumps(doc, sort_keys=True, separators=(",", ":"), default=str)
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def value_columns(cases, varied) -> dict:
+    """{key: (values per case index, unit)}: SI numbers when every case's value is a number or a
+    number with a unit (pint base units), else the value as written (text); None where a case does
+    not set the key."""
+    out = {}
+    for key in varied:
+        raw = {c.index: c.values.get(key) for c in cases}
+        numbers = {i: _si_number(v) for i, v in raw.items() if v is not None}
+        if numbers and all(n is not None for n in numbers.values()):
+            units = {n[1] for n in numbers.values()}
+            unit = units.pop() if len(units) == 1 else None
+            if unit is not None:
+                whole = all(isinstance(v, int) and not isinstance(v, bool) for v in raw.values() if v is not None)
+                out[key] = ({i: (int(numbers[i][0]) if whole else numbers[i][0]) if i in numbers else None
+                             for i in raw}, unit)
+                continue
+        out[key] = ({i: None if v is None else _text(v) for i, v in raw.items()}, "")
+    return out
+
+
+def _si_number(value):
+    """(float in SI base units, unit text) of a number or '<number> <unit>'; None otherwise."""
+    if isinstance(value, bool):
+        return None
+    if isinstance(value, (int, float)):
+        return float(value), ""
+    if not isinstance(value, str):
+        return None
+    from ..input import units
+    if not units._QUANTITY_RE.fullmatch(value) or not value.strip()[:1].isdigit() and value.strip()[:1] not in "+-.":
+        return None
+    try:
+        q = units._ureg()(value).to_base_units()
+        magnitude = float(q.magnitude)
+    except Exception:  # not a quantity pint knows: the value stays text
+        return None
+    return magnitude, f"{q.units:~}".replace(" ", "")
+
+
+def _text(value) -> str:
+    if isinstance(value, str):
+        return value
+    return json.dumps(value, default=str)

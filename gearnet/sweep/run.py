@@ -1,0 +1,238 @@
+"""Run a sweep on Dask distributed: one task per case, the rows collected as they complete.
+
+    from gearnet.sweep import run_sweep
+    outcome = run_sweep("sweeps/ren2015_smoke.yaml")                        # a local cluster
+    outcome = run_sweep("sweep.yaml", scheduler="tcp://10.0.0.5:8786")       # an existing one
+    outcome.frame()                                                          # the table
+
+The local cluster is `LocalCluster(n_workers=<cores>, threads_per_worker=1, processes=True)`;
+with `scheduler` the cluster's own scheduler and workers run the cases (an address, or the path
+of a scheduler file). gearnet keeps no scheduler, pool or queue of its own: Dask schedules, and a
+worker that dies has its task retried elsewhere by Dask (the case fails after Dask gives up).
+
+Restarting: a case whose hash is in the table with status `ok` or `diverged` is done (the same
+inputs diverge again); `failed` cases are run again (a failure may be the machine's: a worker
+lost, memory). Rows of cases that are no longer in the sweep stay in the table, `in_sweep` False.
+"""
+from __future__ import annotations
+
+import os
+import sys
+import time
+import uuid
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .case import resolve_cases, value_columns
+from .deps import require
+from .progress import Progress
+from .spec import SweepSpec, load_sweep
+from .table import read_rows, write_table
+
+DONE = ("ok", "diverged")  # statuses a restart does not run again
+
+
+@dataclass
+class SweepOutcome:
+    table: Path
+    cases: int  # in the sweep
+    skipped: int  # already in the table
+    ran: int
+    counts: dict  # status -> cases of this run
+    totals: dict  # status -> cases of the sweep in the table (those done before included)
+    cluster: str  # where the cases ran
+    seconds: dict = field(default_factory=dict)  # "cluster" (start), "cases" (first submit to last row), "total"
+
+    @property
+    def complete(self) -> bool:
+        """Every case of the sweep is in the table with status ok."""
+        return self.totals.get("ok", 0) == self.cases
+
+    def frame(self):
+        from .table import open_sweep
+        return open_sweep(self.table)
+
+
+def run_sweep(sweep, output=None, scheduler=None, workers=None, stream=None, tty=None) -> SweepOutcome:
+    """Run the cases of a sweep file (or SweepSpec) not yet in its table; the table is `output`,
+    default `<sweep file stem>.parquet` in the current folder."""
+    require("distributed", "pandas", "pyarrow")
+    start = time.perf_counter()
+    stream = sys.stderr if stream is None else stream
+    spec = sweep if isinstance(sweep, SweepSpec) else load_sweep(resolve_sweep(sweep))
+    cases = resolve_cases(spec)
+    table = Path(output) if output else Path.cwd() / f"{Path(spec.file).stem}.parquet"
+    if not table.parent.is_dir():
+        raise FileNotFoundError(f"folder {table.parent} does not exist")
+    old, old_meta = read_rows(table)
+    values = value_columns(cases, spec.varied)
+    integers = [k for k, (v, _) in values.items() if all(isinstance(x, int) for x in v.values() if x is not None)]
+    current = {c.hash for c in cases}
+    rows, units = {}, {}
+    for c in cases:
+        if c.hash in old and old[c.hash].get("status") in DONE:
+            rows[c.hash] = {**old[c.hash], **_case_columns(c, values)}
+    stale = [{**r, "in_sweep": False} for h, r in old.items() if h not in current]
+    pending = [c for c in cases if c.hash not in rows]
+    stores = table.parent / f"{table.stem}.stores"
+    meta = {"name": spec.name, "sweep": str(Path(spec.file).resolve()), "base": str(Path(spec.base).resolve()),
+            "description": spec.description, "units": units,
+            "value_units": {k: u for k, (_, u) in values.items() if u}}
+    units.update(old_meta.get("units", {}))
+
+    def save():
+        ordered = [rows[c.hash] for c in cases if c.hash in rows]
+        write_table(table, ordered + stale, spec.varied, list(units), meta, integers)
+
+    skipped = len(cases) - len(pending)
+    counts = {"ok": 0, "diverged": 0, "failed": 0}
+    seconds = {}
+    where = "nowhere (every case is in the table)"
+    if skipped:
+        stream.write(f"{len(cases) - len(pending)} of {len(cases)} cases are in {table} already: skipped\n")
+    if pending:
+        from .task import zarr_sink_missing
+        if any(c.store for c in pending) and zarr_sink_missing():
+            stream.write(f"outputs.store: {zarr_sink_missing().split(':')[0]}: the cases' stores are skipped\n")
+        elif any(c.store for c in pending):
+            stores.mkdir(exist_ok=True)
+        t = time.perf_counter()
+        with _client(scheduler, workers, pending, spec) as (client, where):
+            seconds["cluster"] = time.perf_counter() - t
+            stream.write(f"sweep {spec.name}: {len(pending)} cases to run on {where}\n")
+            t = time.perf_counter()
+            _collect(client, spec, pending, rows, units, values, stores, counts, save, stream, tty)
+            seconds["cases"] = time.perf_counter() - t
+    save()
+    seconds["total"] = time.perf_counter() - start
+    totals = {k: sum(1 for c in cases if rows.get(c.hash, {}).get("status") == k) for k in counts}
+    return SweepOutcome(table, len(cases), skipped, len(pending), counts, totals, where, seconds)
+
+
+def _collect(client, spec, pending, rows, units, values, stores, counts, save, stream, tty):
+    """Submit one task per case and write each row as it arrives."""
+    from distributed import as_completed
+
+    from .task import run_case
+    token = uuid.uuid4().hex[:8]
+    futures = {}
+    for c in pending:
+        store = str(stores / f"case{c.index:03d}-{c.hash[:8]}.zarr") if c.store else None
+        f = client.submit(run_case, c.payload(spec, store), key=f"gearnet-case{c.index}-{c.hash[:10]}-{token}",
+                          retries=0)
+        futures[f] = c
+    progress = Progress(len(pending), stream, tty)
+    ac = as_completed(futures)
+    keys = {f.key for f in futures}
+    polled = 0.0
+    try:
+        while not ac.is_empty():
+            if ac.has_ready():
+                for f in ac.next_batch(block=False):
+                    row = _row(f, futures[f])
+                    units.update(row.pop("_units", {}))
+                    rows[row["hash"]] = {**row, **_case_columns(futures[f], values)}
+                    counts[row["status"]] += 1
+                    save()
+                    progress.finished(row)
+                    f.release()
+            else:
+                if progress.tty and time.perf_counter() - polled > 0.5:
+                    progress.set_running(_running(client, keys))
+                    polled = time.perf_counter()
+                time.sleep(0.05)
+    except BaseException:
+        client.cancel(list(futures))
+        raise
+    finally:
+        progress.close()
+
+
+def _row(future, case) -> dict:
+    """The task's row; a task that never returned (its workers died) is a failed row."""
+    if future.status == "finished":
+        row = future.result()
+    else:
+        try:
+            exc = future.exception()
+            why = f"{type(exc).__name__}: {' '.join(str(exc).split())}"
+        except Exception as err:  # noqa: BLE001 - cancelled, or the scheduler lost it
+            why = f"{type(err).__name__}: {err}"
+        row = {"case": case.index, "label": case.label, "hash": case.hash, "status": "failed",
+               "error": f"the task did not complete ({why})", **case.run}
+    row["status"] = row.get("status") if row.get("status") in ("ok", "diverged", "failed") else "failed"
+    return row
+
+
+def _case_columns(case, values) -> dict:
+    out = {"case": case.index, "label": case.label, "in_sweep": True}
+    for key, (per_case, _) in values.items():
+        out[key] = per_case.get(case.index)
+    return out
+
+
+def _running(client, keys) -> int:
+    try:
+        processing = client.processing()
+    except Exception:  # noqa: BLE001 - the count is cosmetic
+        return 0
+    return sum(1 for tasks in processing.values() for k in tasks if k in keys)
+
+
+class _client:
+    """A Client on the given scheduler, or on a local cluster of `workers` processes (one thread
+    each); (client, description) inside the `with`."""
+
+    def __init__(self, scheduler, workers, pending, spec):
+        self.scheduler, self.workers, self.pending, self.spec = scheduler, workers, pending, spec
+        self.cluster = self.client = None
+
+    def __enter__(self):
+        import logging
+
+        from distributed import Client, LocalCluster
+        if self.scheduler:
+            target = str(self.scheduler)
+            if Path(target).is_file():
+                self.client = Client(scheduler_file=target, timeout="30s")
+            else:
+                self.client = Client(target, timeout="30s")
+            n = sum(w.get("nthreads", 1) for w in self.client.scheduler_info().get("workers", {}).values())
+            return self.client, f"the cluster at {self.client.scheduler.address} ({n} worker threads)"
+        n = self.workers or available_cores()
+        _warm_here(self.spec, self.pending[0])  # compile the kernels once, for every worker's cache
+        self.cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
+                                    silence_logs=logging.ERROR)
+        self.client = Client(self.cluster)
+        return self.client, f"a local cluster of {n} worker process{'es' if n > 1 else ''}"
+
+    def __exit__(self, *exc):
+        if self.client is not None:
+            self.client.close()
+        if self.cluster is not None:
+            self.cluster.close()
+        return False
+
+
+def available_cores() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
+
+
+def _warm_here(spec, case) -> None:
+    """Build the first case's model and take ten steps in this process: a cold kernel cache is
+    compiled once here, not by every worker at the same time (and a problem of the assembly shows
+    before the cluster starts)."""
+    from .task import _warm, load_case_model
+    try:
+        _warm(load_case_model(case.payload(spec, None)), case.run["dt"])
+    except Exception:  # noqa: BLE001 - the case fails on its worker too, and its row says why
+        pass
+
+
+def resolve_sweep(path) -> str:
+    """`path` when it exists, else the bundled sweep of that name (gearnet.sweeps)."""
+    from ..assembly.bundled import resolve_sweep as bundled
+    return bundled(path)

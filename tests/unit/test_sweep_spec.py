@@ -1,0 +1,161 @@
+"""The sweep file, a case's resolved inputs and hash, the statistics and one case run on its own
+(without Dask): the pieces of `gearnet sweep` that do not need a cluster."""
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from gearnet.errors import SpecErrors
+from gearnet.sweep.case import resolve_cases, value_columns
+from gearnet.sweep.channels import RunningStats, select
+from gearnet.sweep.spec import load_sweep
+from gearnet.sweep.task import run_case
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def sweep_file(tmp_path, text, name="s.yaml"):
+    path = tmp_path / name
+    path.write_text(textwrap.dedent(text))
+    return path
+
+
+BASIC = """\
+    base: helical_pair
+    set: {run.t_end: 2 ms}
+    grid:
+      speed.value: [1000 rpm, 1500 rpm]
+      connectors.mesh34.damping_ratio: [0.02, 0.05, 0.1]
+    cases:
+      - {label: stiff, connectors.mesh34.damping_ratio: 0.2, run: {dt: 2e-5 s, output_dt: 4e-5 s}}
+    run: {dt: 1e-5 s, output_dt: 1e-4 s}
+    analysis: {skip: 0.5 ms}
+"""
+
+
+def test_grid_and_cases(tmp_path):
+    spec = load_sweep(sweep_file(tmp_path, BASIC))
+    assert len(spec.cases) == 7
+    assert [c.label for c in spec.cases[:3]] == ["value=1000 rpm, damping_ratio=0.02", "value=1000 rpm, damping_ratio=0.05",
+                                                 "value=1000 rpm, damping_ratio=0.1"]  # the last key fastest
+    last = spec.cases[-1]
+    assert last.label == "stiff" and last.run["dt"] == pytest.approx(2e-5) and last.run["output_dt"] == pytest.approx(4e-5)
+    assert [o.key for o in last.overrides] == ["run.t_end", "connectors.mesh34.damping_ratio"]  # set, then its own
+    assert spec.varied == ["speed.value", "connectors.mesh34.damping_ratio"]
+    cases = resolve_cases(spec)
+    assert cases[0].run == {"t_end": pytest.approx(2e-3), "dt": pytest.approx(1e-5), "output_dt": pytest.approx(1e-4),
+                            "method": "rk4"}  # t_end from the assembly's run section after `set`
+    assert cases[0].skip == pytest.approx(5e-4)
+    values = value_columns(cases, spec.varied)
+    per_case, unit = values["speed.value"]
+    assert unit == "rad/s" and per_case[0] == pytest.approx(1000 * 2 * np.pi / 60) and per_case[6] is None
+    assert values["connectors.mesh34.damping_ratio"][0][6] == 0.2
+
+
+def test_hash_keys_on_the_inputs_not_the_path(tmp_path):
+    a = resolve_cases(load_sweep(sweep_file(tmp_path, BASIC)))
+    other = tmp_path / "elsewhere"
+    other.mkdir()
+    b = resolve_cases(load_sweep(sweep_file(other, BASIC, "renamed.yaml")))
+    assert [c.hash for c in a] == [c.hash for c in b]
+    assert len({c.hash for c in a}) == 7
+    c = resolve_cases(load_sweep(sweep_file(tmp_path, BASIC.replace("2 ms", "3 ms"), "t.yaml")))
+    assert not {x.hash for x in a} & {x.hash for x in c}  # a run setting is an input of every case
+
+
+def test_errors_are_located_in_the_sweep_file(tmp_path):
+    path = sweep_file(tmp_path, """\
+        base: helical_pair
+        grd: {}
+        grid:
+          connectors.mesh34.damping_ratoi: [0.1]
+          speed.value: [1000 rpm, 2 kg]
+        cases:
+          - {conectors.mesh.damping_ratio: 0.2}
+        run: {t_end: -1 s, method: euler}
+        outputs: {channels: gear1.theta}
+    """)
+    with pytest.raises(SpecErrors) as exc:
+        resolve_cases(load_sweep(path))
+    lines = str(exc.value).splitlines()
+    f = str(path)
+    assert f"{f}:2: grd: unknown key (did you mean 'grid'?); a sweep has name, description, base, set, grid, cases, " \
+           f"run, outputs, analysis" in lines
+    assert f"{f}:8: run.t_end: must be positive" in lines
+    assert any(line.startswith(f"{f}:8: run.method: 'euler' is not one of rk4") for line in lines)
+    assert any(line.startswith(f"{f}:9: outputs.channels: expected a list of name patterns") for line in lines)
+    assert len(lines) == 4  # the sweep's own problems first; the cases are read when those are fixed
+    path.write_text(path.read_text().replace("grd: {}\n", "").replace("t_end: -1 s, method: euler", "t_end: 1 ms")
+                    .replace("channels: gear1.theta", "channels: [gear1.theta]"))
+    with pytest.raises(SpecErrors) as exc:
+        resolve_cases(load_sweep(path))
+    lines = str(exc.value).splitlines()
+    assert f"{f}:3: grid.connectors.mesh34.damping_ratoi: unknown key (did you mean 'damping_ratio'?)" in lines
+    assert f"{f}:4: grid.speed.value: '2 kg' is a mass, expected angular_velocity (rpm, rad/s)" in lines
+    assert any(line.startswith(f"{f}:6: cases[0].conectors: unknown top-level key (did you mean 'connectors'?)")
+               for line in lines)
+
+
+def test_base_not_found_and_duplicate_cases(tmp_path):
+    with pytest.raises(SpecErrors) as exc:
+        load_sweep(sweep_file(tmp_path, "base: helical_pear\n"))
+    assert "file not found: helical_pear" in str(exc.value) and "did you mean 'helical_pair'" in str(exc.value)
+    with pytest.raises(SpecErrors) as exc:
+        resolve_cases(load_sweep(sweep_file(tmp_path, """\
+            base: helical_pair
+            grid: {connectors.mesh34.damping_ratio: [0.1, 0.2]}
+            cases: [{connectors.mesh34.damping_ratio: 0.2}]
+        """)))
+    assert "the same case as case 1 (identical inputs)" in str(exc.value)
+
+
+def test_running_stats_by_blocks_equal_the_whole():
+    x = np.random.default_rng(1).normal(3.0, 2.0, 10_001)
+    whole, blocks = RunningStats(), RunningStats()
+    whole.add(x)
+    for part in np.array_split(x, 7):
+        blocks.add(part)
+    a, b = whole.result(), blocks.result()
+    assert a["mean"] == pytest.approx(x.mean(), rel=1e-13) and a["std"] == pytest.approx(x.std(), rel=1e-12)
+    assert a["rms"] == pytest.approx(np.sqrt(np.mean(x ** 2)), rel=1e-12)
+    assert (a["min"], a["max"]) == (x.min(), x.max())
+    for k in a:
+        assert b[k] == pytest.approx(a[k], rel=1e-12)
+    assert select(["gear1.theta", "gear1.x", "mesh.force", "wind.speed"], ["*.theta", "mesh*"]) == \
+        ["gear1.theta", "mesh.force"]
+
+
+def test_a_case_on_its_own_ok_and_failed(tmp_path):
+    spec = load_sweep(sweep_file(tmp_path, BASIC))
+    case = resolve_cases(spec)[0]
+    row = run_case(case.payload(spec, None))
+    assert row["status"] == "ok", row.get("traceback")
+    assert row["samples"] == 16 and row["simulated_time"] == pytest.approx(2e-3)
+    assert {"gear3.theta.rms", "mesh34.force.max", "mesh34.dte.mean", "gear4.theta.velocity.std"} <= set(row)
+    # a case that passes the file's checks but cannot be built fails alone, its row saying why
+    broken = case.payload(spec, None)
+    broken["overrides"] = broken["overrides"] + [("connectors.mesh34.between", ["gear3", "gear3"], None, None, "--set ")]
+    row = run_case(broken)
+    assert row["status"] == "failed" and row["error"].startswith("SpecErrors:") and "traceback" in row
+
+
+def test_import_gearnet_does_not_import_dask_or_pandas():
+    code = ("import sys, gearnet, gearnet.sweep, gearnet.cli; gearnet.cli.build_parser(); "
+            "print(sorted(m for m in ('dask', 'distributed', 'pandas', 'pyarrow') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)
+    assert out.stdout.strip() == "[]"
+
+
+def test_a_missing_extra_is_one_line_and_exit_code_2(monkeypatch, capsys):
+    import importlib.util
+
+    from gearnet.cli import main
+    real = importlib.util.find_spec
+    monkeypatch.setattr(importlib.util, "find_spec", lambda name, *a: None if name == "pyarrow" else real(name, *a))
+    code = main(["sweep", str(ROOT / "sweeps" / "ren2015_smoke.yaml")])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert err == "gearnet sweep: error: sweeps need pyarrow, not installed: pip install 'gearnet[sweep]'\n"

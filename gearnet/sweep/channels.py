@@ -53,6 +53,11 @@ def _unit(name: str) -> str:
     return ""
 
 
+def channel_names_hint() -> str:
+    return ("channels are named like gear4.theta, gear4.theta.velocity, mesh34.force, mesh34.dte, "
+            "gear1_bearing.fx, main_shaft.torque, loads.rotor_torque, wind.speed")
+
+
 def select(names, patterns) -> list:
     """The names that match any pattern, in their own order."""
     return [n for n in names if any(fnmatch.fnmatchcase(n, p) for p in patterns)]

@@ -10,7 +10,9 @@ with `scheduler` the cluster's own scheduler and workers run the cases (an addre
 of a scheduler file). gearnet keeps no scheduler, pool or queue of its own: Dask schedules, and a
 worker that dies has its task retried elsewhere by Dask (the case fails after Dask gives up).
 
-Restarting: a case whose hash is in the table with status `ok` or `diverged` is done (the same
+The table is rewritten (atomically) as cases finish, at most every SAVE_INTERVAL seconds and once
+more at the end or on an interruption: a sweep killed outright loses at most the rows of its last
+two seconds. Restarting: a case whose hash is in the table with status `ok` or `diverged` is done (the same
 inputs diverge again); `failed` cases are run again (a failure may be the machine's: a worker
 lost, memory). Rows of cases that are no longer in the sweep stay in the table, `in_sweep` False.
 """
@@ -30,6 +32,7 @@ from .spec import SweepSpec, load_sweep
 from .table import read_rows, write_table
 
 DONE = ("ok", "diverged")  # statuses a restart does not run again
+SAVE_INTERVAL = 2.0  # s: the table is rewritten when a case finishes, at most this often (and at the end)
 
 
 @dataclass
@@ -103,7 +106,8 @@ def run_sweep(sweep, output=None, scheduler=None, workers=None, stream=None, tty
             t = time.perf_counter()
             _collect(client, spec, pending, rows, units, values, stores, counts, save, stream, tty)
             seconds["cases"] = time.perf_counter() - t
-    save()
+    else:
+        save()  # the rows done before, with this sweep's case numbers and labels
     seconds["total"] = time.perf_counter() - start
     totals = {k: sum(1 for c in cases if rows.get(c.hash, {}).get("status") == k) for k in counts}
     return SweepOutcome(table, len(cases), skipped, len(pending), counts, totals, where, seconds)
@@ -124,16 +128,21 @@ def _collect(client, spec, pending, rows, units, values, stores, counts, save, s
     progress = Progress(len(pending), stream, tty)
     ac = as_completed(futures)
     keys = {f.key for f in futures}
-    polled = 0.0
+    polled = saved = 0.0
+    unsaved, checked = 0, False
     try:
         while not ac.is_empty():
             if ac.has_ready():
                 for f in ac.next_batch(block=False):
                     row = _row(f, futures[f])
-                    units.update(row.pop("_units", {}))
+                    own = row.pop("_units", None)
+                    if own is not None and not checked:
+                        _check_patterns(futures[f].channels, own, row, stream)
+                        checked = True
+                    units.update(own or {})
                     rows[row["hash"]] = {**row, **_case_columns(futures[f], values)}
                     counts[row["status"]] += 1
-                    save()
+                    unsaved += 1
                     progress.finished(row)
                     f.release()
             else:
@@ -141,11 +150,16 @@ def _collect(client, spec, pending, rows, units, values, stores, counts, save, s
                     progress.set_running(_running(client, keys))
                     polled = time.perf_counter()
                 time.sleep(0.05)
+            if unsaved and time.perf_counter() - saved > SAVE_INTERVAL:
+                save()
+                unsaved, saved = 0, time.perf_counter()
     except BaseException:
         client.cancel(list(futures))
         raise
     finally:
         progress.close()
+        if unsaved:
+            save()
 
 
 def _row(future, case) -> dict:
@@ -162,6 +176,15 @@ def _row(future, case) -> dict:
                "error": f"the task did not complete ({why})", **case.run}
     row["status"] = row.get("status") if row.get("status") in ("ok", "diverged", "failed") else "failed"
     return row
+
+
+def _check_patterns(patterns, channels, row, stream) -> None:
+    """Say once which `outputs.channels` patterns match no channel of the first finished case."""
+    from .channels import channel_names_hint, select
+    for p in patterns:
+        if not select(channels, [p]):
+            stream.write(f"outputs.channels: {p!r} matches no channel of case {row['case']} "
+                         f"({channel_names_hint()})\n")
 
 
 def _case_columns(case, values) -> dict:

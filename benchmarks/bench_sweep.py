@@ -63,6 +63,7 @@ def one(sweep_file, workers, out_dir, tag):
     cases = outcome.seconds["cases"]
     return {"workers": workers, "cases": outcome.ran, "seconds": cases, "per_hour": 3600 * outcome.ran / cases,
             "cold_seconds": cases + started, "rtf": statistics.median(df["rtf"]),
+            "cpu_rtf": statistics.median(df["simulated_time"] / df["cpu_time"]),
             "case_seconds": statistics.median(df["total_time"]),
             "busy": df["total_time"].sum() / (workers * cases), "load": load}
 
@@ -90,17 +91,18 @@ def main(argv=None):
     print(f"{args.cases} cases of {args.t_end:g} s of the Ren et al. (2015) gearbox (dt 1e-5 s, output every 0.5 ms), "
           f"{os.cpu_count()} cores")
     print(f"{'workers':>7s} {'cases/h':>9s} {'vs 1':>6s} {'cases (s)':>10s} {'cold (s)':>9s} {'case (s)':>9s} "
-          f"{'RTF':>6s} {'busy':>5s} {'load':>5s}")
+          f"{'RTF':>6s} {'CPU RTF':>7s} {'busy':>5s} {'load':>5s}")
     base = rows[0]["per_hour"]
     for r in rows:
         print(f"{r['workers']:7d} {r['per_hour']:9.0f} {r['per_hour'] / base:6.2f} {r['seconds']:10.1f} "
-              f"{r['cold_seconds']:9.1f} {r['case_seconds']:9.2f} {r['rtf']:6.2f} {r['busy']:5.0%} {r['load']:5.1f}")
+              f"{r['cold_seconds']:9.1f} {r['case_seconds']:9.2f} {r['rtf']:6.2f} {r['cpu_rtf']:7.2f} {r['busy']:5.0%} "
+              f"{r['load']:5.1f}")
     print("case (s): median time of a case on its worker (load, simulate, statistics); RTF: median real-time factor "
-          "of the integration; busy: the workers' share of the time spent in cases; load: the machine's 1-minute "
+          "of the integration (CPU RTF: per CPU second of its process); busy: the workers' share of the time spent in cases; load: the machine's 1-minute "
           "load average after the run (other processes take cores too)")
-    rtf = rows[0]["rtf"]
+    rtf = rows[0]["cpu_rtf"]
     core_hours = args.iec_cases * 600 / rtf / 3600
-    print(f"a full IEC set of {args.iec_cases} cases of 600 s at the real-time factor {rtf:.2f} of one core: "
+    print(f"a full IEC set of {args.iec_cases} cases of 600 s at the real-time factor {rtf:.2f} per core (CPU time): "
           f"{core_hours:.0f} core-hours ({core_hours / args.iec_cases * 60:.1f} core-minutes per case)")
     return 0
 

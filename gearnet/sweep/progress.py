@@ -48,7 +48,7 @@ class Progress:
         filled = int(round(self.width * self.done / self.total)) if self.total else self.width
         c = self.counts
         return (f"[{'#' * filled}{'.' * (self.width - filled)}] {self.done}/{self.total} done "
-                f"({c['ok']} ok, {c['diverged']} diverged, {c['failed']} failed), {self.running} running, "
+                f"({c['ok']} ok, {c['diverged']} diverged, {c['failed']} failed), {min(self.running, self.total - self.done)} running, "
                 f"{_clock(time.perf_counter() - self.start)}")
 
     def close(self) -> None:

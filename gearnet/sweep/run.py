@@ -12,9 +12,10 @@ worker that dies has its task retried elsewhere by Dask (the case fails after Da
 
 The table is rewritten (atomically) as cases finish, at most every SAVE_INTERVAL seconds and once
 more at the end or on an interruption: a sweep killed outright loses at most the rows of its last
-two seconds. Restarting: a case whose hash is in the table with status `ok` or `diverged` is done (the same
-inputs diverge again); `failed` cases are run again (a failure may be the machine's: a worker
-lost, memory). Rows of cases that are no longer in the sweep stay in the table, `in_sweep` False.
+two seconds. Restarting: a case whose hash is in the table with status `ok` or `diverged` is done
+(the same inputs diverge again); `failed` cases are run again (a failure may be the machine's: a
+worker lost, memory), their old row kept until the new one comes. Rows of cases that are no longer
+in the sweep stay in the table, `in_sweep` False.
 """
 from __future__ import annotations
 
@@ -72,11 +73,11 @@ def run_sweep(sweep, output=None, scheduler=None, workers=None, stream=None, tty
     integers = [k for k, (v, _) in values.items() if all(isinstance(x, int) for x in v.values() if x is not None)]
     current = {c.hash for c in cases}
     rows, units = {}, {}
-    for c in cases:
-        if c.hash in old and old[c.hash].get("status") in DONE:
+    for c in cases:  # the rows of this sweep's cases (a failed one stays until its case runs again)
+        if c.hash in old:
             rows[c.hash] = {**old[c.hash], **_case_columns(c, values)}
     stale = [{**r, "in_sweep": False} for h, r in old.items() if h not in current]
-    pending = [c for c in cases if c.hash not in rows]
+    pending = [c for c in cases if rows.get(c.hash, {}).get("status") not in DONE]
     stores = table.parent / f"{table.stem}.stores"
     meta = {"name": spec.name, "sweep": str(Path(spec.file).resolve()), "base": str(Path(spec.base).resolve()),
             "description": spec.description, "units": units,
@@ -246,8 +247,7 @@ def available_cores() -> int:
 
 def _warm_here(spec, case) -> None:
     """Build the first case's model and take ten steps in this process: a cold kernel cache is
-    compiled once here, not by every worker at the same time (and a problem of the assembly shows
-    before the cluster starts)."""
+    compiled once here, not by every worker at the same time."""
     from .task import _warm, load_case_model
     try:
         _warm(load_case_model(case.payload(spec, None)), case.run["dt"])

@@ -4,7 +4,8 @@ moment leaves a valid table of every case finished until then.
 
 Columns, in order: `case` (its number in the sweep), `label`, `status` (ok, diverged or failed),
 `error` (why, for the others), the varied keys (SI numbers, or the value as written), `wall_time`
-(s, the integration alone), `rtf` (simulated s per wall s), `simulated_time`, the run settings
+and `cpu_time` (s, the integration alone; CPU time of the worker process), `rtf` (simulated s per
+wall s), `simulated_time`, the run settings
 (`t_end`, `dt`, `output_dt`, `method`), `skip` (the start-up left out of the statistics),
 `samples`, then per channel `<channel>.mean`, `.std`, `.min`, `.max`, `.rms` (gearnet.sweep.channels),
 and the bookkeeping: `hash`, `in_sweep`, `store`, `worker`, `load_time`, `warmup_time`,
@@ -20,7 +21,7 @@ from ..files import atomic_path
 from .deps import require
 
 FIRST = ("case", "label", "status", "error")
-RUN = ("wall_time", "rtf", "simulated_time", "t_end", "dt", "output_dt", "method", "skip", "samples")
+RUN = ("wall_time", "cpu_time", "rtf", "simulated_time", "t_end", "dt", "output_dt", "method", "skip", "samples")
 LAST = ("hash", "in_sweep", "store", "store_error", "worker", "load_time", "warmup_time", "total_time", "finished",
         "gearnet_version", "traceback")
 META_KEY = "gearnet"

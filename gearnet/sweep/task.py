@@ -44,11 +44,12 @@ def _simulate(p: dict, row: dict) -> None:
     row["load_time"] = time.perf_counter() - t
     run = p["run"]
     row["warmup_time"] = _warm(model, run["dt"])
-    t = time.perf_counter()
+    t, cpu = time.perf_counter(), time.process_time()
     results = model.simulate(run["t_end"], dt=run["dt"], output_dt=run["output_dt"], method=run["method"])
-    wall = time.perf_counter() - t
+    wall, cpu = time.perf_counter() - t, time.process_time() - cpu
     simulated = float(results.time[-1] - results.time[0]) if len(results.time) else 0.0
-    row.update(wall_time=wall, simulated_time=simulated, rtf=simulated / wall if wall > 0 else float("nan"))
+    row.update(wall_time=wall, cpu_time=cpu, simulated_time=simulated,
+               rtf=simulated / wall if wall > 0 else float("nan"))
     skip, _ = startup_skip(p["skip"], 0.0, run["t_end"])
     row["skip"] = skip
     if results.status == "ok":

@@ -20,7 +20,7 @@ from gearnet.cli import main
 ROOT = Path(__file__).resolve().parents[2]
 SMOKE = ROOT / "sweeps" / "ren2015_smoke.yaml"
 # what differs between two runs of one case: where and how fast it ran
-MACHINE = {"wall_time", "rtf", "worker", "load_time", "warmup_time", "total_time", "finished", "traceback"}
+MACHINE = {"wall_time", "cpu_time", "rtf", "worker", "load_time", "warmup_time", "total_time", "finished", "traceback"}
 
 
 def run_cli(capsys, *argv):

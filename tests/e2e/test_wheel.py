@@ -41,5 +41,8 @@ def test_wheel_installs_and_runs_a_bundled_assembly(tmp_path):
     assert "Degrees of freedom" in info and "Mesh frequencies" in info
     run([gearnet, "info", "ren2015_wind_turbine"], cwd=work, env=env)  # its parts come from the bundled library
     run([gearnet, "run", "helical_pair", "--t-end", "0.002", "-o", "out.npz"], cwd=work, env=env)
+    sweep = "from gearnet.sweep.run import resolve_sweep; from gearnet.sweep.spec import load_sweep; " \
+            "print(load_sweep(resolve_sweep('ren2015_smoke')).base)"  # the bundled sweeps ship, with their base
+    assert Path(run([py, "-c", sweep], cwd=work, env=env).stdout.strip()).resolve().is_relative_to(purelib)
     with np.load(work / "out.npz") as z:
         assert z["q"].shape[0] > 1 and str(z["status"]) == "ok"

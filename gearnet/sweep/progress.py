@@ -46,9 +46,9 @@ class Progress:
 
     def summary(self) -> str:
         filled = int(round(self.width * self.done / self.total)) if self.total else self.width
-        c = self.counts
+        c, running = self.counts, min(self.running, self.total - self.done)
         return (f"[{'#' * filled}{'.' * (self.width - filled)}] {self.done}/{self.total} done "
-                f"({c['ok']} ok, {c['diverged']} diverged, {c['failed']} failed), {min(self.running, self.total - self.done)} running, "
+                f"({c['ok']} ok, {c['diverged']} diverged, {c['failed']} failed), {running} running, "
                 f"{_clock(time.perf_counter() - self.start)}")
 
     def close(self) -> None:

@@ -46,17 +46,61 @@ def warm():
     return os.getpid()
 
 
+BARE = """
+import pickle, sys, time
+from gearnet.sweep.task import run_case, _warm
+import gearnet
+_warm(gearnet.load(sys.argv[2]), 1e-5)
+payloads = pickle.load(open(sys.argv[1], "rb"))
+print("ready", flush=True)
+sys.stdin.readline()
+for p in payloads:
+    run_case(p)
+"""
+
+
+def bare(sweep_file, processes, out_dir):
+    """The machine's own ceiling: the same cases split over plain processes started and warmed
+    first (no Dask, no table), each running its share with run_case."""
+    import pickle
+    import subprocess
+
+    from gearnet.sweep.case import resolve_cases
+    from gearnet.sweep.spec import load_sweep
+    spec = load_sweep(sweep_file)
+    payloads = [c.payload(spec, None) for c in resolve_cases(spec)]
+    procs = []
+    for k in range(processes):
+        share = out_dir / f"bare{processes}-{k}.pkl"
+        share.write_bytes(pickle.dumps(payloads[k::processes]))
+        procs.append(subprocess.Popen([sys.executable, "-c", BARE, str(share), str(ROOT / "assemblies" /
+                                       "ren2015_wind_turbine.yaml")], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                      text=True))
+    for p in procs:
+        assert p.stdout.readline().strip() == "ready"
+    t = time.perf_counter()
+    for p in procs:
+        p.stdin.write("go\n")
+        p.stdin.flush()
+    for p in procs:
+        p.communicate()
+    return 3600 * len(payloads) / (time.perf_counter() - t)
+
+
 def one(sweep_file, workers, out_dir, tag):
     from distributed import Client, LocalCluster
 
     from gearnet.sweep.run import run_sweep
     t0 = time.perf_counter()
+    cpu0 = _cpu()
     with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0",
                       silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
         client.run(warm)
         started = time.perf_counter() - t0
+        cpu1 = _cpu()
         outcome = run_sweep(sweep_file, output=out_dir / f"{tag}.parquet", scheduler=cluster.scheduler_address,
                             stream=open(os.devnull, "w"))
+        driver = _cpu() - cpu1
     load = os.getloadavg()[0]
     df = outcome.frame()
     assert (df["status"] == "ok").all(), df[["status", "error"]]
@@ -65,7 +109,15 @@ def one(sweep_file, workers, out_dir, tag):
             "cold_seconds": cases + started, "rtf": statistics.median(df["rtf"]),
             "cpu_rtf": statistics.median(df["simulated_time"] / df["cpu_time"]),
             "case_seconds": statistics.median(df["total_time"]),
-            "busy": df["total_time"].sum() / (workers * cases), "load": load}
+            "busy": df["total_time"].sum() / (workers * cases), "load": load,
+            "driver": driver / outcome.seconds["total"]}
+
+
+def _cpu() -> float:
+    """CPU seconds of this process (the driver: the client, and the local cluster's scheduler)."""
+    import resource
+    r = resource.getrusage(resource.RUSAGE_SELF)
+    return r.ru_utime + r.ru_stime
 
 
 def main(argv=None):
@@ -88,18 +140,22 @@ def main(argv=None):
             for n in args.workers:
                 runs[n].append(one(sweep, n, tmp, f"w{n}-{k}"))
         rows = [max(runs[n], key=lambda r: r["per_hour"]) for n in args.workers]
+        ceiling = {n: max(bare(sweep, n, tmp) for _ in range(args.repeats)) for n in args.workers}
     print(f"{args.cases} cases of {args.t_end:g} s of the Ren et al. (2015) gearbox (dt 1e-5 s, output every 0.5 ms), "
           f"{os.cpu_count()} cores")
     print(f"{'workers':>7s} {'cases/h':>9s} {'vs 1':>6s} {'cases (s)':>10s} {'cold (s)':>9s} {'case (s)':>9s} "
-          f"{'RTF':>6s} {'CPU RTF':>7s} {'busy':>5s} {'load':>5s}")
+          f"{'RTF':>6s} {'CPU RTF':>7s} {'busy':>5s} {'driver':>6s} {'load':>5s} {'bare/h':>7s} {'vs 1':>5s}")
     base = rows[0]["per_hour"]
     for r in rows:
         print(f"{r['workers']:7d} {r['per_hour']:9.0f} {r['per_hour'] / base:6.2f} {r['seconds']:10.1f} "
               f"{r['cold_seconds']:9.1f} {r['case_seconds']:9.2f} {r['rtf']:6.2f} {r['cpu_rtf']:7.2f} {r['busy']:5.0%} "
-              f"{r['load']:5.1f}")
+              f"{r['driver']:6.1%} {r['load']:5.1f} {ceiling[r['workers']]:7.0f} "
+              f"{ceiling[r['workers']] / ceiling[rows[0]['workers']]:5.2f}")
     print("case (s): median time of a case on its worker (load, simulate, statistics); RTF: median real-time factor "
-          "of the integration (CPU RTF: per CPU second of its process); busy: the workers' share of the time spent in cases; load: the machine's 1-minute "
-          "load average after the run (other processes take cores too)")
+          "of the integration (CPU RTF: per CPU second of its process); busy: the workers' share of the time spent in "
+          "cases; driver: the CPU the driver process (client and scheduler) took, per second; load: the machine's "
+          "1-minute load average after the run (other processes take cores too); bare/h: the same cases in plain "
+          "processes started first, without Dask (the machine's ceiling)")
     rtf = rows[0]["cpu_rtf"]
     core_hours = args.iec_cases * 600 / rtf / 3600
     print(f"a full IEC set of {args.iec_cases} cases of 600 s at the real-time factor {rtf:.2f} per core (CPU time): "

@@ -10,9 +10,9 @@ with `scheduler` the cluster's own scheduler and workers run the cases (an addre
 of a scheduler file). gearnet keeps no scheduler, pool or queue of its own: Dask schedules, and a
 worker that dies has its task retried elsewhere by Dask (the case fails after Dask gives up).
 
-The table is rewritten (atomically) as cases finish, at most every SAVE_INTERVAL seconds and once
-more at the end or on an interruption: a sweep killed outright loses at most the rows of its last
-two seconds. Restarting: a case whose hash is in the table with status `ok` or `diverged` is done
+The table is rewritten (atomically) as cases finish, at most every SAVE_INTERVAL seconds (or 50
+times the last rewrite, for a wide table) and once more at the end or on an interruption: a sweep
+killed outright loses at most the rows of its last few seconds. Restarting: a case whose hash is in the table with status `ok` or `diverged` is done
 (the same inputs diverge again); `failed` cases are run again (a failure may be the machine's: a
 worker lost, memory), their old row kept until the new one comes. Rows of cases that are no longer
 in the sweep stay in the table, `in_sweep` False.
@@ -33,7 +33,8 @@ from .spec import SweepSpec, load_sweep
 from .table import read_rows, write_table
 
 DONE = ("ok", "diverged")  # statuses a restart does not run again
-SAVE_INTERVAL = 2.0  # s: the table is rewritten when a case finishes, at most this often (and at the end)
+SAVE_INTERVAL = 2.0  # s: the table is rewritten when a case finishes, at most this often (and at the end),
+SAVE_SHARE = 50  # and at most every 50 times the last rewrite took (the driver shares the cores)
 
 
 @dataclass
@@ -129,7 +130,7 @@ def _collect(client, spec, pending, rows, units, values, stores, counts, save, s
     progress = Progress(len(pending), stream, tty)
     ac = as_completed(futures)
     keys = {f.key for f in futures}
-    polled = saved = 0.0
+    polled = saved = took = 0.0
     unsaved, checked = 0, False
     try:
         while not ac.is_empty():
@@ -151,9 +152,10 @@ def _collect(client, spec, pending, rows, units, values, stores, counts, save, s
                     progress.set_running(_running(client, keys))
                     polled = time.perf_counter()
                 time.sleep(0.05)
-            if unsaved and time.perf_counter() - saved > SAVE_INTERVAL:
+            if unsaved and time.perf_counter() - saved > max(SAVE_INTERVAL, SAVE_SHARE * took):
+                t = time.perf_counter()
                 save()
-                unsaved, saved = 0, time.perf_counter()
+                unsaved, saved, took = 0, time.perf_counter(), time.perf_counter() - t
     except BaseException:
         client.cancel(list(futures))
         raise

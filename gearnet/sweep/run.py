@@ -12,10 +12,12 @@ worker that dies has its task retried elsewhere by Dask (the case fails after Da
 
 The table is rewritten (atomically) as cases finish, at most every SAVE_INTERVAL seconds (or 50
 times the last rewrite, for a wide table) and once more at the end or on an interruption: a sweep
-killed outright loses at most the rows of its last few seconds. Restarting: a case whose hash is in the table with status `ok` or `diverged` is done
-(the same inputs diverge again); `failed` cases are run again (a failure may be the machine's: a
-worker lost, memory), their old row kept until the new one comes. Rows of cases that are no longer
-in the sweep stay in the table, `in_sweep` False.
+killed outright loses at most the rows of its last few seconds.
+
+Restarting: a case whose hash is in the table with status `ok` or `diverged` is done (the same
+inputs diverge again); `failed` cases are run again (a failure may be the machine's: a worker
+lost, memory), their old row kept until the new one comes. Rows of cases that are no longer in
+the sweep stay in the table, `in_sweep` False.
 """
 from __future__ import annotations
 

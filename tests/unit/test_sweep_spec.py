@@ -39,10 +39,11 @@ BASIC = """\
 def test_grid_and_cases(tmp_path):
     spec = load_sweep(sweep_file(tmp_path, BASIC))
     assert len(spec.cases) == 7
-    assert [c.label for c in spec.cases[:3]] == ["value=1000 rpm, damping_ratio=0.02", "value=1000 rpm, damping_ratio=0.05",
-                                                 "value=1000 rpm, damping_ratio=0.1"]  # the last key fastest
+    assert [c.label for c in spec.cases[:3]] == [  # the last key fastest
+        "value=1000 rpm, damping_ratio=0.02", "value=1000 rpm, damping_ratio=0.05", "value=1000 rpm, damping_ratio=0.1"]
     last = spec.cases[-1]
-    assert last.label == "stiff" and last.run["dt"] == pytest.approx(2e-5) and last.run["output_dt"] == pytest.approx(4e-5)
+    assert last.label == "stiff"
+    assert last.run["dt"] == pytest.approx(2e-5) and last.run["output_dt"] == pytest.approx(4e-5)
     assert [o.key for o in last.overrides] == ["run.t_end", "connectors.mesh34.damping_ratio"]  # set, then its own
     assert spec.varied == ["speed.value", "connectors.mesh34.damping_ratio"]
     cases = resolve_cases(spec)
@@ -154,7 +155,8 @@ def test_a_missing_extra_is_one_line_and_exit_code_2(monkeypatch, capsys):
 
     from gearnet.cli import main
     real = importlib.util.find_spec
-    monkeypatch.setattr(importlib.util, "find_spec", lambda name, *a: None if name == "pyarrow" else real(name, *a))
+    monkeypatch.setattr(importlib.util, "find_spec",
+                        lambda name, *a: None if name == "pyarrow" else real(name, *a))
     code = main(["sweep", str(ROOT / "sweeps" / "ren2015_smoke.yaml")])
     err = capsys.readouterr().err
     assert code == 2

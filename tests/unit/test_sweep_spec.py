@@ -161,3 +161,15 @@ def test_a_missing_extra_is_one_line_and_exit_code_2(monkeypatch, capsys):
     err = capsys.readouterr().err
     assert code == 2
     assert err == "gearnet sweep: error: sweeps need pyarrow, not installed: pip install 'gearnet[sweep]'\n"
+
+
+def test_the_bundled_sweeps_resolve():
+    from gearnet.sweep.run import resolve_sweep
+    seeds = load_sweep(resolve_sweep("ren2015_seeds"))
+    cases = resolve_cases(seeds)
+    assert len(cases) == 18 and len({c.hash for c in cases}) == 18
+    assert {c.values["loads.rotor_torque.wind.mean"] for c in cases} == {"8 m/s", "10 m/s", "12 m/s"}
+    assert {c.values["loads.rotor_torque.wind.seed"] for c in cases} == {1, 2, 3, 4, 5, 6}
+    assert all(c.run["t_end"] == 600 and c.skip == 30 for c in cases)
+    smoke = resolve_cases(load_sweep(resolve_sweep("ren2015_smoke")))
+    assert len(smoke) == 5 and smoke[-1].run["dt"] == pytest.approx(2e-4)

@@ -59,6 +59,9 @@ for p in payloads:
 """
 
 
+ONE_THREAD = {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}  # as Dask's nanny
+
+
 def bare(sweep_file, processes, out_dir):
     """The machine's own ceiling: the same cases split over plain processes started and warmed
     first (no Dask, no table), each running its share with run_case."""
@@ -75,7 +78,7 @@ def bare(sweep_file, processes, out_dir):
         share.write_bytes(pickle.dumps(payloads[k::processes]))
         procs.append(subprocess.Popen([sys.executable, "-c", BARE, str(share), str(ROOT / "assemblies" /
                                        "ren2015_wind_turbine.yaml")], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                                      text=True))
+                                      text=True, env={**os.environ, **ONE_THREAD}))
     for p in procs:
         assert p.stdout.readline().strip() == "ready"
     t = time.perf_counter()

@@ -11,3 +11,12 @@ from .results import Results  # noqa: E402
 open = open_results  # noqa: A001
 
 __all__ = ["Model", "Results", "SpecError", "SpecErrors", "load", "open_results"]
+
+
+def open_sweep(path):
+    """The table of a sweep (`gearnet sweep`'s .parquet) as a pandas DataFrame (gearnet.sweep.table)."""
+    from .sweep.table import open_sweep as _open_sweep
+    return _open_sweep(path)
+
+
+__all__ += ["open_sweep"]

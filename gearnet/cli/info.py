@@ -6,7 +6,7 @@ import json
 import math
 
 from ..report.text import table
-from .common import clean, g
+from .common import add_set_option, clean, g  # --set KEY=VALUE (gearnet.input.overrides)
 from .stages import console_of, load
 
 # what the suffix of a characteristic frequency `<connector>.<suffix>` is, where it is known
@@ -17,6 +17,7 @@ MEANINGS = {"cage": "cage (rolling-element set) speed",
 def add_parser(sub, common):
     s = sub.add_parser("info", parents=[common], help="DOFs, nominal speeds, mesh frequencies and loads of a model")
     s.add_argument("file", help="drivetrain YAML")
+    add_set_option(s)
     s.add_argument("--json", action="store_true", help="print one JSON object")
     s.set_defaults(func=run)
 
@@ -82,7 +83,7 @@ def _frequency_table(m, at_rest) -> list:
 
 
 def run(args):
-    m = load(console_of(args), args.file, shown=False)
+    m = load(console_of(args), args.file, shown=False, overrides=args.set)
     data = info_data(m, m.spec.file)
     if args.json:
         print(json.dumps(data, indent=2))

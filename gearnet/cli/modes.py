@@ -4,13 +4,14 @@ from __future__ import annotations
 import json
 
 from ..report.text import table
-from .common import UsageError
+from .common import UsageError, add_set_option  # --set KEY=VALUE (gearnet.input.overrides)
 from .stages import console_of, load
 
 
 def add_parser(sub, common):
     s = sub.add_parser("modes", parents=[common], help="natural frequencies and modal energy")
     s.add_argument("file", help="drivetrain YAML")
+    add_set_option(s)
     s.add_argument("--json", action="store_true", help="print one JSON object")
     s.add_argument("--count", type=int, default=None, metavar="N", help="show the first N modes")
     s.set_defaults(func=run)
@@ -20,7 +21,7 @@ def run(args):
     if args.count is not None and args.count < 1:
         raise UsageError("--count: must be at least 1")
     con = console_of(args)
-    m = load(con, args.file, shown=False)
+    m = load(con, args.file, shown=False, overrides=args.set)
     with con.stage("modal analysis", shown=False):
         modes = m.modes()
     data = modes.to_json()

@@ -7,13 +7,14 @@ from __future__ import annotations
 from pathlib import Path
 
 from . import stages
-from .common import UsageError, positive
+from .common import UsageError, add_set_option, positive  # --set KEY=VALUE (gearnet.input.overrides)
 
 
 def add_parser(sub, common):
     s = sub.add_parser("report", parents=[common],
                        help="compare a model's run with its published reference values and findings")
     s.add_argument("file", help="drivetrain YAML with a `reference:` section")
+    add_set_option(s)
     s.add_argument("--results", default=None, metavar="NPZ",
                    help="use saved results (.npz of this model) instead of simulating")
     s.add_argument("--t-end", default=None, metavar="T", help="simulated time (default: the assembly's run.t_end)")
@@ -43,7 +44,7 @@ def run(args):
     if args.results:  # a missing or foreign file is found before any work
         with con.stage("read results", shown=False):
             results = read_results(args.results)
-    m = stages.load(con, args.file)
+    m = stages.load(con, args.file, overrides=args.set)
     if not (getattr(m.spec, "reference", None) or {}):
         raise UsageError(f"{args.file}: model {m.name!r} has no `reference:` section to report against")
     if args.results:

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .common import UsageError, positive
+from .common import UsageError, add_set_option, positive  # --set KEY=VALUE (gearnet.input.overrides)
 from . import stages
 from .console import seconds
 
@@ -30,6 +30,7 @@ def add_parser(sub, common):
     s.add_argument("--dt", default=None, metavar="DT", help="rk4 step (default: run.dt, else 1e-5 s)")
     s.add_argument("--output-dt", default=None, metavar="DT",
                    help="output interval (default: run.output_dt, else 1e-4 s; a multiple of --dt for rk4)")
+    add_set_option(s)
     s.add_argument("--method", choices=METHODS, default="rk4",
                    help="rk4 (compiled fixed step) or a scipy solve_ivp method")
     s.add_argument("-o", "--output", default=None, metavar="PATH",
@@ -117,7 +118,7 @@ def _omega_max(m):
 def run(args):
     con = stages.console_of(args)
     sink = None if args.check_step else _output_sink(args)
-    m = stages.load(con, args.file)
+    m = stages.load(con, args.file, overrides=args.set)
     t_end, dt, output_dt = _settings(args, m.spec.run)
     if args.check_step and args.method != "rk4":
         raise UsageError(f"--check-step: checks the rk4 step, not --method {args.method}")

@@ -30,10 +30,10 @@ def console_of(args) -> Console:
     return con if con is not None else Console()
 
 
-def load(con: Console, path, shown=True):
+def load(con: Console, path, shown=True, overrides=None):
     from .common import load_model
     with con.stage("load", shown=shown) as st:
-        model = load_model(path)
+        model = load_model(path, overrides)
         st.update(note=f"{model.name}, {model.n_dofs} DOFs")
     con.detail(f"model file: {model.spec.file}")
     return model

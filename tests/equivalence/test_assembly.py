@@ -97,7 +97,7 @@ def test_rotating_frame_terms():
     softening = np.diag(K0 - cm.K)
     m_w2 = mass_vector(model) * w * w * np.array([not n.endswith(".theta") for n in model.dof_names])
     # plus the geometric stiffness of the planet bearings' centrifugal preload on the carrier's theta:
-    # K[theta_c, theta_c] += P . p, P = m W^2 p k / (k - m W^2) (gearnet/assembly/lower.py _planet_preload)
+    # K[theta_c, theta_c] += P . p, P = m W^2 p k / (k - m W^2) (gearnet/assembly/lower.py _centrifugal_preload)
     ic = model.dof_names.index("stage1.carrier.theta")
     for name in model.spec.stages["stage1"].planets:
         planet = layout.bodies[name]

@@ -17,6 +17,7 @@ A sink class registers itself for its file suffix when it is defined (`suffix = 
 """
 from __future__ import annotations
 
+import os
 from abc import ABC, abstractmethod
 from dataclasses import replace
 from pathlib import Path
@@ -72,6 +73,28 @@ class Sink(ABC):
     def temporary(self) -> Path:
         """A fresh temporary path beside `path` (gearnet.files), for a sink that streams into it."""
         return temporary_path(self.path)
+
+    def commit(self, finish) -> Path:
+        """End a sink that streams into `self.tmp`: finish() closes its stream, then the temporary
+        replaces `path`; on any failure the output is aborted and the error raised."""
+        try:
+            finish()
+            os.replace(self.tmp, self.path)
+            self.tmp = None
+        except BaseException:
+            self.abort()
+            raise
+        return self.path
+
+    def discard(self, release) -> None:
+        """Abort a sink that streams into `self.tmp`: release() closes its stream (if open), and the
+        temporary is removed whatever happens."""
+        tmp, self.tmp = self.tmp, None
+        try:
+            release()
+        finally:
+            if tmp is not None:
+                Path(tmp).unlink(missing_ok=True)
 
 
 class Chunks:

@@ -9,7 +9,6 @@ renames it onto the target (atomic), abort removes it.
 from __future__ import annotations
 
 import csv as _csv
-import os
 from pathlib import Path
 
 import numpy as np
@@ -44,24 +43,13 @@ class CsvSink(Sink):
         self.file.writelines(",".join(map(repr, row)) + "\n" for row in block.tolist())
 
     def close(self, status: str) -> Path:
-        try:
+        def finish():
             if self.names is None:
                 raise ValueError("sink: no samples were written")
             self.file.close()
             self.file = None
-            os.replace(self.tmp, self.path)
-            self.tmp = None
-        except BaseException:
-            self.abort()
-            raise
-        return self.path
+        return self.commit(finish)
 
     def abort(self) -> None:
-        f, tmp = self.file, self.tmp
-        self.file = self.tmp = None
-        try:
-            if f is not None:
-                f.close()
-        finally:
-            if tmp is not None:
-                Path(tmp).unlink(missing_ok=True)
+        f, self.file = self.file, None
+        self.discard(lambda: f is not None and f.close())

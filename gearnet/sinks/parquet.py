@@ -13,7 +13,6 @@ footer (with the status) and renames it onto the target (atomic), abort removes 
 from __future__ import annotations
 
 import json
-import os
 from pathlib import Path
 
 from .base import Sink
@@ -56,26 +55,15 @@ class ParquetSink(Sink):
                                                      schema=self.schema))
 
     def close(self, status: str) -> Path:
-        try:
+        def finish():
             if self.writer is None:
                 raise ValueError("sink: no samples were written")
             if hasattr(self.writer, "add_key_value_metadata"):
                 self.writer.add_key_value_metadata({"gearnet.status": str(status)})
             self.writer.close()
             self.writer = None
-            os.replace(self.tmp, self.path)
-            self.tmp = None
-        except BaseException:
-            self.abort()
-            raise
-        return self.path
+        return self.commit(finish)
 
     def abort(self) -> None:
-        writer, tmp = self.writer, self.tmp
-        self.writer = self.tmp = None
-        try:
-            if writer is not None:
-                writer.close()
-        finally:
-            if tmp is not None:
-                Path(tmp).unlink(missing_ok=True)
+        writer, self.writer = self.writer, None
+        self.discard(lambda: writer is not None and writer.close())

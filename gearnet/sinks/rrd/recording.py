@@ -26,7 +26,6 @@ are computed at close. 2D views are y-down: every 2D entity is logged with y neg
 from __future__ import annotations
 
 import math
-import os
 import uuid
 from pathlib import Path
 
@@ -93,7 +92,8 @@ class RrdSink(Sink):
 
     def close(self, status: str) -> Path:
         rec = self.rec
-        try:
+
+        def finish():
             ctx = Context(self.info, self.chunks.joined(self.info, self.meta, status), self.spectra_skip)
             sections = dict(self.series.sections, ranges=self.series.ranges)
             sections.update(_dof_sections(ctx, sections["meshes"]), dofs=log_dofs(rec, ctx, self.series.ranges))
@@ -106,23 +106,13 @@ class RrdSink(Sink):
             rec.flush()
             rec.disconnect()
             self.rec = None
-            os.replace(self.tmp, self.path)
-            self.tmp = None
-        except BaseException:
-            self.abort()
-            raise
+        path = self.commit(finish)
         self.chunks = Chunks()
-        return self.path
+        return path
 
     def abort(self) -> None:
-        rec, tmp = self.rec, self.tmp
-        self.rec = self.tmp = None
-        try:
-            if rec is not None:
-                rec.disconnect()
-        finally:
-            if tmp is not None:
-                tmp.unlink(missing_ok=True)
+        rec, self.rec = self.rec, None
+        self.discard(lambda: rec is not None and rec.disconnect())
 
 
 def _dof_sections(ctx, meshes) -> dict:

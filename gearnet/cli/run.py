@@ -20,7 +20,7 @@ from .console import seconds
 from ..outputs import run_channels
 
 METHODS = ("dopri5", "tsit5", "rk4", "DOP853", "Radau", "RK45", "LSODA")
-DEFAULT_METHOD = "dopri5"  # cheaper than rk4 at 0.1 % (benchmarks/bench_accuracy.py, README Performance)
+DEFAULT_METHOD = "dopri5"  # cheaper than rk4 at 0.1 % (benchmarks/bench_accuracy.py, docs/performance.md)
 DEFAULT_SUFFIX = ".rrd"
 TABLE_SUFFIXES = (".csv", ".parquet")
 

@@ -77,7 +77,7 @@ def test_info_spinning_and_loaded(capsys, star_yaml):
 
 def test_info_text_lists_the_bearing_frequencies(capsys):
     """Every characteristic frequency that is not a shaft or mesh one is in the text, by connector,
-    with the value --json gives (README: `gearnet info` shows the bearing frequencies)."""
+    with the value --json gives (docs/commands.md: `gearnet info` shows the bearing frequencies)."""
     code, out, err = run_cli(capsys, "info", ROOT / "assemblies" / "ren2015_wind_turbine.yaml")
     assert code == 0, err
     _, js, _ = run_cli(capsys, "info", ROOT / "assemblies" / "ren2015_wind_turbine.yaml", "--json")

@@ -2,7 +2,7 @@
 error at a step is compared with the error measured against a fine step (2.5e-6 s), over the
 check's own window and over 0.2 s, and its recommended step is verified to meet the target.
 
-Measured (README, "The step check"): estimate 3.4 %, 0.11 %, 0.015 % at 5e-5, 2e-5, 1e-5 s;
+Measured (docs/performance.md, "The step check"): estimate 3.4 %, 0.11 %, 0.015 % at 5e-5, 2e-5, 1e-5 s;
 true over 0.2 s 5.2 %, 0.12 %, 0.016 %."""
 from __future__ import annotations
 

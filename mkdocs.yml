@@ -3,6 +3,7 @@ site_name: gearnet
 site_description: Vibration dynamics of geared drivetrains, composed in YAML from reusable parts
 docs_dir: docs
 strict: true
+use_directory_urls: false  # site/index.html browses from the file system too
 exclude_docs: |
   hooks/
 hooks:
@@ -36,6 +37,10 @@ plugins:
             members_order: source
             docstring_style: google
 validation:
+  nav:
+    omitted_files: warn  # a page left out of the nav fails the strict build
+    not_found: warn
+    absolute_links: warn
   links:
     not_found: warn
     anchors: warn

@@ -139,14 +139,14 @@ def test_site_builds_strict(tmp_path):
                           cwd=ROOT, env=env, capture_output=True, text=True, timeout=BUILD_TIMEOUT)
     assert done.returncode == 0, f"mkdocs build --strict failed:\n{done.stderr[-4000:]}"
     for page in PAGES:
-        assert (site / page.stem / "index.html").exists() or page.stem == "index", f"{page.name} not built"
-    api = (site / "api" / "index.html").read_text(encoding="utf-8")
+        assert (site / f"{page.stem}.html").exists(), f"{page.name} not built"
+    api = (site / "api.html").read_text(encoding="utf-8")
     for name in ("gearnet.load", "gearnet.Model", "gearnet.Results", "gearnet.sinks.write_results",
                  "gearnet.analysis.campbell.campbell", "gearnet.design.lifetime.lifetime"):
         assert f'id="{name}"' in api, f"the API page has no entry {name}"
     assert "Assemble a drivetrain from a YAML file" in api  # gearnet.load's docstring, rendered
     for notebook in sorted((ROOT / "notebooks").glob("*.ipynb")):
-        html = site / "notebooks" / notebook.stem / "index.html"
+        html = site / "notebooks" / f"{notebook.stem}.html"
         assert html.exists(), f"notebook {notebook.name} not rendered"
         text = unescape(re.sub(r"<[^>]+>", "", html.read_text(encoding="utf-8")))
         cells = json.loads(notebook.read_text(encoding="utf-8"))["cells"]

@@ -4,14 +4,18 @@ At each input speed of a grid the drivetrain is assembled at that speed (its nom
 the carrier frames' gyroscopic 2 m Omega and centripetal -m Omega^2 terms, the centrifugal
 preload), solved statically and linearised there (gearnet.analysis.modal). The load is, by
 default, the file's own operating point held at every speed (`loads="operating"`): each load
-becomes the constant torque it applies in the static solve at the file's speed, so that the
-diagram shows what the speed does, and 0 rpm is defined (a wind torque P / Omega is not).
-`loads="speed"` lowers the file's loads at each speed instead (a wind torque then grows as
-1 / Omega at a fixed wind speed).
+becomes the constant torque it applies in the static solve at the file's speed and t = 0
+(gearnet.analysis.campbell_loads.held_loads), so that the diagram shows what the speed does, its
+frequencies at the file's speed are `Model.modes()`', and 0 rpm is defined (a wind torque P / Omega
+is not). `loads="speed"` lowers the file's loads at each speed instead (a wind torque then grows as
+1 / Omega at a fixed wind speed; one with an operating curve follows the curve, and speeds the
+curve never runs at are refused: gearnet.analysis.campbell_loads).
 
 Modes are tracked from one speed to the next by the mass-weighted modal assurance criterion,
 MAC = |a^H M b|^2 / (a^H M a b^H M b), with the assignment that maximises the sum (Hungarian): a
-mode keeps its number through a crossing of two curves. Rigid-body modes are left out.
+mode keeps its number through a crossing of two curves. Rigid-body modes are left out of the
+diagram but counted in its numbers: mode n is `gearnet modes`' mode n (1-based, rigid-body modes
+first, then by frequency) at the grid speed nearest the file's own speed.
 
 Excitation lines are the model's characteristic frequencies (shaft speeds, mesh frequencies and
 their harmonics 1..H, bearing cage and VC frequencies) evaluated at every speed; each is
@@ -23,7 +27,11 @@ A crossing is a sign change of (mode frequency - line frequency) between neighbo
 points, placed by linear interpolation (exact when both are linear in speed). Its margin to the
 operating range [lo, hi] is the distance from the nearer bound in % of that bound: positive
 outside the range (the separation), negative inside it, 0 on a bound; a bound of 0 is replaced by
-the other bound as the reference.
+the other bound as the reference. The default range is the file's speed, or its operating curve's
+rotor speeds (gearnet.analysis.campbell_loads.operating_range).
+
+Bounds, checked before any work (RequestError): speeds within the input speed limit of an
+assembly, at most MAX_GRID_SIZE speeds x DOFs, at most MAX_HARMONICS mesh harmonics.
 """
 from __future__ import annotations
 
@@ -36,10 +44,26 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from ..errors import SpecErrors
+from ..input.params import QUANTITY_LIMITS
+from .campbell_loads import RPM, curve_loads, held_loads, loads_at_speed, operating_range
 
-RPM = 2 * math.pi / 60  # rad/s per rpm
+__all__ = ["Campbell", "Crossing", "ExcitationLine", "RequestError", "campbell", "check_request", "excitation_lines",
+           "find_crossings", "held_loads", "operating_margin", "speed_grid"]
+
 LOAD_CHOICES = ("operating", "speed")
 SAME_ORDER = 1e-9  # relative: lines whose orders agree this well are one line
+MAX_SPEED_RPM = QUANTITY_LIMITS["angular_velocity"] / RPM  # an assembly's input speed limit (954,930 rpm)
+MAX_GRID_SIZE = 50_000  # speeds x DOFs: about 1400 speeds of the 36-DOF ren2015 gearbox, some minutes
+MAX_HARMONICS = 50  # mesh harmonics: a rectangular-wave stiffness's 50th is 2 % of its first
+
+
+class RequestError(ValueError):
+    """A request outside the bounds of a Campbell diagram: `option` (speed, harmonics, operating,
+    loads) and the `message`."""
+
+    def __init__(self, option: str, message: str):
+        super().__init__(f"{option}: {message}")
+        self.option, self.message = option, message
 
 
 @dataclass(frozen=True)
@@ -54,7 +78,7 @@ class ExcitationLine:
 @dataclass(frozen=True)
 class Crossing:
     speed_rpm: float
-    mode: int  # tracked mode number, 1-based
+    mode: int  # mode number as `gearnet modes` counts (module docstring)
     mode_label: str  # dominant body and DOF type at the nearer grid point
     excitation: str
     frequency_hz: float
@@ -83,6 +107,10 @@ class Campbell:
         """The label of tracked mode k (0-based) at the first speed."""
         return self.labels[0][k]
 
+    def mode_number(self, k: int) -> int:
+        """The number of tracked mode k (0-based column) as `gearnet modes` counts: rigid-body modes first."""
+        return self.rigid_modes + k + 1
+
     def to_json(self) -> dict:
         return {
             "model": self.model, "input_body": self.input_body, "loads": self.loads,
@@ -90,7 +118,9 @@ class Campbell:
             "operating_rpm": list(self.operating_rpm),
             "rigid_modes_left_out": self.rigid_modes,
             "tracking": "mass-weighted MAC between neighbouring speeds",
-            "modes": [{"mode": k + 1, "label": self.mode_label(k), "frequency_hz": self.frequency_hz[:, k].tolist(),
+            "mode_numbers": "as gearnet modes: 1-based, rigid-body modes first, by frequency at the grid speed "
+                            "nearest the file's speed",
+            "modes": [{"mode": self.mode_number(k), "label": self.mode_label(k), "frequency_hz": self.frequency_hz[:, k].tolist(),
                        "labels": [row[k] for row in self.labels]} for k in range(self.frequency_hz.shape[1])],
             "excitations": [{"name": ln.name, "order": ln.order, "harmonic": ln.harmonic, "same": list(ln.same),
                              "frequency_hz": ln.frequency_hz.tolist()} for ln in self.lines],
@@ -101,7 +131,7 @@ class Campbell:
         }
 
 
-def speed_grid(lo: float, hi: float, step: float, most: int = 100_000) -> np.ndarray:
+def speed_grid(lo: float, hi: float, step: float, most: int = MAX_GRID_SIZE) -> np.ndarray:
     """lo, lo + step, ..., hi (hi included when the step lands on it within 1e-9 of a step)."""
     if not (math.isfinite(lo) and math.isfinite(hi) and math.isfinite(step)):
         raise ValueError("the speed grid needs finite numbers")
@@ -109,36 +139,25 @@ def speed_grid(lo: float, hi: float, step: float, most: int = 100_000) -> np.nda
         raise ValueError(f"the step must be positive, got {step:g}")
     if not hi > lo:
         raise ValueError(f"MAX must be above MIN, got {lo:g}:{hi:g}")
-    n = math.floor((hi - lo) / step + 1e-9) + 1
-    if n > most:
-        raise ValueError(f"{n} speeds: at most {most}")
-    return lo + step * np.arange(n)
-
-
-def held_loads(model) -> dict:
-    """name -> the constant torque each load applies in the static solve at the model's speed (t = 0):
-    a constant, a series' value at t = 0, a speed law's -k Omega |Omega|."""
-    out = {}
-    for name, ch in model.compiled.loads.channels.items():
-        if ch[0] == "constant":
-            out[name] = float(ch[1])
-        elif ch[0] == "series":
-            t0, dt, values = ch[1], ch[2], ch[3]
-            out[name] = float(np.interp(0.0, t0 + dt * np.arange(len(values)), values))
-        else:
-            k, w = ch[1], ch[2]
-            out[name] = float(-k * w * abs(w))
-    return out
+    if max(abs(lo), abs(hi)) > MAX_SPEED_RPM:
+        raise ValueError(f"speeds must lie within +/-{MAX_SPEED_RPM:.6g} rpm (1e5 rad/s, the limit of an assembly's "
+                         f"speed), got {lo:g}:{hi:g}")
+    count = (hi - lo) / step + 1e-9
+    if not count < most:
+        raise ValueError(f"{count + 1:.6g} speeds: at most {most}")
+    return lo + step * np.arange(math.floor(count) + 1)
 
 
 def model_at(model, body: str, speed: float, held: dict | None):
-    """The model at input speed `speed` (rad/s) on `body`; with `held` (gearnet.analysis.campbell.held_loads)
-    each load replaced by its constant torque."""
+    """The model at input speed `speed` (rad/s) on `body`; with `held` (gearnet.analysis.campbell_loads.held_loads)
+    each load replaced by its constant torque, without the file's loads at that speed (loads_at_speed)."""
     from ..components.loads import Torque
     from ..model import Model
     spec = dataclasses.replace(model.spec, input_speed=(body, float(speed)), where=dict(model.spec.where))
     if held is not None:
         spec.loads = {name: Torque(name=name, body=ld.body, value=held[name]) for name, ld in model.spec.loads.items()}
+    else:
+        spec.loads = loads_at_speed(model, body, speed)
     if "<speed>" not in spec.where:  # a file without `speed:`: its errors name the key as written
         spec.where["<speed>"] = _NowhereSpeed()
     return Model(spec)
@@ -165,32 +184,56 @@ def _label(modes, k: int) -> str:
     return f"{body} {dof}"
 
 
+def check_request(model, speeds_rpm, harmonics, loads, operating_rpm, body) -> None:
+    """RequestError for a request outside the diagram's bounds (module docstring), before any work."""
+    speeds = np.asarray(speeds_rpm, dtype=float)
+    if speeds.ndim != 1 or len(speeds) < 2:
+        raise RequestError("speed", "the Campbell diagram needs at least 2 speeds")
+    if not np.all(np.abs(speeds) <= MAX_SPEED_RPM):  # also NaN
+        raise RequestError("speed", f"speeds must be finite and within +/-{MAX_SPEED_RPM:.6g} rpm (1e5 rad/s, the "
+                                    "limit of an assembly's speed)")
+    size = len(speeds) * model.n_dofs
+    if size > MAX_GRID_SIZE:
+        raise RequestError("speed", f"{len(speeds)} speeds x {model.n_dofs} DOFs = {size} eigenproblems' rows, over "
+                                    f"the limit of {MAX_GRID_SIZE}: use a coarser step")
+    if isinstance(harmonics, bool) or int(harmonics) != harmonics or not 1 <= harmonics <= MAX_HARMONICS:
+        raise RequestError("harmonics", f"must be a whole number from 1 to {MAX_HARMONICS}, got {harmonics!r}")
+    if loads not in LOAD_CHOICES:
+        raise RequestError("loads", f"is one of {', '.join(LOAD_CHOICES)}, got {loads!r}")
+    if operating_rpm is not None:
+        if len(operating_rpm) != 2 or not all(abs(float(v)) <= MAX_SPEED_RPM for v in operating_rpm):
+            raise RequestError("operating", f"two speeds, finite and within +/-{MAX_SPEED_RPM:.6g} rpm")
+    if loads == "speed" and curve_loads(model):
+        for n in speeds:
+            try:
+                loads_at_speed(model, body, n * RPM)
+            except ValueError as exc:
+                raise RequestError("loads", f"'speed' lowers the loads at each speed, and {exc} (give speeds "
+                                            "within the curve's, or 'operating')") from None
+
+
 def campbell(model, speeds_rpm, harmonics: int = 3, operating_rpm=None, input_body=None, loads="operating",
              progress=None) -> Campbell:
     """The Campbell diagram of `model` (gearnet.Model) over the input speeds `speeds_rpm`.
 
-    harmonics: mesh harmonics 1..H. operating_rpm: (lo, hi), default the file's speed (lo = hi).
-    input_body: default the file's `speed.body`. loads: "operating" or "speed" (module docstring).
-    progress: called with (done, total) after each speed.
+    harmonics: mesh harmonics 1..H. operating_rpm: (lo, hi), default the file's speed (lo = hi) or its
+    operating curve's range. input_body: default the file's `speed.body`. loads: "operating" or "speed"
+    (module docstring). progress: called with (done, total) after each speed. A request outside the
+    bounds is a RequestError before any work.
     """
     started = time.perf_counter()
-    speeds_rpm = np.asarray(speeds_rpm, dtype=float)
-    if speeds_rpm.ndim != 1 or len(speeds_rpm) < 2:
-        raise ValueError("the Campbell diagram needs at least 2 speeds")
-    if loads not in LOAD_CHOICES:
-        raise ValueError(f"loads is one of {', '.join(LOAD_CHOICES)}, got {loads!r}")
-    if int(harmonics) != harmonics or harmonics < 1:
-        raise ValueError(f"harmonics must be a whole number >= 1, got {harmonics!r}")
     own = model.spec.input_speed
     body = input_body or (own[0] if own else None)
     if body is None:
         raise ValueError("the assembly has no input speed (speed: {body, value}): name the input body")
     if body not in model.spec.bodies:
         raise ValueError(f"no body {body!r} to drive")
+    check_request(model, speeds_rpm, harmonics, loads, operating_rpm, body)
+    speeds_rpm = np.asarray(speeds_rpm, dtype=float)
     if operating_rpm is None:
-        if own is None or own[0] != body:
+        operating_rpm = operating_range(model, body)
+        if operating_rpm is None:
             raise ValueError("no operating speed: the file gives none for this body; give the operating range")
-        operating_rpm = (own[1] / RPM, own[1] / RPM)
     lo, hi = sorted(float(v) for v in operating_rpm)
     held = held_loads(model) if loads == "operating" else None
 
@@ -224,11 +267,19 @@ def campbell(model, speeds_rpm, harmonics: int = 3, operating_rpm=None, input_bo
         shapes_prev = shapes[:, order]
         if progress is not None:
             progress(i + 1, len(speeds_rpm))
-    frequency = np.vstack(freqs)
+    frequency, labels = _numbered(np.vstack(freqs), labels, speeds_rpm, model.speeds.get(body, 0.0) / RPM)
     lines = excitation_lines(characteristic, speeds_rpm, harmonics)
-    crossings = find_crossings(speeds_rpm, frequency, labels, lines, (lo, hi))
+    crossings = find_crossings(speeds_rpm, frequency, labels, lines, (lo, hi), first=rigid + 1)
     return Campbell(model.name, body, speeds_rpm, frequency, labels, lines, crossings, (lo, hi), loads,
                     time.perf_counter() - started, rigid)
+
+
+def _numbered(frequency, labels, speeds_rpm, own_rpm):
+    """The tracked modes (columns) put in the order of their frequencies at the grid speed nearest the
+    file's own, `gearnet modes`' order there (a stable sort: a degenerate pair keeps its tracked order)."""
+    ref = int(np.argmin(np.abs(np.asarray(speeds_rpm) - own_rpm)))
+    perm = np.argsort(frequency[ref], kind="stable")
+    return frequency[:, perm], [[row[p] for p in perm] for row in labels]
 
 
 def excitation_lines(characteristic: list, speeds_rpm, harmonics: int) -> list:
@@ -268,22 +319,22 @@ def operating_margin(speed: float, lo: float, hi: float) -> float:
     return -100 * min(below, above) / (abs(bound) or abs(other) or 1.0)
 
 
-def find_crossings(speeds_rpm, frequency, labels, lines, operating) -> list:
-    """Every sign change of (mode - line) between grid points (or a zero on one), linearly interpolated."""
+def find_crossings(speeds_rpm, frequency, labels, lines, operating, first: int = 1) -> list:
+    """Every sign change of (mode - line) between grid points (or a zero on one), linearly interpolated.
+    `first`: the number of the first column (the rigid-body modes before it, module docstring)."""
+    speeds_rpm = np.asarray(speeds_rpm, float)
+    last = len(speeds_rpm) - 1
     out = []
     for ln in lines:
-        for k in range(frequency.shape[1]):
-            d = frequency[:, k] - ln.frequency_hz
-            for i in range(len(d)):
-                if d[i] == 0.0:
-                    t = 0.0
-                elif i + 1 < len(d) and d[i] * d[i + 1] < 0:
-                    t = d[i] / (d[i] - d[i + 1])
-                else:
-                    continue
-                j = i + 1 if t > 0.5 else i
-                n = speeds_rpm[i] + t * (speeds_rpm[min(i + 1, len(d) - 1)] - speeds_rpm[i])
-                f = ln.frequency_hz[i] + t * (ln.frequency_hz[min(i + 1, len(d) - 1)] - ln.frequency_hz[i])
-                out.append(Crossing(float(n), k + 1, labels[j][k], ln.name, float(f),
-                                    operating_margin(float(n), *operating)))
+        d = (frequency - ln.frequency_hz[:, None]).T  # (modes, speeds)
+        zero = d == 0.0
+        change = np.zeros_like(zero)
+        change[:, :-1] = d[:, :-1] * d[:, 1:] < 0
+        for k, i in zip(*(ix.tolist() for ix in np.nonzero(zero | change))):  # by mode, then by speed
+            t = 0.0 if zero[k, i] else d[k, i] / (d[k, i] - d[k, i + 1])
+            j = i + 1 if t > 0.5 else i
+            n = speeds_rpm[i] + t * (speeds_rpm[min(i + 1, last)] - speeds_rpm[i])
+            f = ln.frequency_hz[i] + t * (ln.frequency_hz[min(i + 1, last)] - ln.frequency_hz[i])
+            out.append(Crossing(float(n), first + k, labels[j][k], ln.name, float(f),
+                                operating_margin(float(n), *operating)))
     return sorted(out, key=lambda c: (c.speed_rpm, c.frequency_hz))

@@ -42,7 +42,22 @@ def mean_kernel(cm):
     d = cm.kernel
     for group in cm.groups.values():
         d = d._replace(**group.cls.mean_arrays(d))
-    return d
+    return d._replace(**loads_at_rest(cm, d))
+
+
+def loads_at_rest(cm, d) -> dict:
+    """Kernel arrays that hold every load at its static torque (LoweredLoads.static_torque, t = 0,
+    theta' = 0) in f_const, its series and speed laws left out: the static solve's loads are the
+    ones the Campbell diagram holds (gearnet.analysis.campbell)."""
+    f = d.f_const.copy()
+    index = {name: i for i, name in enumerate(cm.dof_names)}
+    for body, torque in cm.loads.constant.items():
+        f[index[f"{body}.theta"]] -= torque
+    for body, torque in cm.loads.static_torque.values():
+        f[index[f"{body}.theta"]] += torque
+    none_i, none_f = np.zeros(0, np.int64), np.zeros(0)
+    return dict(f_const=f, ts_dof=none_i, ts_t0=none_f, ts_dt=none_f, ts_len=none_i, ts_val=np.zeros((0, 1)),
+                sp_dof=none_i, sp_k=none_f, sp_w=none_f, pw_dof=none_i, pw_p=none_f, pw_w=none_f)
 
 
 def static_forces(cm, q, d=None) -> np.ndarray:

@@ -3,7 +3,7 @@ by power (sum T_k Omega_k = 0), `operating_curve` generators by the region of th
 operating point (k w^2 below rated, P / w above), collected by kind."""
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -24,6 +24,7 @@ class LoweredLoads:
     wind: tuple | None  # (t, v) of the wind speed, for the post-pass
     mean_torque: dict  # load name -> mean torque, N m
     power: list = ()  # (body, P, Omega) of P / w laws
+    static_torque: dict = field(default_factory=dict)  # load name -> (body, N m) at rest at the nominal speed, t = 0 (LoadPart.static_torque)
 
 
 def _balancing_series(parts: dict, loads: list, speeds: dict, w: float):
@@ -107,8 +108,9 @@ def lower_loads(loads: list, speeds: dict, where: dict | None = None) -> Lowered
         if part.power is not None:
             extra = None if part.series is None else channels[ld.name][1:]
             channels[ld.name] = ("power", part.power, speeds.get(ld.body, 0.0), ld.body, extra)
+    static = {ld.name: (ld.body, parts[ld.name].static_torque(speeds.get(ld.body, 0.0))) for ld in loads}
     return LoweredLoads(constant, series, speed, channels, wind, {ld.name: parts[ld.name].mean for ld in loads},
-                        power_laws)
+                        power_laws, static)
 
 
 def _curve_generator(ld, loads, power, w, fail):

@@ -7,15 +7,20 @@
 At each speed the model is assembled, solved statically and linearised with its carrier frames'
 gyroscopic and centripetal terms (gearnet.analysis.campbell); the crossings of the modes with the
 excitation lines (shaft orders, mesh frequencies and harmonics, bearing cage and VC orders) are
-printed as a table. Bare numbers in --speed and --operating are rpm (a unit may follow the
-numbers: "0:100:2 rad/s"). --operating defaults to the file's speed; --loads operating (default)
-holds the file's operating load at every speed, --loads speed lowers the loads at each speed.
+printed as a table, its mode numbers those of `gearnet modes` (rigid-body modes counted). Bare
+numbers in --speed and --operating are rpm (a unit may follow the numbers: "0:100:2 rad/s").
+--operating defaults to the file's speed, or its operating curve's speed range; --loads operating
+(default) holds the file's operating load at every speed, --loads speed lowers the loads at each
+speed (a wind torque with an operating curve follows the curve, within its speeds). Bounds: speeds
+within an assembly's speed limit, at most MAX_GRID_SIZE speeds x DOFs, at most MAX_HARMONICS
+harmonics (gearnet.analysis.campbell).
 """
 from __future__ import annotations
 
 import json
 import re
 
+from ..analysis.campbell import LOAD_CHOICES, MAX_HARMONICS, MAX_SPEED_RPM
 from ..report.text import table
 from .common import UsageError, add_set_option
 from .stages import console_of, load
@@ -29,11 +34,13 @@ def add_parser(sub, common):
     s.add_argument("file", help="drivetrain YAML")
     s.add_argument("--speed", required=True, metavar="MIN:MAX:STEP",
                    help="input speeds, rpm unless a unit follows (e.g. 0:25:0.5 or '0:30:0.5 rpm')")
-    s.add_argument("--harmonics", type=int, default=3, metavar="N", help="mesh harmonics 1..N (default 3)")
-    s.add_argument("--operating", metavar="MIN:MAX", help="operating speed range (default: the file's speed)")
-    s.add_argument("--loads", choices=("operating", "speed"), default="operating",
+    s.add_argument("--harmonics", type=int, default=3, metavar="N",
+                   help=f"mesh harmonics 1..N (default 3, at most {MAX_HARMONICS})")
+    s.add_argument("--operating", metavar="MIN:MAX",
+                   help="operating speed range (default: the file's speed, or its operating curve's speeds)")
+    s.add_argument("--loads", choices=LOAD_CHOICES, default="operating",
                    help="operating: the file's operating load at every speed (default); speed: loads lowered at "
-                        "each speed")
+                        "each speed (an operating curve followed within its speeds)")
     s.add_argument("-o", "--output", metavar="FILE.rrd", help="write the diagram as a Rerun recording")
     s.add_argument("--json", metavar="FILE.json", help="write frequencies, lines and crossings as JSON ('-': stdout)")
     add_set_option(s)
@@ -59,25 +66,31 @@ def parse_speeds(text, option, parts) -> list:
 
 
 def run(args):
-    from ..analysis.campbell import campbell, speed_grid
+    from ..analysis.campbell import RequestError, campbell, check_request, speed_grid
     lo, hi, step = parse_speeds(args.speed, "--speed", 3)
     try:
         speeds = speed_grid(lo, hi, step)
     except ValueError as exc:
         raise UsageError(f"--speed: {exc}") from None
-    if args.harmonics < 1:
-        raise UsageError("--harmonics: must be at least 1")
+    if not 1 <= args.harmonics <= MAX_HARMONICS:
+        raise UsageError(f"--harmonics: must be from 1 to {MAX_HARMONICS}, got {args.harmonics}")
     operating = None
     if args.operating is not None:
         operating = parse_speeds(args.operating, "--operating", 2)
         if operating[0] > operating[1]:
             raise UsageError(f"--operating: MIN must not exceed MAX, got {args.operating!r}")
+        if max(abs(v) for v in operating) > MAX_SPEED_RPM:
+            raise UsageError(f"--operating: speeds must lie within +/-{MAX_SPEED_RPM:.6g} rpm, got {args.operating!r}")
     if args.output and not str(args.output).lower().endswith(".rrd"):
         raise UsageError(f"-o: a Campbell diagram is written as .rrd, got {args.output!r}")
     con = console_of(args)
     model = load(con, args.file, overrides=args.set)
     if model.spec.input_speed is None:
         raise UsageError(f"{args.file}: the assembly has no input speed (speed: {{body, value}}) to vary")
+    try:  # the bounds, before any work
+        check_request(model, speeds, args.harmonics, args.loads, operating, model.spec.input_speed[0])
+    except RequestError as exc:
+        raise UsageError(f"--{exc.option}: {exc.message}") from None
     with con.stage("Campbell diagram", shown=True) as st:
         diagram = campbell(model, speeds, harmonics=args.harmonics, operating_rpm=operating, loads=args.loads,
                            progress=lambda done, total: st.update(note=f"{done}/{total} speeds"))

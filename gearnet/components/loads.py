@@ -44,6 +44,20 @@ class LoadPart:
     power: float | None = None  # P of P / w, W (with a series: the series is added to it)
     wind: tuple | None = None  # (t, v) of the wind speed, for the post-pass
 
+    def static_torque(self, speed: float, t: float = 0.0) -> float:
+        """The torque at time t on a body turning steadily at `speed` (theta' = 0), N m: what the kernel
+        applies for this part (constant + series(t) - k w|w| + P / w, gearnet.kernel.rhs), the load of
+        the static solve at t = 0 and the held load of the Campbell diagram (one definition)."""
+        torque = self.constant
+        if self.series is not None:
+            t0, dt, values = self.series
+            torque += float(np.interp(t, t0 + dt * np.arange(len(values)), values))
+        if self.speed_k is not None:
+            torque -= self.speed_k * speed * abs(speed)
+        if self.power is not None:
+            torque += self.power / speed
+        return float(torque)
+
 
 def grid_samples(t, dt=None) -> float:
     """Samples of the uniform grid `uniform` puts (t, values) on (a float: it may be huge)."""

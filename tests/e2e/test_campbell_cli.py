@@ -41,8 +41,10 @@ def test_table_json_and_recording(capsys, tmp_path, turning_stage):
     assert not any(".mesh" in n for n in names)  # no teeth counts: mesh frequencies 0, no lines
     assert data["crossings"]
     speeds = np.array(data["speed_rpm"])
+    by_number = {m["mode"]: m for m in data["modes"]}  # numbered as gearnet modes: the rigid-body mode is 1
+    assert sorted(by_number) == list(range(2, 19))
     for c in data["crossings"]:
-        f = np.array(data["modes"][c["mode"] - 1]["frequency_hz"])
+        f = np.array(by_number[c["mode"]]["frequency_hz"])
         i = min(np.searchsorted(speeds, c["speed_rpm"], side="right") - 1, len(speeds) - 2)
         lo, hi = sorted(f[i:i + 2])
         assert lo - 1e-9 * hi <= c["frequency_hz"] <= hi + 1e-9 * hi

@@ -49,7 +49,7 @@ def test_crossing_of_the_backward_branch(planet_diagram):
     k = branch(planet_diagram, (W0 - w) / TWO_PI)
     line = next(ln for ln in planet_diagram.lines if "s.carrier.shaft" in (ln.name, *ln.same))
     assert line.order == pytest.approx(1.0, rel=ROUND_OFF)
-    found = [c for c in planet_diagram.crossings if c.mode == k + 1 and c.excitation == line.name]
+    found = [c for c in planet_diagram.crossings if c.mode == planet_diagram.mode_number(k) and c.excitation == line.name]
     assert len(found) == 1
     assert found[0].speed_rpm == pytest.approx(W0 / 2 / RPM, rel=1e-6)
     assert found[0].frequency_hz == pytest.approx(W0 / 2 / TWO_PI, rel=1e-6)
@@ -93,7 +93,8 @@ def test_speed_grid():
     """The grid includes MAX when the step lands on it; bad grids are ValueErrors naming the problem."""
     np.testing.assert_allclose(speed_grid(0, 25, 0.5), np.arange(51) * 0.5, rtol=0, atol=1e-12)
     assert len(speed_grid(0, 1, 0.3)) == 4
-    for bad, word in (((0, 10, 0), "step"), ((5, 5, 1), "MAX"), ((0, 1e9, 1e-3), "at most")):
+    for bad, word in (((0, 10, 0), "step"), ((5, 5, 1), "MAX"), ((0, 1e5, 1e-3), "at most"),
+                      ((0, 1e9, 1e3), "within"), ((0, 1e5, 1e-300), "at most")):
         with pytest.raises(ValueError, match=word):
             speed_grid(*bad)
 

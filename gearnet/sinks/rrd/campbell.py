@@ -69,7 +69,7 @@ def write_campbell(diagram, path) -> Path:
             rec.send_recording_name(f"{diagram.model} Campbell diagram")
             n_modes = diagram.frequency_hz.shape[1]
             rec.log(MODES, rr.SeriesLines(
-                names=[f"mode {k + 1}: {diagram.mode_label(k)} [Hz]" for k in range(n_modes)],
+                names=[f"mode {diagram.mode_number(k)}: {diagram.mode_label(k)} [Hz]" for k in range(n_modes)],
                 colors=[shade(PALETTE[k % len(PALETTE)], k // len(PALETTE)) for k in range(n_modes)],
                 widths=[2.0] * n_modes), static=True)
             rec.send_columns(MODES, indexes=[rr.TimeColumn(timeline, sequence=steps)],

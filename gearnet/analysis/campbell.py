@@ -194,8 +194,8 @@ def check_request(model, speeds_rpm, harmonics, loads, operating_rpm, body) -> N
                                     "limit of an assembly's speed)")
     size = len(speeds) * model.n_dofs
     if size > MAX_GRID_SIZE:
-        raise RequestError("speed", f"{len(speeds)} speeds x {model.n_dofs} DOFs = {size} eigenproblems' rows, over "
-                                    f"the limit of {MAX_GRID_SIZE}: use a coarser step")
+        raise RequestError("speed", f"{len(speeds)} speeds x {model.n_dofs} DOFs = {size}, over the limit of "
+                                    f"{MAX_GRID_SIZE} speeds x DOFs: use a coarser step")
     if isinstance(harmonics, bool) or int(harmonics) != harmonics or not 1 <= harmonics <= MAX_HARMONICS:
         raise RequestError("harmonics", f"must be a whole number from 1 to {MAX_HARMONICS}, got {harmonics!r}")
     if loads not in LOAD_CHOICES:

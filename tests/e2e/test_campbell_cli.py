@@ -101,3 +101,63 @@ def test_set_changes_the_model(capsys, turning_stage):
         assert code == 0, err
         return min(m["frequency_hz"][0] for m in json.loads(out)["modes"])
     assert lowest("--set", "stages.stage1.planet_bearing.stiffness={x: 2e8 N/m, y: 2e8 N/m}") > lowest()
+
+
+OPERATING = ROOT / "assemblies" / "ren2015_wind_turbine_operating.yaml"
+
+
+def test_mode_numbers_are_gearnet_modes(capsys):
+    """The diagram's mode numbers (JSON, table) are `gearnet modes`' (its rigid-body mode is 1): at
+    the file's 17 rpm each numbered mode has the frequency `gearnet modes` gives that number, to
+    1e-6 relative (the same linearisation solved twice); the default range is the curve's 9 .. 17 rpm."""
+    code, out, err = run_cli(capsys, "modes", OPERATING, "--json")
+    assert code == 0, err
+    listed = {m["index"]: m["frequency_hz"] for m in json.loads(out)["modes"]}
+    code, out, err = run_cli(capsys, "campbell", OPERATING, "--speed", "9:17:8", "--json", "-")
+    assert code == 0, err
+    data = json.loads(out)
+    assert data["operating_rpm"] == pytest.approx([9.0, 17.0], rel=1e-12)
+    assert data["rigid_modes_left_out"] == 1 and listed[1] == 0.0
+    for mode in data["modes"]:
+        assert mode["frequency_hz"][1] == pytest.approx(listed[mode["mode"]], rel=1e-6)
+    assert {c["mode"] for c in data["crossings"]} <= set(listed) - {1}
+    code, out, err = run_cli(capsys, "campbell", OPERATING, "--speed", "9:17:8")
+    assert code == 0, err
+    rows = [ln.split() for ln in out.splitlines()[3:] if ln.split() and ln.split()[0][0].isdigit()]
+    assert rows and {int(r[1]) for r in rows} == {c["mode"] for c in data["crossings"]}
+    assert "operating range 9 .. 17 rpm" in out
+
+
+def test_loads_speed_on_the_variable_speed_file(capsys):
+    """--loads speed follows the operating curve within its 9 .. 17 rpm (exit 0), and a grid beyond it
+    is one line naming --loads and the curve's range (exit 2)."""
+    code, out, err = run_cli(capsys, "campbell", OPERATING, "--speed", "9:17:8", "--loads", "speed", "--json", "-")
+    assert code == 0, err
+    assert json.loads(out)["loads"] == "speed"
+    code, out, err = run_cli(capsys, "campbell", OPERATING, "--speed", "0:25:5", "--loads", "speed")
+    assert code == 2
+    lines = [ln for ln in err.splitlines() if "error" in ln]
+    assert len(lines) == 1 and "--loads" in lines[0] and "9 .. 17 rpm" in lines[0], err
+    assert "value: operating_curve" not in err  # the old hint pointed at a key the file already has
+
+
+@pytest.mark.parametrize("argv, option", [
+    (["--speed", "0:1e10:1e9"], "--speed"),          # beyond an assembly's 954,930 rpm
+    (["--speed", "0:1e6:1e5 rad/s"], "--speed"),
+    (["--speed", "0:25:1e-6"], "--speed"),           # 25 million speeds
+    (["--speed", "0:25:1e-300"], "--speed"),
+    (["--speed", "0:25:0.01"], "--speed"),           # 2501 speeds x 36 DOFs over MAX_GRID_SIZE
+    (["--speed", "0:25:5", "--harmonics", "1000000"], "--harmonics"),
+    (["--speed", "0:25:5", "--harmonics", "51"], "--harmonics"),
+    (["--speed", "0:25:5", "--operating", "0:1e7"], "--operating"),
+])
+def test_out_of_bounds_exit_2_before_any_work(capsys, argv, option):
+    """Refused with one line naming the option, before any speed is solved (no progress, quickly)."""
+    import time
+    started = time.perf_counter()
+    code, out, err = run_cli(capsys, "campbell", OPERATING, *argv)
+    assert code == 2
+    lines = [ln for ln in err.splitlines() if "error" in ln]
+    assert len(lines) == 1 and option in lines[0], err
+    assert "speeds" not in err.replace(lines[0], "")  # no progress of the diagram's speeds
+    assert time.perf_counter() - started < 20

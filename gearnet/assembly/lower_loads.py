@@ -119,7 +119,7 @@ def _curve_generator(ld, loads, power, w, fail):
     the constant power -power / w on the low-pass filtered speed, whose corner lies below the
     drivetrain's modes: the torque -power / Omega (docs/model.md section 14; the same law on the
     instantaneous speed would damp the first torsional mode negatively)."""
-    from ..components.loads import LoadPart
+    from ..components.load_part import LoadPart
     curves = [o for o in loads if getattr(o, "curve", None) is not None]
     if len(curves) != 1:
         fail(ld, "value", "'operating_curve' needs exactly one WindTorque with an operating_curve"

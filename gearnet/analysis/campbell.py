@@ -120,7 +120,8 @@ class Campbell:
             "tracking": "mass-weighted MAC between neighbouring speeds",
             "mode_numbers": "as gearnet modes: 1-based, rigid-body modes first, by frequency at the grid speed "
                             "nearest the file's speed",
-            "modes": [{"mode": self.mode_number(k), "label": self.mode_label(k), "frequency_hz": self.frequency_hz[:, k].tolist(),
+            "modes": [{"mode": self.mode_number(k), "label": self.mode_label(k),
+                       "frequency_hz": self.frequency_hz[:, k].tolist(),
                        "labels": [row[k] for row in self.labels]} for k in range(self.frequency_hz.shape[1])],
             "excitations": [{"name": ln.name, "order": ln.order, "harmonic": ln.harmonic, "same": list(ln.same),
                              "frequency_hz": ln.frequency_hz.tolist()} for ln in self.lines],
@@ -196,7 +197,9 @@ def check_request(model, speeds_rpm, harmonics, loads, operating_rpm, body) -> N
     if size > MAX_GRID_SIZE:
         raise RequestError("speed", f"{len(speeds)} speeds x {model.n_dofs} DOFs = {size}, over the limit of "
                                     f"{MAX_GRID_SIZE} speeds x DOFs: use a coarser step")
-    if isinstance(harmonics, bool) or int(harmonics) != harmonics or not 1 <= harmonics <= MAX_HARMONICS:
+    whole = isinstance(harmonics, (int, float, np.integer)) and not isinstance(harmonics, bool) \
+        and float(harmonics).is_integer()
+    if not (whole and 1 <= harmonics <= MAX_HARMONICS):
         raise RequestError("harmonics", f"must be a whole number from 1 to {MAX_HARMONICS}, got {harmonics!r}")
     if loads not in LOAD_CHOICES:
         raise RequestError("loads", f"is one of {', '.join(LOAD_CHOICES)}, got {loads!r}")
@@ -229,7 +232,7 @@ def campbell(model, speeds_rpm, harmonics: int = 3, operating_rpm=None, input_bo
     if body not in model.spec.bodies:
         raise ValueError(f"no body {body!r} to drive")
     check_request(model, speeds_rpm, harmonics, loads, operating_rpm, body)
-    speeds_rpm = np.asarray(speeds_rpm, dtype=float)
+    speeds_rpm, harmonics = np.asarray(speeds_rpm, dtype=float), int(harmonics)
     if operating_rpm is None:
         operating_rpm = operating_range(model, body)
         if operating_rpm is None:

@@ -36,9 +36,9 @@ class StaticResult:
 
 
 def mean_kernel(cm):
-    """The kernel data at mean conditions (each connector type's `mean_arrays`). Evaluated at
-    t = 0: loads, gravity in turning frames and the cage angles as at the start of a run, so that
-    a run from this state starts without a transient."""
+    """The kernel data at mean conditions (each connector type's `mean_arrays`, each load at its
+    static torque: loads_at_rest). Evaluated at t = 0: loads, gravity in turning frames and the cage
+    angles as at the start of a run, so that a run from this state starts without a transient."""
     d = cm.kernel
     for group in cm.groups.values():
         d = d._replace(**group.cls.mean_arrays(d))

@@ -24,7 +24,8 @@ class LoweredLoads:
     wind: tuple | None  # (t, v) of the wind speed, for the post-pass
     mean_torque: dict  # load name -> mean torque, N m
     power: list = ()  # (body, P, Omega) of P / w laws
-    static_torque: dict = field(default_factory=dict)  # load name -> (body, N m) at rest at the nominal speed, t = 0 (LoadPart.static_torque)
+    # load name -> (body, N m) at rest at the nominal speed and t = 0 (LoadPart.static_torque): the static solve's
+    static_torque: dict = field(default_factory=dict)
 
 
 def _balancing_series(parts: dict, loads: list, speeds: dict, w: float):

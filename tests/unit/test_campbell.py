@@ -49,7 +49,8 @@ def test_crossing_of_the_backward_branch(planet_diagram):
     k = branch(planet_diagram, (W0 - w) / TWO_PI)
     line = next(ln for ln in planet_diagram.lines if "s.carrier.shaft" in (ln.name, *ln.same))
     assert line.order == pytest.approx(1.0, rel=ROUND_OFF)
-    found = [c for c in planet_diagram.crossings if c.mode == planet_diagram.mode_number(k) and c.excitation == line.name]
+    number = planet_diagram.mode_number(k)
+    found = [c for c in planet_diagram.crossings if c.mode == number and c.excitation == line.name]
     assert len(found) == 1
     assert found[0].speed_rpm == pytest.approx(W0 / 2 / RPM, rel=1e-6)
     assert found[0].frequency_hz == pytest.approx(W0 / 2 / TWO_PI, rel=1e-6)

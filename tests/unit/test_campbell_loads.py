@@ -22,7 +22,7 @@ OPERATING = ROOT / "assemblies" / "ren2015_wind_turbine_operating.yaml"
 SAME = 1e-6  # relative: the same equations solved twice (the test), far above their round-off
 ROUND_OFF = 1e-12  # relative: a hand calculation in a few floating-point operations
 # The operating curve of OPERATING (its file): R 40 m, tsr 7.5, 2 MW rated at 17 rpm, min 9 rpm, cut-in 3.5 m/s.
-R, TSR, P_RATED, RATED, MIN_SPEED, CUT_IN = 40.0, 7.5, 2e6, 17 * RPM, 9 * RPM, 3.5
+R, TSR, P_RATED, RATED, CUT_IN = 40.0, 7.5, 2e6, 17 * RPM, 3.5
 
 
 def own_speed(model):

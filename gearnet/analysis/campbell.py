@@ -6,7 +6,7 @@ preload), solved statically and linearised there (gearnet.analysis.modal). The l
 default, the file's own operating point held at every speed (`loads="operating"`): each load
 becomes the constant torque it applies in the static solve at the file's speed and t = 0
 (gearnet.analysis.campbell_loads.held_loads), so that the diagram shows what the speed does, its
-frequencies at the file's speed are `Model.modes()`', and 0 rpm is defined (a wind torque P / Omega
+frequencies at the file's speed are those of `Model.modes()`, and 0 rpm is defined (a wind torque P / Omega
 is not). `loads="speed"` lowers the file's loads at each speed instead (a wind torque then grows as
 1 / Omega at a fixed wind speed; one with an operating curve follows the curve, and speeds the
 curve never runs at are refused: gearnet.analysis.campbell_loads).
@@ -54,7 +54,7 @@ LOAD_CHOICES = ("operating", "speed")
 SAME_ORDER = 1e-9  # relative: lines whose orders agree this well are one line
 MAX_SPEED_RPM = QUANTITY_LIMITS["angular_velocity"] / RPM  # an assembly's input speed limit (954,930 rpm)
 MAX_GRID_SIZE = 50_000  # speeds x DOFs: about 1400 speeds of the 36-DOF ren2015 gearbox, some minutes
-MAX_HARMONICS = 50  # mesh harmonics: a rectangular-wave stiffness's 50th is 2 % of its first
+MAX_HARMONICS = 50  # mesh harmonics: a rectangular-wave stiffness's 50th is at most 2 % of its first (1 / h)
 
 
 class RequestError(ValueError):
@@ -151,7 +151,7 @@ def speed_grid(lo: float, hi: float, step: float, most: int = MAX_GRID_SIZE) -> 
 
 def model_at(model, body: str, speed: float, held: dict | None):
     """The model at input speed `speed` (rad/s) on `body`; with `held` (gearnet.analysis.campbell_loads.held_loads)
-    each load replaced by its constant torque, without the file's loads at that speed (loads_at_speed)."""
+    each load replaced by its constant torque, else the file's loads at that speed (loads_at_speed)."""
     from ..components.loads import Torque
     from ..model import Model
     spec = dataclasses.replace(model.spec, input_speed=(body, float(speed)), where=dict(model.spec.where))

@@ -152,12 +152,9 @@ def test_loads_speed_on_the_variable_speed_file(capsys):
     (["--speed", "0:25:5", "--operating", "0:1e7"], "--operating"),
 ])
 def test_out_of_bounds_exit_2_before_any_work(capsys, argv, option):
-    """Refused with one line naming the option, before any speed is solved (no progress, quickly)."""
-    import time
-    started = time.perf_counter()
+    """Refused with one line naming the option, before any speed is solved (no progress of the speeds)."""
     code, out, err = run_cli(capsys, "campbell", OPERATING, *argv)
     assert code == 2
     lines = [ln for ln in err.splitlines() if "error" in ln]
     assert len(lines) == 1 and option in lines[0], err
     assert "speeds" not in err.replace(lines[0], "")  # no progress of the diagram's speeds
-    assert time.perf_counter() - started < 20

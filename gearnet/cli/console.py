@@ -11,9 +11,11 @@
 On a terminal a stage draws one self-overwriting line (its bar or elapsed time, redrawn a few
 times a second by a small thread, so that a single long call such as the static solve still
 shows that it is alive) and ends as "<stage> ... done in <t> s". Elsewhere (a pipe, a log file,
-CI) a stage prints one line when it ends, and a line every LOG_INTERVAL seconds while it runs.
-A stage marked `shown=False` (the fast load of `info` or `modes`) prints only under --verbose or
-when it took more than SILENCE seconds. --quiet prints warnings and errors only. Light at import.
+CI) a stage prints one line when it ends, and under --verbose a line each time its fraction
+passes a tenth. A stage marked `shown=False` (the load of `info` or `modes`) prints only under
+--verbose. Which lines are printed depends on what was done, never on how long it took (a loaded
+machine prints the same lines as an idle one). --quiet prints warnings and errors only. Light
+at import.
 """
 from __future__ import annotations
 
@@ -23,10 +25,9 @@ import threading
 import time
 
 QUIET, NORMAL, VERBOSE = 0, 1, 2
-SILENCE = 2.0  # s: a stage this long is always reported (no silence over two seconds)
 LIVE_DELAY = 0.3  # s before a terminal's live line appears (fast stages do not flicker)
 REDRAW = 0.2  # s between redraws of the live line
-LOG_INTERVAL = 10.0  # s between the progress lines of a long stage off a terminal
+LOG_STEPS = 10  # off a terminal, under --verbose: a progress line per tenth of a stage's fraction
 BAR = 24
 
 
@@ -115,13 +116,27 @@ class Stage:
         self.start = self.elapsed = 0.0
         self._done = threading.Event()
         self._thread = None
+        self._logged = 0  # tenths of the fraction logged (off a terminal)
 
     def update(self, fraction: float | None = None, note: str | None = None) -> None:
         """Progress of the stage: a fraction in [0, 1] and/or a short note."""
         if fraction is not None:
             self.fraction = min(max(float(fraction), 0.0), 1.0)
+            self._log_progress()
         if note is not None:
             self.note = note
+
+    def _log_progress(self) -> None:
+        """Off a terminal, under --verbose: a line each time the fraction passes a tenth (not
+        the last: the stage's "done in" line says that)."""
+        con = self.console
+        if con.tty or not con.verbose or self.start == 0.0:
+            return
+        step = math.floor(self.fraction * LOG_STEPS + 1e-9)
+        if step > self._logged and step < LOG_STEPS:
+            self._logged = step
+            con.line(f"{self.name} ... {100 * step // LOG_STEPS} % {seconds(time.perf_counter() - self.start)}"
+                     f"{self._suffix()}")
 
     def progress(self, fraction, elapsed=None) -> None:
         """A progress(fraction, elapsed_s) callback (gearnet.analysis.simulate.run_rk4's)."""
@@ -130,7 +145,7 @@ class Stage:
     def __enter__(self) -> "Stage":
         self.start = time.perf_counter()
         con = self.console
-        if con.level >= NORMAL and (con.tty or self.shown):
+        if con.level >= NORMAL and con.tty:
             self._thread = threading.Thread(target=self._tick, name=f"gearnet {self.name}", daemon=True)
             self._thread.start()
         return self
@@ -149,9 +164,7 @@ class Stage:
 
     def _reported(self) -> bool:
         con = self.console
-        if con.level >= VERBOSE:
-            return True
-        return con.level >= NORMAL and (self.shown or self.elapsed > SILENCE)
+        return con.level >= VERBOSE or (con.level >= NORMAL and self.shown)
 
     def _suffix(self) -> str:
         return f" ({self.note})" if self.note else ""
@@ -166,15 +179,12 @@ class Stage:
         return f"{self.name} [{'#' * filled}{'.' * (BAR - filled)}] {100 * f:5.1f} %  {seconds(elapsed)}{eta}"
 
     def _tick(self) -> None:
+        """The live line on a terminal (redrawn in place: what stays on the screen is the stage's
+        last line, whatever the timing)."""
         con = self.console
-        if con.tty:
-            if self._done.wait(LIVE_DELAY):
+        if self._done.wait(LIVE_DELAY):
+            return
+        while True:
+            con.draw(self._live_text(time.perf_counter() - self.start))
+            if self._done.wait(REDRAW):
                 return
-            while True:
-                con.draw(self._live_text(time.perf_counter() - self.start))
-                if self._done.wait(REDRAW):
-                    return
-        while not self._done.wait(LOG_INTERVAL):  # a long stage in a log: a line now and then
-            elapsed = time.perf_counter() - self.start
-            f = "" if self.fraction is None else f" {100 * self.fraction:.0f} %"
-            con.line(f"{self.name} ...{f} {seconds(elapsed)}{self._suffix()}")

@@ -1,25 +1,26 @@
 """The stages that `run` and `report` share, each shown on the console (gearnet.cli.console):
 load, static solve, compile, step check, integrate (and write, as the run streams), close the outputs.
 
-Compiling on first use is announced ("compiling kernels, first run only, about 20 s") when numba
-starts to compile, whatever the command (the load compiles the tables' helpers, the first run the
+Compiling on first use is announced (COMPILE_MESSAGE) when numba starts to compile, whatever the
+command (the load compiles the tables' helpers, the first run the
 right-hand side and the RK4 loop): `announce_compiles` listens to numba's "numba:compile" event,
 which numba raises only on a cache miss, after it has looked up its own index (the signature,
 the source file's stamp, the CPU). That is more robust than guessing from the cache files
 (their names and index format are numba's, gearnet.kernel drops stale ones, and a read-only
-install caches in a user folder instead). Where that event API is missing, the warm-up is timed
-instead and announced after COMPILE_NOTICE seconds. A warm start (cached kernels) stays silent.
+install caches in a user folder instead); numba has it from 0.53 on (gearnet needs 0.59). A warm
+start (cached kernels) stays silent: what is printed follows what numba does, not the time it took.
 """
 from __future__ import annotations
 
-import threading
 import time
 from contextlib import contextmanager
 
 from .console import Console, seconds
 
-COMPILE_NOTICE = 1.0  # s of warm-up after which the compile is announced
-COMPILE_MESSAGE = "compiling kernels, first run only, about 20 s"
+# Measured: a cold `gearnet run assemblies/ren2015_wind_turbine.yaml --t-end 0.01` (numba cache
+# removed) took 66 s wall, 38 s CPU (load 14 s + compile 48 s) on a 2-core AMD EPYC machine with
+# a load average of 3.5 (numba 0.68, 2026-12).
+COMPILE_MESSAGE = "compiling kernels, first run only, about a minute (longer on a busy machine)"
 
 
 def console_of(args) -> Console:
@@ -48,16 +49,8 @@ def static_solve(con: Console, model):
 
 @contextmanager
 def announce_compiles(con: Console):
-    """While inside: the first numba compile prints COMPILE_MESSAGE (once). Sets con.compile_events
-    to whether numba's event API is there."""
-    try:
-        from numba.core import event
-    except ImportError:
-        event = None
-    if event is None or not hasattr(event, "Listener"):
-        con.compile_events = False
-        yield
-        return
+    """While inside: the first numba compile prints COMPILE_MESSAGE (once). Sets con.compile_events."""
+    from numba.core import event
 
     class Announce(event.Listener):
         said = False
@@ -82,19 +75,9 @@ def announce_compiles(con: Console):
 def compile_kernels(con: Console, model, dt: float) -> float:
     """Warm the compiled kernels up (compile, or load numba's cache) with a 10-step run; seconds."""
     start = time.perf_counter()
-    timer = None
-    if not getattr(con, "compile_events", False):  # no numba event API: announce a slow warm-up
-        timer = threading.Timer(COMPILE_NOTICE, lambda: con.info(COMPILE_MESSAGE))
-        timer.daemon = True
     with con.stage("compile", shown=False):
-        if timer is not None:
-            timer.start()
-        try:
-            model.simulate(10 * dt, dt=dt, output_dt=dt, method="rk4")
-            model.simulate(10 * dt, output_dt=dt, method="dopri5")
-        finally:
-            if timer is not None:
-                timer.cancel()
+        model.simulate(10 * dt, dt=dt, output_dt=dt, method="rk4")
+        model.simulate(10 * dt, output_dt=dt, method="dopri5")
     took = time.perf_counter() - start
     con.detail(f"kernels ready in {seconds(took)} (compiled by numba on first use, then cached in "
                f"gearnet/kernel/__pycache__)")

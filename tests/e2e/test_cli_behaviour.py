@@ -71,8 +71,11 @@ def _closed_pipe(*argv):
 
 @pytest.mark.parametrize("argv", [("info", HELICAL, "--json"), ("schema",)])
 def test_a_closed_pipe_ends_quietly(argv):
+    # Quiet however slow the machine (issue 15: a load over 2 s printed its "done in" line); the
+    # one line allowed is the compile notice, printed when numba compiles (a cold cache), at any speed.
+    from gearnet.cli.stages import COMPILE_MESSAGE
     code, err = _closed_pipe(*argv)
-    assert code == 0 and err == ""
+    assert code == 0 and err in ("", COMPILE_MESSAGE + "\n"), err
 
 
 def test_head_of_info():

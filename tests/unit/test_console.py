@@ -26,25 +26,43 @@ def test_one_line_per_stage_off_a_terminal():
     assert "\r" not in out.getvalue()
 
 
-def test_a_long_hidden_stage_is_reported(monkeypatch):
-    monkeypatch.setattr(console_module, "SILENCE", 0.01)
+class SlowClock:
+    """A perf_counter whose every reading is an hour after the last: a stage that looks as slow
+    as a loaded machine can make it."""
+
+    def __init__(self):
+        self.now = 0.0
+
+    def __call__(self):
+        self.now += 3600.0
+        return self.now
+
+
+@pytest.mark.parametrize("level, printed", [(NORMAL, ""), (VERBOSE, "load ... done in 60.0 min\n")])
+def test_a_hidden_stage_stays_hidden_however_long(monkeypatch, level, printed):
+    # Issue 15: "load ... done in 2.12 s" reached a closed pipe's stderr when the machine was slow.
+    monkeypatch.setattr(console_module.time, "perf_counter", SlowClock())
     out = io.StringIO()
-    con = Console(NORMAL, out, tty=False)
+    con = Console(level, out, tty=False)
     with con.stage("load", shown=False):
-        time.sleep(0.03)
-    assert out.getvalue().startswith("load ... done in")
+        pass
+    assert out.getvalue() == printed
 
 
-def test_long_stage_off_a_terminal_logs_progress(monkeypatch):
-    monkeypatch.setattr(console_module, "LOG_INTERVAL", 0.02)
+@pytest.mark.parametrize("level", [NORMAL, VERBOSE])
+def test_progress_off_a_terminal_follows_the_fraction_not_the_clock(monkeypatch, level):
+    monkeypatch.setattr(console_module.time, "perf_counter", SlowClock())
     out = io.StringIO()
-    con = Console(NORMAL, out, tty=False)
+    con = Console(level, out, tty=False)
     with con.stage("integrate") as st:
-        st.update(0.5)
-        time.sleep(0.1)
+        for k in range(1, 41):
+            st.update(k / 40)
     lines = out.getvalue().splitlines()
-    assert any(ln.startswith("integrate ... 50 %") for ln in lines[:-1])
     assert lines[-1].startswith("integrate ... done in")
+    if level == NORMAL:
+        assert len(lines) == 1
+    else:  # one line per tenth passed, 10 % to 90 %
+        assert [ln.split(" %")[0] for ln in lines[:-1]] == [f"integrate ... {p}" for p in range(10, 100, 10)]
 
 
 def test_terminal_draws_a_self_overwriting_line(monkeypatch):

@@ -6,6 +6,8 @@
 #   rotational 0, 1475.7, 1930.3, 2658.3, 7462.8, 11775.3 Hz
 #   translational (double) 743.2, 1102.4, 1896.0, 2276.4, 6986.3, 9647.9 Hz
 #   planet modes (N - 3 times, N >= 4) 1808.2, 5963.8, 6981.7 Hz
+# They also compute 6 planets (--set stages.stage1.planets=6): on these base radii only 5 fit, and
+# a stage without teeth counts is a lumped model, so gearnet accepts it with a warning.
 # Lin & Parker give I / r^2 (kg); the inertias below are (I / r^2) r_b^2 with the base radius r_b.
 name: lin_parker_1999
 description: Lin & Parker (1999) example planetary stage, 3 planets

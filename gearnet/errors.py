@@ -25,6 +25,16 @@ class SpecError(Exception):
                 f"line={self.line!r}, key={self.key!r})")
 
 
+class SpecWarning(SpecError):
+    """Something in an input file that is accepted but worth a look, located like a SpecError;
+    printed as `file:line: key: warning: message` (gearnet.assembly.parse.Spec.warnings)."""
+
+    def __str__(self):
+        where = ":".join(str(p) for p in (self.file, self.line) if p is not None)
+        parts = [p for p in (where, self.key) if p]
+        return ": ".join(parts + ["warning", str(self.message)])
+
+
 class SpecErrors(Exception):
     """Several SpecErrors reported together, one per line."""
 

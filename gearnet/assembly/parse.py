@@ -71,6 +71,7 @@ class Spec:
     run: dict = field(default_factory=dict)  # default run settings (t_end, dt, output_dt, spectrum_skip), SI
     outputs: dict = field(default_factory=dict)  # channels (patterns or None), where (file, line, key of channels)
     reference: dict = field(default_factory=dict)  # published values to compare with (see gearnet.report)
+    warnings: list = field(default_factory=list)  # SpecWarnings: accepted, but shown by the command line
 
 
 class Library:
@@ -188,7 +189,7 @@ def load_spec(source, file: str | None = None, errors: list | None = None, overr
         if raw.get("type", "Planetary") != "Planetary":
             errors.append(raw.error("type", "unknown stage type; only Planetary"))
             continue
-        made = expand_planetary(stage_name, raw, library, errors, default_dofs)
+        made = expand_planetary(stage_name, raw, library, errors, default_dofs, spec.warnings)
         if made is None:
             spec.failed.update(f"{stage_name}.{m}" for m in ("sun", "ring", "carrier"))
             spec.failed.update(f"{stage_name}.planet{k + 1}" for k in range(64))

@@ -10,6 +10,7 @@ import math
 from dataclasses import dataclass
 
 from ..components import registry
+from ..errors import SpecWarning
 from ..physics import gear_geometry as geo
 from ..input.params import Param, int_within, read_params, within
 from ..input.yamlio import LocatedMap
@@ -55,9 +56,10 @@ class StageInfo:
     default_dofs: tuple = ()  # members whose DOFs come from options.dofs (their axial DOF may go)
 
 
-def expand_planetary(stage, raw: LocatedMap, library, errors, default_dofs):
+def expand_planetary(stage, raw: LocatedMap, library, errors, default_dofs, warnings=None):
     """(StageInfo, {name: (Body, spec)}, {name: (Connector, spec)}) of a stage, or None with every
-    problem of the stage in `errors`: each member and sub-spec is read even when another fails."""
+    problem of the stage in `errors`: each member and sub-spec is read even when another fails.
+    What is accepted but worth a look goes to `warnings` (SpecWarnings)."""
     n_err = len(errors)
     p = read_params(raw, STAGE_PARAMS, errors, ignore=tuple(MEMBERS) + SUB_SPECS)
     subs = {}
@@ -82,7 +84,7 @@ def expand_planetary(stage, raw: LocatedMap, library, errors, default_dofs):
         return None
     sun, ring, carrier = made["sun"][0], made["ring"][0], made["carrier"][0]
     planets = made["planets"]
-    if not _place(raw, subs, sun, ring, carrier, planets, psi, errors):
+    if not _place(raw, subs, sun, ring, carrier, planets, psi, errors, [] if warnings is None else warnings):
         return None
 
     frame = names["carrier"]
@@ -192,7 +194,7 @@ def _planet_angles(raw, p, n, errors):
     return list(psi)
 
 
-def _place(raw, subs, sun, ring, carrier, planets, psi, errors) -> bool:
+def _place(raw, subs, sun, ring, carrier, planets, psi, errors, warnings) -> bool:
     """The carrier radius, the stage geometry and the assembly condition (False: problem in errors)."""
     planet = planets[0]
     radius = carrier.radius
@@ -215,7 +217,7 @@ def _place(raw, subs, sun, ring, carrier, planets, psi, errors) -> bool:
                                     assembly_message(sun.teeth, ring.teeth, psi, "planet_angles" in raw,
                                                      lambda k: k == 1 or radius * math.sin(math.pi / k) >= outer)))
             return False
-    return _no_overlap(raw, planet, radius, psi, errors)
+    return _no_overlap(raw, planet, radius, psi, errors, warnings)
 
 
 def _outer_radius(planet) -> float:
@@ -223,9 +225,11 @@ def _outer_radius(planet) -> float:
     return geo.tip_radius(planet.teeth, planet.module, planet.helix_angle) if planet.teeth else planet.base_radius
 
 
-def _no_overlap(raw, planet, radius, psi, errors) -> bool:
+def _no_overlap(raw, planet, radius, psi, errors, warnings) -> bool:
     """Neighbouring planets do not overlap: their centres are at least two outer radii apart (the
-    tip radius with teeth counts, else the base radius)."""
+    tip radius with teeth counts, else the base radius). With teeth counts that is real geometry
+    (an overlap is an error); without, the stage is a lumped model whose radii need not be
+    realisable (Lin & Parker 1999 compute six planets on radii where five fit): a warning."""
     outer = _outer_radius(planet)
     n = len(psi)
     for i in range(n):
@@ -234,10 +238,15 @@ def _no_overlap(raw, planet, radius, psi, errors) -> bool:
             if gap < 2 * outer * (1 - 1e-9):
                 key = "planet_angles" if "planet_angles" in raw else "planets"
                 fit = max((k for k in range(1, MAX_PLANETS + 1) if k == 1 or radius * math.sin(math.pi / k) >= outer))
-                errors.append(raw.error(key, f"planets {j + 1} and {i + 1} overlap: their centres are "
-                                             f"{1e3 * gap:.4g} mm apart on the carrier, their outer diameter is "
-                                             f"{2e3 * outer:.4g} mm (at most {fit} such planets fit, equally spaced)"))
-                return False
+                text = (f"planets {j + 1} and {i + 1} overlap: their centres are {1e3 * gap:.4g} mm apart on the "
+                        f"carrier, their outer diameter is {2e3 * outer:.4g} mm (at most {fit} such planets fit, "
+                        f"equally spaced)")
+                if planet.teeth:
+                    errors.append(raw.error(key, text))
+                    return False
+                warnings.append(SpecWarning(text + "; kept, as the planets have no teeth counts (a lumped model: "
+                                                   "its base radii need not fit)", *raw.where(key)))
+                return True
     return True
 
 

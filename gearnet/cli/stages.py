@@ -34,6 +34,8 @@ def load(con: Console, path, shown=True, overrides=None):
     with con.stage("load", shown=shown) as st:
         model = load_model(path, overrides)
         st.update(note=f"{model.name}, {model.n_dofs} DOFs")
+    for warning in model.spec.warnings:  # file:line: key: warning: ... (shown under --quiet too)
+        con.line(str(warning))
     con.detail(f"model file: {model.spec.file}")
     return model
 

@@ -1,7 +1,8 @@
 """Literature tier: the assembled model against published tables.
 
 - Lin & Parker (1999), J. Vib. Acoust. 121:316: the natural frequencies of their example planetary
-  stage (docs/model.md section 7), 3, 4 and 5 planets.
+  stage (docs/model.md section 7), 3, 4 and 5 planets; 6 planets, the count they computed on radii
+  where five fit (a lumped model: a warning, not an error), by the mode structure they prove.
 - Ren et al. (2015): the gearbox's nominal speeds and characteristic frequencies, from its teeth
   counts and 17 rpm (docs/model.md section 5), to the digits published.
 """
@@ -15,7 +16,7 @@ import pytest
 
 import gearnet
 
-from conftest import LIN_PARKER_YAML, SEED_YAML, write_yaml
+from conftest import LIN_PARKER_YAML, ROOT, SEED_YAML, run_cli, write_yaml
 
 TWO_PI = 2 * math.pi
 
@@ -54,6 +55,55 @@ def test_lin_parker_planet_modes(tmp_path, planets):
             share = modes.energy_by_body(k)
             central = sum(share[f"stage1.{b}"] for b in ("sun", "ring", "carrier"))
             assert central < 1e-12
+
+
+def _multiplicities(f, rel=1e-6):
+    """The distinct frequencies of `f` (sorted) and how many times each occurs (within rel)."""
+    groups = []
+    for x in np.sort(f):
+        if groups and abs(x - groups[-1][0]) <= rel * max(x, 1.0):
+            groups[-1][1] += 1
+        else:
+            groups.append([x, 1])
+    return [g[0] for g in groups], [g[1] for g in groups]
+
+
+def test_lin_parker_six_planets_assemble_with_a_warning_and_have_their_modes(capsys):
+    """Issue 15: six planets of 100.3 mm outer diameter on an 88.4 mm carrier radius overlap (five
+    fit), but Lin & Parker computed N = 6 on this lumped stage (no teeth counts): it assembles, with
+    one located warning. Their structure for N equally spaced planets (Lin & Parker 1999, sections
+    3-5): 3 (N + 3) = 27 modes, 6 rotational (single), 6 translational pairs, and 3 planet-mode
+    frequencies each N - 3 = 3 times, at the published 1808.2, 5963.8, 6981.7 Hz (planet modes do
+    not depend on N; 0.1 %, as above). Degeneracy tolerance 1e-6 relative (round-off of the
+    eigensolver, far below the closest distinct pair's spacing)."""
+    six = "stages.stage1.planets=6"
+    code, out, err = run_cli(capsys, "info", LIN_PARKER_YAML, "--set", six)
+    assert code == 0, err
+    (line,) = err.splitlines()
+    assert line.startswith("--set stages.stage1.planets: warning: planets 1 and 2 overlap"), line
+    assert "at most 5 such planets fit" in line and "no teeth counts" in line
+
+    model = gearnet.load(LIN_PARKER_YAML, overrides=[six])
+    assert len(model.spec.warnings) == 1
+    modes = model.modes()
+    f = modes.frequency_hz
+    assert len(f) == 27
+    values, counts = _multiplicities(f)
+    assert sorted(counts) == [1] * 6 + [2] * 6 + [3] * 3, list(zip(values, counts))
+    planet = [v for v, c in zip(values, counts) if c == 3]
+    np.testing.assert_allclose(planet, LP_PLANET, rtol=LP_REL)
+    planet_modes = [k for k, x in enumerate(f) if any(abs(x - p) <= 1e-6 * p for p in planet)]
+    assert len(planet_modes) == 9
+    for k in planet_modes:  # the sun, ring and carrier do not move (round-off)
+        share = modes.energy_by_body(k)
+        assert sum(share[f"stage1.{b}"] for b in ("sun", "ring", "carrier")) < 1e-12
+
+
+def test_overlapping_planets_with_teeth_counts_are_an_error():
+    """Teeth counts make the geometry real: six planets of the bundled gearbox (150 / 6 teeth
+    assemble) overlap on its carrier, an error that says how many fit."""
+    with pytest.raises(gearnet.SpecErrors, match=r"planets 1 and 2 overlap: .* \(at most 4 such planets fit"):
+        gearnet.load(ROOT / "assemblies" / "ren2015_wind_turbine.yaml", overrides=["stages.stage1.planets=6"])
 
 
 # ----------------------------------------------------------------------------- seed kinematics

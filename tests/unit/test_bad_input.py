@@ -200,13 +200,22 @@ def test_impossible_sizes_name_the_key_and_the_limit(capsys, tmp_path, text, key
 @pytest.mark.parametrize("angles, fragment", [
     ('"[0, 0, 0] deg"', "planets 1 and 2 are both at 0 deg"),
     ('"[0, 360, 120] deg"', "planets 1 and 2 are both at 0 deg"),
-    ('"[0, 30, 240] deg"', "overlap"),
-    ("[0, 0.5, 1]", "overlap"),
     ("[0, 120, 400]", "outside -360..360 deg"),
 ])
 def test_planet_angles_must_place_the_planets(capsys, tmp_path, angles, fragment):
     text = edited(LIN_PARKER, "planets: 3", f"planets: 3\n    planet_angles: {angles}")
     one_error(capsys, tmp_path, text, "stages.stage1.planet_angles", fragment)
+
+
+@pytest.mark.parametrize("angles", ['"[0, 30, 240] deg"', "[0, 0.5, 1]"])
+def test_overlapping_planets_of_a_lumped_stage_are_a_warning(capsys, tmp_path, angles):
+    # Issue 15: Lin & Parker's stage has no teeth counts, a lumped model whose radii need not fit
+    # (these cases were errors before); with teeth counts an overlap stays an error
+    # (tests/literature/test_lin_parker_and_kinematics.py).
+    text = edited(LIN_PARKER, "planets: 3", f"planets: 3\n    planet_angles: {angles}")
+    code, lines = info(capsys, tmp_path, text)
+    assert code == 0 and len(lines) == 1, lines
+    assert ": stages.stage1.planet_angles: warning: planets 1 and 2 overlap" in lines[0]
 
 
 def test_bearing_to_its_own_body(capsys, tmp_path):

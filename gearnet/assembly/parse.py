@@ -14,7 +14,7 @@ from ..input.suggest import did_you_mean
 from ..input.params import Param, nonnegative, quantity, read_params, within
 from ..input.overrides import apply_overrides
 from ..input.units import UnitError, shown
-from ..input.yamlio import TOP, LocatedMap, deep_merge, load_yaml, located_from_python
+from ..input.yamlio import TOP, LocatedList, LocatedMap, deep_merge, load_yaml, located_from_python
 from .bundled import LIBRARY_DIR, resolve_assembly
 from .layout import GROUND
 from .planetary import drop_free_axial, expand_planetary
@@ -138,10 +138,7 @@ def load_spec(source, file: str | None = None, errors: list | None = None, overr
         if key not in TOP_KEYS:
             hint = did_you_mean(key, TOP_KEYS)
             errors.append(doc.error(key, f"unknown top-level key{hint}; expected one of {', '.join(sorted(TOP_KEYS))}"))
-    dirs = [LIBRARY_DIR]
-    for extra in _as_list(doc.get("library")):
-        dirs.append(Path(file).parent / str(extra))
-    library = Library([d for d in dirs if Path(d).is_dir()])
+    library = Library([LIBRARY_DIR] + _library_dirs(doc, file, errors))
     opts = read_params(_map(doc, "options", errors), OPTION_PARAMS, errors)
     spec = Spec(name=str(doc.get("name", Path(file).stem)), file=file, description=str(doc.get("description", "")),
                 gravity=opts.get("gravity_acceleration", 9.81) if opts.get("gravity", True) else 0.0)
@@ -336,7 +333,24 @@ def _map(doc, key, errors) -> LocatedMap:
     return value
 
 
-def _as_list(v):
-    if v is None:
+def _library_dirs(doc, file, errors) -> list:
+    """The folders of `library:` (a name or a list of names, beside the assembly file); one that
+    is not a folder is an error located at its key or item."""
+    given = doc.get("library")
+    if given is None:
         return []
-    return v if isinstance(v, list) else [v]
+    items = given if isinstance(given, list) else [given]
+    dirs = []
+    for i, name in enumerate(items):
+        where = given.where(i) if isinstance(given, LocatedList) else doc.where("library")
+        if not isinstance(name, str) or not name.strip():
+            errors.append(SpecError(f"{shown(name)!r} is not a folder name: library is a folder beside the "
+                                    "assembly, or a list of them", *where))
+            continue
+        path = Path(file).parent / name
+        if not path.is_dir():
+            what = "is not a folder" if path.exists() else "does not exist"
+            errors.append(SpecError(f"the library folder {name!r} {what} (looked for {path})", *where))
+            continue
+        dirs.append(path)
+    return dirs

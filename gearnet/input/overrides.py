@@ -7,7 +7,10 @@
 KEY is the dotted path of a key in the assembly file (`bodies.gear1.eccentricity`,
 `stages.stage1.ring_support.stiffness.theta`); a list item is `.N` or `[N]`
 (`stages.stage1.planet_angles.1`). VALUE is read as a YAML flow value, as if written in the file:
-`3`, `9 m/s`, `on`, `[0, 120 deg, 240 deg]`, `{x: 1e8 N/m, y: 1e8 N/m}`.
+`3`, `9 m/s`, `on`, `[0, 120 deg, 240 deg]`, `{x: 1e8 N/m, y: 1e8 N/m}`. It is read as the file
+reader reads a file (gearnet.input.yamlio: at most MAX_VALUES values once aliases are expanded, no
+recursive alias, no duplicate key), and a YAML tag (`!!set`, `!!binary`, `!x`) is refused: a
+drivetrain's values are numbers, text, lists and mappings.
 
 An override does exactly what editing the file would: the value replaces the key's value in the
 located tree (a mapping replaces a mapping whole), before library parts are merged and components
@@ -30,7 +33,7 @@ import yaml
 
 from ..errors import SpecError
 from .suggest import did_you_mean
-from .yamlio import LocatedList, LocatedMap
+from .yamlio import LocatedList, LocatedMap, explicit_tag, parse_yaml
 
 NAMED_SECTIONS = ("bodies", "stages", "connectors", "loads")  # their second level names a component
 CLI_ORIGIN = "--set"
@@ -62,8 +65,22 @@ class Override:
 
 
 def parse_value(text: str):
-    """A VALUE as YAML reads it in a flow context ('9 m/s' -> '9 m/s', '3' -> 3, '[1, 2]' -> [1, 2])."""
-    return yaml.safe_load(text) if text.strip() else None
+    """A VALUE as YAML reads it in a flow context ('9 m/s' -> '9 m/s', '3' -> 3, '[1, 2]' -> [1, 2]),
+    as plain Python; SpecError (unlocated) for a value the file reader would refuse, or a tag."""
+    if not text.strip():
+        return None
+    try:
+        tag = explicit_tag(text)
+    except yaml.YAMLError:
+        tag = None  # the reader below says what is wrong
+    if tag is not None:
+        raise SpecError(f"the YAML tag {tag[:40]!r} has no place in a value (write it as in the file: a number "
+                        "with its unit, text, a list or a mapping)")
+    return plain(parse_yaml(text, "<value>", what="value"))
+
+
+def _cut(text: str, n: int = 60) -> str:
+    return text if len(text) <= n else text[:n - 3] + "..."
 
 
 def parse_override(text: str, origin: str = CLI_ORIGIN) -> Override:
@@ -71,12 +88,11 @@ def parse_override(text: str, origin: str = CLI_ORIGIN) -> Override:
     key, sep, value = str(text).partition("=")
     key = key.strip()
     if not sep or not key:
-        raise SpecError("expected KEY=VALUE (e.g. loads.rotor_torque.wind.seed=3)", key=f"{origin} {text}")
+        raise SpecError("expected KEY=VALUE (e.g. loads.rotor_torque.wind.seed=3)", key=f"{origin} {_cut(text)}")
     try:
         parsed = parse_value(value)
-    except yaml.YAMLError as exc:
-        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-        raise SpecError(f"cannot read the value {value!r} as YAML: {problem}", key=f"{origin} {key}") from None
+    except SpecError as exc:
+        raise SpecError(f"cannot read the value {_cut(value)!r} as YAML: {exc.message}", key=f"{origin} {key}") from None
     return Override(key, parsed, prefix=f"{origin} ")
 
 

@@ -114,19 +114,20 @@ class _Builder:
     occurrence of an alias its own path, and leaves the nodes unmodified.
     """
 
-    def __init__(self, loader, file, budget=MAX_VALUES):
+    def __init__(self, loader, file, budget=MAX_VALUES, what="file"):
         self.loader = loader
         self.file = file
         self.active = set()
         self.budget = budget
+        self.what = what
 
     def _spend(self, node, path):
         """Count one value built; a file whose aliases expand past the budget is refused (a
         "billion laughs" file is small and expands to 1e9 values)."""
         self.budget -= 1
         if self.budget < 0:
-            raise SpecError(f"the file expands to more than {MAX_VALUES} values, the limit (aliases repeating "
-                            "aliases?)", self.file, _line(node), path or TOP)
+            raise SpecError(f"the {self.what} expands to more than {MAX_VALUES} values, the limit (aliases "
+                            "repeating aliases?)", self.file, _line(node), path or TOP)
 
     def build(self, node, path):
         self._spend(node, path)
@@ -260,16 +261,32 @@ def _advance(top):
         top[1] += 1
 
 
-def parse_yaml(text, file="<string>"):
-    """Parse YAML text (str or bytes) like load_yaml; `file` names it in locations."""
+def parse_yaml(text, file="<string>", what="file"):
+    """Parse YAML text (str or bytes) like load_yaml; `file` names it in locations, `what` in the
+    messages about its size ("the file expands to ...")."""
     loader = _Loader(text)
     try:
         node = loader.get_single_node()
-        return None if node is None else _Builder(loader, file).build(node, "")
+        return None if node is None else _Builder(loader, file, what=what).build(node, "")
     except yaml.YAMLError as exc:
         raise _yaml_error(exc, file, text) from None
     except RecursionError:  # nesting deeper than Python's stack (thousands of levels)
-        raise SpecError("the file nests mappings or lists too deeply", file, 1, TOP) from None
+        raise SpecError(f"the {what} nests mappings or lists too deeply", file, 1, TOP) from None
+    finally:
+        loader.dispose()
+
+
+def explicit_tag(text):
+    """The first explicit YAML tag written in `text` ('!!set', '!foo'), else None; YAMLError on
+    text that does not scan."""
+    loader = _Loader(text)
+    try:
+        while loader.check_token():
+            token = loader.get_token()
+            if isinstance(token, yaml.TagToken):
+                handle, suffix = token.value
+                return f"{handle or ''}{suffix}"
+        return None
     finally:
         loader.dispose()
 

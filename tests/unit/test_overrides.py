@@ -131,3 +131,63 @@ def test_a_located_override_names_its_file_and_line():
         gearnet.load(REN, overrides=[o])
     assert str(exc.value) == "s.yaml:7: grid.loads.rotor_torque.wind.mean: '9 kg' is a mass, expected speed (m/s)"
     assert isinstance(exc.value.errors[0], SpecError)
+
+
+# --- issue 15: a value is read as the file reader reads a file --------------------------------------
+
+def _bomb(levels=9, width=9) -> str:
+    """A flow-style "billion laughs" value: width**levels strings from a few hundred bytes."""
+    parts = ["&a0 [" + ", ".join(["lol"] * width) + "]"]
+    parts += [f"&a{i} [" + ", ".join([f"*a{i - 1}"] * width) + "]" for i in range(1, levels)]
+    return "[" + ", ".join(parts) + "]"
+
+
+def test_an_alias_bomb_in_a_value_is_refused_at_the_cap():
+    # 9**9 = 387 million values from ~450 bytes: before the cap it reached 3.8 GB.
+    value = _bomb()
+    assert len(value) < 500
+    (msg,) = errors_of(f"description={value}")
+    assert msg.startswith("--set description: cannot read the value '[&a0 [lol, lol")
+    assert "the value expands to more than 200000 values, the limit" in msg and len(msg) < 300
+
+
+def test_a_value_at_the_cap_is_still_read():
+    # 9**5 = 59,049 strings (plus the lists): under the cap of 200,000, read whole.
+    assert len(parse_override(f"a={_bomb(levels=5)}").value) == 5
+
+
+@pytest.mark.parametrize("value, fragment", [
+    ("!!set {a, b}", "the YAML tag '!!set' has no place in a value"),
+    ("!!binary aGVsbG8=", "the YAML tag '!!binary'"),
+    ("!!python/object:os.system x", "the YAML tag '!!python/object:os.system'"),
+    ("[1, !x 2]", "the YAML tag '!x'"),
+    ("&a [*a]", "recursive alias is not supported"),  # was a RecursionError, exit 3
+    ("&a {x: *a}", "recursive alias is not supported"),
+    ("{a: 1, a: 2}", "duplicate key"),
+])
+def test_tags_recursive_aliases_and_duplicates_are_refused(value, fragment):
+    with pytest.raises(SpecError) as exc:
+        parse_override(f"stages.stage1.planet_angles={value}")
+    assert exc.value.key == "--set stages.stage1.planet_angles"
+    assert fragment in exc.value.message
+
+
+@pytest.mark.parametrize("value, fragment", [
+    ("nowhere", "the library folder 'nowhere' does not exist"),
+    ("ren2015_wind_turbine.yaml", "the library folder 'ren2015_wind_turbine.yaml' is not a folder"),
+    ("3", "'3' is not a folder name"),
+])
+def test_a_library_that_is_not_a_folder_is_refused(value, fragment):
+    (msg,) = errors_of(f"library={value}")
+    assert msg.startswith("--set library: ") and fragment in msg
+
+
+def test_a_library_list_names_its_item(tmp_path):
+    (tmp_path / "parts").mkdir()
+    path = tmp_path / "model.yaml"
+    path.write_text(REN.read_text() + "library: [parts, missing]\n")
+    with pytest.raises(SpecErrors) as exc:
+        gearnet.load(path)
+    (err,) = exc.value.errors
+    assert (err.file, err.key) == (str(path), "library[1]") and err.line == REN.read_text().count("\n") + 1
+    assert "the library folder 'missing' does not exist" in err.message

@@ -10,7 +10,9 @@ unit. One naming for every output and every selection: the table sinks (.csv, .p
     <mesh>.force              mesh12.force                 N
     <mesh>.dte                mesh12.dte                   m (dynamic transmission error)
     <connector>.Fx, .Fy, .Fz  gear1_bearing.Fx             N, force on the connector's first body
-    <connector>.T             main_shaft.T                 N m (its theta column: a shaft's torque)
+    <connector>.T             main_shaft.T                 N m (its theta column: a shaft's or coupling's
+                                                           torque, positive in the direction of power
+                                                           flow; a support's torque on its first body)
     <other channel>           loads.rotor_torque           N m; wind.speed m/s; <coupling>.twist rad;
                                                            <bearing>.loaded_elements 1 (a count)
 
@@ -242,10 +244,12 @@ def long_name(channel: Channel, info=None) -> str:
     if c.field == "support_force":
         con = info.connector(c.key) if info is not None else None
         on = f" on {con.ports[0]}" if con is not None and con.ports else ""
+        if c.name.endswith(".T") and con is not None and con.transmits_torque:
+            return f"{c.key} torque transmitted (positive in the direction of power flow)"
         what = "torque" if c.name.endswith(".T") else f"force {c.name.rsplit('.F', 1)[-1]}"
         return f"{c.key} {what}{on}"
     if c.name.startswith("loads."):
-        return f"{c.name[len('loads.'):]} load torque"
+        return f"{c.name[len('loads.'):]} load torque on its body (positive along +theta)"
     if c.name == "wind.speed":
         return "wind speed"
     if c.name.endswith(".loaded_elements"):

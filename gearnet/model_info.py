@@ -72,6 +72,7 @@ class ConnectorInfo:
     short: str  # display name in its group
     unit: str = ""  # SI unit of its post-pass channels ("N", "N m")
     schematic: str = "none"  # "mesh", "link" or "none" (SinkHint)
+    transmits_torque: bool = False  # a shaft or coupling: its .T is in the direction of power flow
     life_rating: dict | None = None  # rolling bearings: their `life_rating()` (kind, C, p, X/Y; gearnet.analysis.bearing_life)
 
 
@@ -142,7 +143,7 @@ class ModelInfo:
             group, short = _connector_place(name, con.sink, ports, stage_of)
             rating = con.life_rating() if callable(getattr(con, "life_rating", None)) else None
             connectors.append(ConnectorInfo(name, con.type_name, ports, group, short, con.sink.unit,
-                                            con.sink.schematic, rating))
+                                            con.sink.schematic, con.transmits_torque, rating))
         g = model.graph
         nodes = tuple((str(n), str(d.get("kind", "Body"))) for n, d in g.nodes(data=True))
         edges = tuple((str(a), str(b), str(k), str(d.get("kind", "Connector")))

@@ -32,6 +32,7 @@ class Results:
     mesh_force: np.ndarray | None = None  # (n, meshes), N
     mesh_dte: np.ndarray | None = None  # (n, meshes), dynamic transmission error delta, m
     support_force: dict = field(default_factory=dict)  # name -> (n, k) force on the connector's first body
+    # (a shaft's or coupling's theta column: its torque in the direction of power flow, analysis.power_flow)
     support_dofs: dict = field(default_factory=dict)  # name -> DOF types of those k columns
     channels: dict = field(default_factory=dict)  # other signals by name, each (n,): "loads.rotor_torque", "wind.speed"
     status: str = "ok"  # or the reason the run stopped early

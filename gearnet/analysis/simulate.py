@@ -12,6 +12,7 @@ from ..kernel.rhs import state_derivative
 from ..kernel import dopri
 from ..kernel.rk4 import NOT_FINITE, OK, rk4_chunk
 from ..results import Results
+from . import power_flow
 
 TRANSLATION_LIMIT = 1.0  # m: a gearbox body one metre off its seat has diverged
 ROTATION_LIMIT = 1e4  # rad of deviation from the nominal rotation
@@ -265,6 +266,8 @@ def make_results(cm, times, Y, status, meta) -> Results:
         for name, (values, dofs) in (part.supports or {}).items():
             support[name], support_dofs[name] = values, list(dofs)
         channels.update(part.channels or {})
+    if len(times):  # a shaft's torque in the direction of power flow (an empty probe needs no static solve)
+        support = power_flow.present(cm, support)
     channels.update(load_channels(cm, times, v))
     return Results(time=np.asarray(times), dof_names=list(cm.dof_names), q=q.copy(), v=v.copy(),
                    channels=channels, mesh_names=list(mesh_names), mesh_force=force, mesh_dte=dte,

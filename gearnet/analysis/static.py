@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
+from . import power_flow
 from ..kernel.rhs import forces
 
 RIGID_TOL = 1e-12  # of the largest eigenvalue of M^-1/2 K M^-1/2 (omega^2)
@@ -24,7 +25,8 @@ class StaticResult:
     q: np.ndarray
     dof_names: list
     mesh_force: dict  # mesh name -> N (compression along the line of action)
-    support_force: dict  # bearing/shaft name -> force on its first body, per DOF of the connector
+    support_force: dict  # bearing/shaft name -> force on its first body, per DOF of the connector; a
+    # shaft's (coupling's) torque in the direction of power flow instead (gearnet.analysis.power_flow)
     rigid_acceleration: np.ndarray  # modal accelerations of the rigid-body modes (0 when balanced)
     load_imbalance: float  # |net rigid-body load| / sum of its parts: ~1e-6 is balanced, 1 is a free spin-up
     iterations: int
@@ -170,8 +172,10 @@ def _solve_static(cm, max_iter, tol) -> StaticResult:
         if np.linalg.norm(step * dq) <= tol * max(np.linalg.norm(q), 1e-30) or np.linalg.norm(r) <= 1e-12 * r0:
             break
     loads = static_loads(cm, q)
+    signs = power_flow.remember(cm, loads["support_force"])  # decided here, once per compiled model
     return StaticResult(q=q, dof_names=cm.dof_names, mesh_force=loads["mesh_force"],
-                        support_force=loads["support_force"], rigid_acceleration=rigid_acc,
+                        support_force=power_flow.present(cm, loads["support_force"], signs),
+                        rigid_acceleration=rigid_acc,
                         load_imbalance=imbalance, iterations=it)
 
 

@@ -44,6 +44,7 @@ class CompiledModel:
     groups: dict  # connector type name -> Group of its lowered items (nonlinear types)
     loads: LoweredLoads  # series and laws, for the post-pass channels
     kernel: KernelData
+    transmitting: tuple = ()  # connectors whose theta column is their torque in the direction of power flow
 
     @cached_property
     def meshes(self) -> MeshArrays:
@@ -100,7 +101,8 @@ def lower(spec, layout: Layout, choices: dict) -> CompiledModel:
                   **_unbalance(layout, spec.gravity))
     kernel = kernel_data(n, arrays)
     return CompiledModel(list(layout.dof_names), _lock(M), _lock(K), _lock(C), _lock(G), kernel.f_const,
-                         supports, support_dofs, dict(loads.mean_torque), groups, loads, kernel)
+                         supports, support_dofs, dict(loads.mean_torque), groups, loads, kernel,
+                         tuple(name for name, con in spec.connectors.items() if con.transmits_torque))
 
 
 def _bodies(layout, g):

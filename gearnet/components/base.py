@@ -136,6 +136,9 @@ class Connector(Component):
     grounded: ClassVar[tuple] = (False, False)  # which port may be ground
     port_dofs: ClassVar[tuple] = ()  # DOF types each port body must have (any one of them)
     kernel_block: ClassVar[str | None] = None
+    # passes torque from one body to the next (a shaft): its theta column is presented in the
+    # direction of power flow (gearnet.analysis.power_flow), not as the torque on its first body
+    transmits_torque: ClassVar[bool] = False
     _REQUIRED = ("from_spec", "ports")
 
     @property

@@ -38,6 +38,7 @@ class Shaft(Connector):
     summary = "torsional shaft: spring-damper between the theta of two bodies at one nominal speed"
     schema = SHAFT_PARAMS
     port_dofs = ("theta",)
+    transmits_torque = True  # its .T: the torque transmitted, positive in the direction of power flow
     sink = SinkHint(group="shafts", unit="N m", schematic="link", staged=False)
 
     @classmethod

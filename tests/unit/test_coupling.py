@@ -94,11 +94,14 @@ def test_static_twist_with_free_play():
     st = model.static()
     twist = st.q[0] - st.q[1]
     assert twist == pytest.approx(T / K + b, rel=1e-9)
-    assert st.support_force["coupling"][0] == pytest.approx(-T, rel=1e-9)
+    # the torque transmitted, positive in the direction of power flow (issue 15; was -T, on gearbox_out)
+    assert st.support_force["coupling"][0] == pytest.approx(T, rel=1e-9)
 
 
 def test_post_pass_channels():
-    """The post-pass torque and twist equal the kernel law at each output sample (round-off)."""
+    """The post-pass torque and twist equal the kernel law at each output sample (round-off); the
+    torque is the one transmitted from the driven gearbox side to the generator (positive in the
+    direction of power flow, issue 15: it was the torque on gearbox_out, of the other sign)."""
     b = math.radians(0.05)
     doc = two_inertias(dead_band=f"{b} rad", damping=10.0)
     doc["loads"] = {"drive": {"type": "Torque", "body": "gearbox_out", "value": "3 kN*m"},
@@ -108,7 +111,7 @@ def test_post_pass_channels():
     twist = res.q[:, 0] - res.q[:, 1]
     rate = res.v[:, 0] - res.v[:, 1]
     outside = np.abs(twist) > b
-    expected = np.where(outside, -(K * (twist - b * np.sign(twist)) + 10.0 * rate), 0.0)
+    expected = np.where(outside, K * (twist - b * np.sign(twist)) + 10.0 * rate, 0.0)
     np.testing.assert_allclose(res.support_force["coupling"][:, 0], expected, rtol=1e-12, atol=1e-6)
     np.testing.assert_allclose(res.channels["coupling.twist"], twist, rtol=0, atol=0)
     assert res.support_dofs["coupling"] == ["theta"]

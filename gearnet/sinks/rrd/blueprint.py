@@ -62,7 +62,7 @@ def _overview(s):
     torques = [(name, e) for name, parts in s["supports"].get("shafts", []) for e, kind in parts if kind == "torque"]
     if torques:  # the largest alone: the shafts' torques differ a hundredfold (all in Meshes & bearings)
         name, path = max(torques, key=lambda t: _largest(s, t[1]))
-        side.append(series_view(s, path, f"{name} torque [kN m] (the largest shaft torque)"))
+        side.append(series_view(s, path, f"{name} torque [kN m] (the largest shaft torque; + along the power flow)"))
     bottom = [rrb.TextDocumentView(origin="info", name="Run: frequencies, window, units")]
     key = key_channels(s["channels"])
     if key:
@@ -137,7 +137,7 @@ def _meshes_and_bearings(s):
         if group == "shafts":
             torques = [e for _, parts in items for e, kind in parts if kind == "torque"]
             if torques:
-                supports.append(series_view(s, "supports/shafts", "shaft torques [kN m]", torques))
+                supports.append(series_view(s, "supports/shafts", "shaft torques [kN m] (+ along the power flow)", torques))
             continue
         for name, parts in items:
             for path, kind in parts:

@@ -74,7 +74,7 @@ def log_design_loads(rec, loads, bearings, ldd, n_ref_text: str, time_unit: str 
         path = entity("design", "ldd", shaft)
         rec.log(path, rr.BarChart(values, abscissa=0.5 * (edges[1:] + edges[:-1]), widths=[float(edges[1] - edges[0])],
                                   color=PALETTE[2]), static=True)
-        views.append(rrb.BarChartView(origin=path, name=f"{shaft}: time at torque level [{time_unit}] against [kN m]",
+        views.append(rrb.BarChartView(origin=path, name=f"{shaft}: time at torque level [{time_unit}] against [kN m] (+ along the power flow)",
                                       plot_legend=rrb.PlotLegend(visible=False)))
     if bearings:
         rows = ["# Bearing basic rating life L10 (ISO 281)", "",

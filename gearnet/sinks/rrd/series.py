@@ -4,7 +4,7 @@ timeline (the DOFs need the whole run for their mean motion: gearnet.sinks.rrd.d
     meshes/force/<stage|parallel>/<mesh>     mesh force [kN]
     meshes/dte/<stage|parallel>/<mesh>       dynamic transmission error [um]
     supports/<stage|shafts|bearings>/<c>/force    support forces Fx, Fy, Fz [kN]
-    supports/<stage|shafts|bearings>/<c>/torque   support or shaft torque [kN m]
+    supports/<stage|shafts|bearings>/<c>/torque   support or shaft torque [kN m] (a shaft's: + along the power flow)
     channels/<name>                          results.channels in their display unit
                                              (load torques kN m, wind m/s, ...: style.channel_unit)
 

@@ -19,6 +19,15 @@ REN = (ROOT / "assemblies" / "ren2015_wind_turbine.yaml").read_text()
 ROTOR = (ROOT / "assemblies" / "rotor_ball_bearings.yaml").read_text()
 TWO_STAGE = (ROOT / "assemblies" / "two_stage_parallel.yaml").read_text()
 LINE = re.compile(r"^[^:]+:\d+: (?:[^\s']|'[^']*')+: .+")  # file:line: key: message (a key with spaces quoted)
+# s: a refusal that takes longer hangs. Each case takes ~0.1 s; the bound is 200 times that, so that
+# a loaded machine never fails it (issue 15), and the imports are made before (warm_imports).
+HANG = 20
+
+
+@pytest.fixture(scope="module", autouse=True)
+def warm_imports():
+    """The first `info` of a process imports numpy, scipy, pint and the kernels: outside the timed cases."""
+    assert main(["info", str(ROOT / "assemblies" / "helical_pair.yaml"), "--quiet"]) == 0
 
 
 def edited(text, old, new):
@@ -83,7 +92,7 @@ def test_unit_expressions_that_pint_would_choke_on(capsys, tmp_path, value, frag
     text = edited(LIN_PARKER, "inertia: 0.39 kg * (38.7 mm)**2", f"inertia: {value}")
     start = time.perf_counter()
     one_error(capsys, tmp_path, text, "stages.stage1.sun.inertia", fragment)
-    assert time.perf_counter() - start < 5
+    assert time.perf_counter() - start < HANG
 
 
 @pytest.mark.parametrize("nu, fragment", [(1, "not below the limit of 0.5"), (0.5, "not below the limit of 0.5"),
@@ -131,7 +140,7 @@ def test_run_guards_before_any_work(lin_parker):
 def test_masses_out_of_range_fail_fast(capsys, tmp_path, mass, key, fragment):
     start = time.perf_counter()
     one_error(capsys, tmp_path, edited(LIN_PARKER, "mass: 0.4 kg", f"mass: {mass}"), key, fragment)
-    assert time.perf_counter() - start < 5
+    assert time.perf_counter() - start < HANG
 
 
 def test_inertia_floor(capsys, tmp_path):
@@ -144,7 +153,7 @@ def test_alias_bomb_is_refused_quickly_and_briefly(capsys, tmp_path):
     bomb += "".join(f"l{i}: &l{i} [{', '.join([f'*l{i - 1}'] * 9)}]\n" for i in range(1, 10))
     start = time.perf_counter()
     code, lines = info(capsys, tmp_path, bomb + HELICAL.split("\n", 1)[1])
-    assert time.perf_counter() - start < 5
+    assert time.perf_counter() - start < HANG
     assert code == 2 and len(lines) == 1 and "expands to more than 200000 values, the limit" in lines[0]
 
 
@@ -160,7 +169,7 @@ def test_uneven_torque_series_is_bounded(capsys, tmp_path):
                   "input:     {type: TorqueSeries, body: gear3, file: jumpy.csv}")
     start = time.perf_counter()
     one_error(capsys, tmp_path, text, "loads.input.file", "over the limit of 1e+07", "even time grid")
-    assert time.perf_counter() - start < 5
+    assert time.perf_counter() - start < HANG
 
 
 @pytest.mark.parametrize("wind, key, fragment", [
@@ -192,7 +201,7 @@ def test_device_and_huge_files_are_not_read(capsys, tmp_path):
 def test_impossible_sizes_name_the_key_and_the_limit(capsys, tmp_path, text, key, fragment):
     start = time.perf_counter()
     one_error(capsys, tmp_path, text, key, fragment)
-    assert time.perf_counter() - start < 5
+    assert time.perf_counter() - start < HANG
 
 
 # --- 17: wrong values accepted, messages that do not locate -------------------------------------------

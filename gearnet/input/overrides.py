@@ -37,6 +37,7 @@ from .yamlio import LocatedList, LocatedMap, explicit_tag, parse_yaml
 
 NAMED_SECTIONS = ("bodies", "stages", "connectors", "loads")  # their second level names a component
 CLI_ORIGIN = "--set"
+MAX_LABEL = 120  # characters of a key as messages show it (a longer one is cut: one readable line)
 
 
 @dataclass(frozen=True)
@@ -53,12 +54,12 @@ class Override:
 
     @property
     def where(self) -> tuple:
-        return self.file, self.line, self.prefix + self.key
+        return self.file, self.line, _cut(self.prefix + self.key, MAX_LABEL)
 
     def label(self, parts) -> str:
         """How errors name the key `parts` (a head of this override's key; the whole key as written)."""
         whole = len(parts) == len(split_key(self.key))
-        return self.prefix + (self.key if whole else ".".join(parts))
+        return _cut(self.prefix + (self.key if whole else ".".join(parts)), MAX_LABEL)
 
     def error(self, message, label=None) -> SpecError:
         return SpecError(message, self.file, self.line, label or self.where[2])
@@ -89,10 +90,11 @@ def parse_override(text: str, origin: str = CLI_ORIGIN) -> Override:
     key = key.strip()
     if not sep or not key:
         raise SpecError("expected KEY=VALUE (e.g. loads.rotor_torque.wind.seed=3)", key=f"{origin} {_cut(text)}")
+    label = _cut(f"{origin} {key}", MAX_LABEL)
     try:
         parsed = parse_value(value)
     except SpecError as exc:
-        raise SpecError(f"cannot read the value {_cut(value)!r} as YAML: {exc.message}", key=f"{origin} {key}") from None
+        raise SpecError(f"cannot read the value {_cut(value)!r} as YAML: {exc.message}", key=label) from None
     return Override(key, parsed, prefix=f"{origin} ")
 
 
@@ -189,7 +191,7 @@ def _check_new_key(node, part, depth, parts, top_keys, o, label):
         if not hint and parts[0] == "connectors" and "." in ".".join(parts[1:3]):
             hint = " (a planetary stage's meshes and bearings are set on the stage: stages.<stage>.sun_mesh, ...)"
         names = ", ".join(map(str, node)) or "none"
-        raise o.error(f"no {kind} {part!r} in the file{hint}; the {parts[0]} are {names}", label)
+        raise o.error(f"no {kind} {_cut(part)!r} in the file{hint}; the {parts[0]} are {names}", label)
 
 
 def _existing_key(node: LocatedMap, part: str):
@@ -205,7 +207,7 @@ def _index(node: LocatedList, part, o, label) -> int:
     try:
         index = int(part)
     except ValueError:
-        raise o.error(f"is a list: expected an item number 0..{len(node) - 1}, got {part!r}", label) from None
+        raise o.error(f"is a list: expected an item number 0..{len(node) - 1}, got {_cut(part)!r}", label) from None
     if not -len(node) <= index < len(node):
         raise o.error(f"no item {index}: the list has {len(node)} items (0..{len(node) - 1})", label)
     return index % len(node)
@@ -220,13 +222,13 @@ def _located(value, o: Override, label):
     if isinstance(value, dict):
         result = LocatedMap(file=o.file, line=o.line, path=label)
         for k, v in value.items():
-            child = f"{label}.{k}"
+            child = _cut(f"{label}.{k}", MAX_LABEL)
             result._set(k, _located(v, o, child), (o.file, o.line, child))
         return result
     if isinstance(value, (list, tuple)):
         result = LocatedList(file=o.file, line=o.line, path=label)
         for i, v in enumerate(value):
-            result._append(_located(v, o, f"{label}[{i}]"), o.line)
+            result._append(_located(v, o, _cut(f"{label}[{i}]", MAX_LABEL)), o.line)
         return result
     return value
 

@@ -103,7 +103,7 @@ def set_keys(draw, source):
     if how == 3:
         return draw(st.sampled_from(["name", "description", "library", "options.gravity", "options.dofs", "run.dt",
                                      "run.t_end", "outputs.channels", "speed.value", "loads", "bodies"]))
-    return draw(st.text(KEY_ALPHABET, min_size=1, max_size=30).filter(lambda k: k.strip(".")))
+    return draw(st.text(KEY_ALPHABET, min_size=1, max_size=300).filter(lambda k: k.strip(".")))
 
 
 def _flow(value) -> str:
@@ -164,7 +164,7 @@ def _located(line: str, key: str, source: Path) -> bool:
     or a place in the assembly or in a library file."""
     m = SET_LINE.match(line)
     if m:
-        label = m.group(1)
+        label = m.group(1).removesuffix("...")  # a long key is cut
         return key.startswith(label) or label.startswith(key) or f"{key}=".startswith(label)
     m = FILE_LINE.match(line)
     return bool(m) and (m.group(1) == str(source) or Path(m.group(1)).parent == ROOT / "library")

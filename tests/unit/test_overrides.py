@@ -191,3 +191,11 @@ def test_a_library_list_names_its_item(tmp_path):
     (err,) = exc.value.errors
     assert (err.file, err.key) == (str(path), "library[1]") and err.line == REN.read_text().count("\n") + 1
     assert "the library folder 'missing' does not exist" in err.message
+
+
+def test_a_long_key_is_cut_in_its_message():
+    for key in ("x" * 700, "connectors.main_shaft." + "x" * 700, "connectors." + "x" * 700 + ".stiffness"):
+        (msg,) = errors_of(f"{key}=3")
+        head = msg.split(": ", 1)[0]
+        assert head.endswith("...") and len(head) <= 120 and key.startswith(head[len("--set "):-3]), msg
+        assert len(msg) < 600

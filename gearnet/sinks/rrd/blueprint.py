@@ -21,6 +21,12 @@ from .design_loads import design_tab
 from .style import TIMELINE, entity, legend_axis
 
 
+def channel_title(name, unit, what="") -> str:
+    """A channel view's title with its unit, and the sign of a load torque."""
+    title = f"{name}{what} [{unit}]" if unit else f"{name}{what}"
+    return title + (" (on its body, + along +theta)" if name.startswith("loads.") else "")
+
+
 def key_channels(channels, most=3):
     """The channels for the overview: wind first, then loads, else the first ones."""
     rank = sorted(range(len(channels)), key=lambda i: (
@@ -66,8 +72,7 @@ def _overview(s):
     bottom = [rrb.TextDocumentView(origin="info", name="Run: frequencies, window, units")]
     key = key_channels(s["channels"])
     if key:
-        bottom.append(rrb.Vertical(*[series_view(s, e, f"{name} [{unit}]" if unit else name)
-                                     for e, name, unit in key]))
+        bottom.append(rrb.Vertical(*[series_view(s, e, channel_title(name, unit)) for e, name, unit in key]))
     side.append(rrb.Horizontal(*bottom))
     return rrb.Horizontal(schematic_view, rrb.Vertical(*side, row_shares=[2, 3, 2, 3][:len(side)]),
                           column_shares=[3, 2], name="Overview")
@@ -93,7 +98,7 @@ def _time_series(s):
     for group, items in s["dofs"].items():
         tabs.append(rrb.Grid(*_dof_views(s, items, mean=True), name=f"{group} mean motion"))
     if s["channels"]:
-        tabs.append(rrb.Grid(*[series_view(s, e, f"{name} [{unit}]" if unit else name) for e, name, unit in s["channels"]],
+        tabs.append(rrb.Grid(*[series_view(s, e, channel_title(name, unit)) for e, name, unit in s["channels"]],
                              name="channels"))
     return rrb.Tabs(*tabs, name="Time series")
 
@@ -111,7 +116,7 @@ def _envelope_series(s):
                 views.append(series_view(s, path, f"{body} {', '.join(dofs)} min/mean/max [{unit}]"))
         tabs.append(rrb.Grid(*views, name=f"{group} DOFs"))
     if s["channels"]:
-        tabs.append(rrb.Grid(*[series_view(s, e, f"{name} min/mean/max [{unit}]" if unit else f"{name} min/mean/max")
+        tabs.append(rrb.Grid(*[series_view(s, e, channel_title(name, unit, " min/mean/max"))
                                for e, name, unit in s["channels"]], name="channels"))
     return rrb.Tabs(*tabs, name="Time series")
 
@@ -142,7 +147,8 @@ def _meshes_and_bearings(s):
         for name, parts in items:
             for path, kind in parts:
                 unit = "kN m" if kind == "torque" else "kN"
-                supports.append(series_view(s, path, f"{name} {'torque' if kind == 'torque' else 'forces'} [{unit}]"))
+                what = "torque" if kind == "torque" else "forces"
+                supports.append(series_view(s, path, f"{name} {what} [{unit}] (on its first body)"))
     tabs = []
     if meshes:
         tabs.append(rrb.Grid(*meshes, name="meshes"))

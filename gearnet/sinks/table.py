@@ -8,8 +8,9 @@ Columns, in this order (names plain; the CSV header adds " [unit]"):
     <dof>                                 m or rad      every DOF ("stage1.sun.x", "gear4.theta")
     <dof>.velocity                        m/s, rad/s    only with velocities=True (and recorded)
     <mesh>.force, then <mesh>.dte         N, m          mesh forces and dynamic transmission errors
-    <connector>.Fx, .Fy, .Fz, .T          N, N m        bearing, shaft and support loads on the first body
-    <channel>                             its unit      loads.<name> (N m), wind.speed (m/s),
+    <connector>.Fx, .Fy, .Fz, .T          N, N m        bearing and support loads on the first body; a
+                                                        shaft's .T in the direction of power flow
+    <channel>                             its unit      loads.<name> (N m, on its body, + along +theta), wind.speed (m/s),
                                                         <bearing>.loaded_elements (1), <coupling>.twist (rad)
 
 Velocities are left out by default: they double the table, and what is read from it (RMS, spectra,

@@ -22,7 +22,9 @@ channels it matches, or with a leading "!" removing them, so that later patterns
 earlier ones: ["*", "!*.velocity"] is everything but the velocities, ["*.force", "!mesh12.*"]
 every mesh force but mesh12's. A list that starts with an exclusion starts from every channel
 (["!*.velocity"] is the same as ["*", "!*.velocity"]). A pattern that matches no channel is a
-KeyError naming it, with the closest name.
+KeyError naming it, with the closest name (gearnet.errors.UnknownChannel). Surrounding whitespace
+is no part of a pattern ("time " is "time", as on the command line); a pattern that is not a
+string, or empty, is gearnet.errors.PatternError.
 """
 from __future__ import annotations
 
@@ -32,6 +34,7 @@ from functools import cached_property
 
 import numpy as np
 
+from .errors import PatternError, UnknownChannel, quoted
 from .model_info import DOF_UNITS
 from .results import Results
 
@@ -74,15 +77,13 @@ def support_channel_name(connector: str, dof: str) -> str:
 def select(names, patterns, *, strict: bool = True) -> list:
     """The `names` the `patterns` select (see the module's doc), in the order of `names`; with
     `strict`, KeyError naming the first pattern that matches no name, with the closest name."""
-    if isinstance(patterns, str):
-        patterns = [patterns]
-    names, patterns = list(names), list(patterns)
+    names, patterns = list(names), clean_patterns(patterns)
     if strict:
         missing = unmatched(names, patterns)
         if missing:
             from .input.suggest import did_you_mean
             p = missing[0]
-            raise KeyError(f"no channel {p!r}{did_you_mean(p.removeprefix(EXCLUDE), names)}")
+            raise UnknownChannel(f"no channel {quoted(p)}{did_you_mean(p.removeprefix(EXCLUDE), names)}")
     chosen = set(names) if patterns and patterns[0].startswith(EXCLUDE) else set()
     for p in patterns:
         if p.startswith(EXCLUDE):
@@ -90,6 +91,29 @@ def select(names, patterns, *, strict: bool = True) -> list:
         else:
             chosen.update(n for n in names if fnmatch.fnmatchcase(n, p))
     return [n for n in names if n in chosen]
+
+
+def clean_patterns(patterns) -> list:
+    """The patterns as a list of strings, surrounding whitespace (also after "!") stripped;
+    PatternError for one that is not a string, or empty."""
+    if isinstance(patterns, str):
+        patterns = [patterns]
+    try:
+        patterns = list(patterns)
+    except TypeError:
+        raise PatternError(f"channel patterns: a list of strings, not {type(patterns).__name__}") from None
+    out = []
+    for p in patterns:
+        if not isinstance(p, str):
+            raise PatternError(f"channel pattern {quoted(repr(p))}: a string (a name or a glob), "
+                               f"not {type(p).__name__}")
+        p = p.strip()
+        if p.startswith(EXCLUDE):
+            p = EXCLUDE + p[len(EXCLUDE):].strip()
+        if p in ("", EXCLUDE):
+            raise PatternError("channel pattern: empty")
+        out.append(p)
+    return out
 
 
 def unmatched(names, patterns) -> list:

@@ -34,3 +34,37 @@ class SpecErrors(Exception):
 
     def __str__(self):
         return "\n".join(str(e) for e in self.errors)
+
+
+class GearnetError(Exception):
+    """A problem with the user's files or arguments, not a bug: the command line reports it on one
+    line with exit code 2 (gearnet.cli)."""
+
+
+class OutputError(GearnetError, OSError):
+    """An output that cannot be written (its folder, its disk), naming the path: the older file at
+    the path is left as it was."""
+
+
+class ResultsFileError(GearnetError, ValueError):
+    """A results file (.npz, .zarr) that gearnet.open cannot read: damaged, or not gearnet's."""
+
+
+class PatternError(GearnetError, ValueError):
+    """A channel pattern that is not a pattern (not a string, empty)."""
+
+
+class UnknownChannel(GearnetError, KeyError):
+    """A channel pattern that matches no channel of the run (a KeyError, as a missing key)."""
+
+    def __str__(self):  # the message, not KeyError's repr of it
+        return str(self.args[0]) if self.args else ""
+
+
+QUOTE_MAX = 80  # characters of user text an error message quotes
+
+
+def quoted(text, limit: int = QUOTE_MAX) -> str:
+    """repr(text), cut to `limit` characters with "..." (a long pattern or path in a message)."""
+    r = repr(text) if isinstance(text, str) else repr(str(text))
+    return r if len(r) <= limit else r[:limit - 4] + "...'"

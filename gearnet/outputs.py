@@ -91,6 +91,9 @@ class SelectedSink(Sink):
     def __init__(self, inner: Sink, selection: "OutputSelection | None"):
         self.inner, self.selection, self.path = inner, selection, inner.path
 
+    def check(self, option=None) -> None:
+        self.inner.check(option)
+
     def open(self, info, meta: dict) -> None:
         meta = dict(meta or {})
         if self.selection is not None:

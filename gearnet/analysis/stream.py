@@ -16,7 +16,7 @@ import numpy as np
 
 from ..kernel.laws import apart_fraction
 from ..results import Results
-from ..sinks.base import Chunks, Sink
+from ..sinks.base import Chunks, Sink, raise_output_error
 from .simulate import make_results
 
 
@@ -91,10 +91,12 @@ def stream_run(cm, info, meta, blocks, sinks, select=None) -> RunSummary:
     started = wallclock.perf_counter()
     tally = ContactTally(cm.kernel.mesh_backlash)
     opened, closed, samples, t_first, t_last, mesh_names = [], [], 0, 0.0, 0.0, []
+    sink = None  # the sink being called: an OSError of its write names its path
     try:
         for sink in sinks:
             sink.open(info, meta)
             opened.append(sink)
+        sink = None
         for times, Y in blocks:
             chunk = make_results(cm, times, Y, "ok", meta)
             chunk.info = info
@@ -108,14 +110,17 @@ def stream_run(cm, info, meta, blocks, sinks, select=None) -> RunSummary:
                 samples += len(times)
             for sink in opened:
                 sink.write(chunk)
+            sink = None
         status = getattr(blocks, "status", "ok")
         summary_meta = dict(meta, mesh_contact=tally.result(mesh_names))
         if getattr(blocks, "stats", None) is not None:  # an error-controlled run: steps, rejected, h min/max
             summary_meta["integrator"] = dict(blocks.stats)
         for sink in opened:
             closed.append(sink.close(status))
-    except BaseException:
-        for sink in opened[len(closed):]:  # a sink that closed keeps its file
-            sink.abort()
+    except BaseException as exc:
+        for other in opened[len(closed):]:  # a sink that closed keeps its file
+            other.abort()
+        if sink is not None:
+            raise_output_error(sink, exc)
         raise
     return RunSummary(status, samples, t_first, t_last, wallclock.perf_counter() - started, summary_meta, closed)

@@ -94,7 +94,7 @@ def main(argv=None) -> int:
             pass
         return code
 
-    from ..errors import SpecError, SpecErrors
+    from ..errors import GearnetError, SpecError, SpecErrors
     from .stages import announce_compiles
     try:
         with announce_compiles(args.console):
@@ -110,6 +110,8 @@ def main(argv=None) -> int:
         return failed(str(exc), EXIT_INPUT)
     except UsageError as exc:
         return failed(f"{prog}: error: {exc}", EXIT_INPUT)
+    except GearnetError as exc:  # an output that cannot be written, a damaged results file: says where
+        return failed(f"{prog}: error: {_one_line(exc)}", EXIT_INPUT)
     except (OSError, ValueError) as exc:
         # A file that cannot be read or written, or a model the analyses reject (unstable, ...).
         where = f"{args.file}: " if getattr(args, "file", None) else ""

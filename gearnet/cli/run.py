@@ -12,11 +12,13 @@ without the run; --no-check-step skips it.
 """
 from __future__ import annotations
 
+import hashlib
 from pathlib import Path
 
 from .common import UsageError, add_set_option, positive  # --set KEY=VALUE (gearnet.input.overrides)
 from . import stages
 from .console import seconds
+from ..errors import OutputError
 from ..outputs import run_channels
 
 METHODS = ("dopri5", "tsit5", "rk4", "DOP853", "Radau", "RK45", "LSODA")
@@ -46,7 +48,8 @@ def add_parser(sub, common):
                         "by 2 pi times the highest mesh frequency (default: run.atol, else rtol * 1e-5)")
     s.add_argument("-o", "--output", default=None, metavar="PATH",
                    help=f"results file, its format by suffix: {', '.join(SUFFIXES)} (.rrd: Rerun recording, "
-                        f"the default <yaml stem>{DEFAULT_SUFFIX} in the current folder; .npz: arrays; "
+                        f"the default <yaml stem>{DEFAULT_SUFFIX} in the current folder, <yaml stem>.set-<hash>"
+                        f"{DEFAULT_SUFFIX} with --set; .npz: arrays; "
                         f".csv, .parquet: one column per channel, with gearnet[export]; .zarr: a chunked store, "
                         f"streamed, which xarray.open_zarr opens, with gearnet[store])")
     check = s.add_mutually_exclusive_group()
@@ -65,10 +68,21 @@ def add_parser(sub, common):
     s.set_defaults(func=run)
 
 
+def default_output(file, overrides=()) -> Path:
+    """The output without -o: <yaml stem>.rrd in the current folder; with --set,
+    <stem>.set-<8 hex digits>.rrd, the digits a hash of the overrides in their order (the same
+    overrides, the same file; other ones never replace it)."""
+    stem = Path(file).stem
+    if overrides:
+        stem += ".set-" + hashlib.sha256("\n".join(overrides).encode()).hexdigest()[:8]
+    return Path.cwd() / (stem + DEFAULT_SUFFIX)
+
+
 def _output_sink(args):
     """The sink of -o, checked (suffix, folder, its libraries) before any work."""
     from ..sinks import sink_for
-    out = Path(args.output) if args.output else Path.cwd() / (Path(args.file).stem + DEFAULT_SUFFIX)
+    out = Path(args.output) if args.output else default_output(args.file, args.set)
+    args.replaces = out.exists()  # said in the summary: an older output is replaced
     options = {}
     if args.velocities:
         if out.suffix.lower() not in TABLE_SUFFIXES:
@@ -78,8 +92,7 @@ def _output_sink(args):
         sink = sink_for(out, **options)
     except (ValueError, ImportError) as exc:  # an unknown suffix; a missing optional dependency
         raise UsageError(f"-o {out}: {exc}") from None
-    if not out.parent.is_dir():
-        raise UsageError(f"-o {out}: folder {out.parent} does not exist")
+    sink.check("-o")  # the folder takes a file (OutputError, exit 2), before any work
     return sink
 
 
@@ -158,7 +171,10 @@ def run(args):
             return 0
         if check is not None and not check.ok:
             con.warn(f"the step is too coarse for this model: {check.summary()}")
-    run, wall = stages.stream(con, m, t_end, dt, output_dt, args.method, [sink], channels, rtol=rtol, atol=atol)
+    try:
+        run, wall = stages.stream(con, m, t_end, dt, output_dt, args.method, [sink], channels, rtol=rtol, atol=atol)
+    except OutputError as exc:  # a write that failed part-way (a full disk): the older file is kept
+        raise OutputError(f"-o {exc}") from exc
     out = run.closed[0]
     simulated = run.simulated
     rtf = simulated / wall if wall > 0 else float("inf")
@@ -178,10 +194,17 @@ def run(args):
         print(f"output samples:   {run.samples} (every {output_dt:g} s)")
         print(f"channels:         {_channels_line(channels)}")
         print(f"status:           {run.status}")
-        print(f"saved:            {out}")
+        if args.set:
+            print(f"overrides:        {_one_line(' '.join(args.set))}")
+        print(f"saved:            {out}" + (" (replaced the older file)" if getattr(args, "replaces", False) else ""))
     if run.status != "ok":
         con.line(f"gearnet run: {run.status}; the results up to then are saved in {out}")
     return 0 if run.status == "ok" else 1
+
+
+def _one_line(text, limit=200) -> str:
+    text = " ".join(str(text).split())
+    return text if len(text) <= limit else text[:limit - 3] + "..."
 
 
 def _channels_line(patterns) -> str:

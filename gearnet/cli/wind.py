@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from ..files import check_target, output_error
 from .common import UsageError, positive, si
 
 
@@ -33,8 +34,7 @@ def run(args):
     if dt > duration:
         raise UsageError(f"--dt ({dt:g} s) must not exceed --duration ({duration:g} s)")
     out = Path(args.output)
-    if not out.parent.is_dir():
-        raise UsageError(f"-o {out}: folder {out.parent} does not exist")
+    check_target(out, "-o")  # the folder takes a file (OutputError, exit 2), before any work
     try:
         from ..physics import wind
     except ImportError as exc:
@@ -45,7 +45,10 @@ def run(args):
         t, v = wind.generate_wind(mean, duration, dt, turbulence_class=args.turbulence_class, intensity=intensity,
                                   hub_height=hub, order=args.order, seed=args.seed)
     from ..input.series import write_wind_csv
-    write_wind_csv(out, t, v)
+    try:
+        write_wind_csv(out, t, v)
+    except OSError as exc:  # a full disk: one line naming the option and path
+        raise output_error(out, exc, "-o") from exc
     if con.quiet:
         return 0
     import numpy as np

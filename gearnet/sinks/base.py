@@ -14,6 +14,10 @@ is at its path from `open()` on with `complete: false`, so that a killed run lea
 wrote; it keeps an older file at the path aside until close, and `abort()` puts that back.
 
 A sink class registers itself for its file suffix when it is defined (`suffix = ".rrd"`).
+
+`check(option)` refuses, before any work, a target that cannot be written (gearnet.files.check_target);
+an OSError of a sink's write (a full disk) reaches the caller as gearnet.errors.OutputError, one
+line naming the path (`raise_output_error`), after the sink was aborted.
 """
 from __future__ import annotations
 
@@ -24,7 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..files import temporary_path
+from ..files import check_target, output_error, temporary_path
 from ..results import Results
 
 REGISTRY: dict = {}  # suffix (".rrd") -> Sink subclass
@@ -34,6 +38,7 @@ class Sink(ABC):
     """Write one run to one file: open, write chunks, close (or abort)."""
 
     suffix: str | None = None  # file suffix the class registers for, lower case with the dot
+    store = False  # the output is a directory store (.zarr), not a file
 
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)
@@ -69,6 +74,10 @@ class Sink(ABC):
         if exc_type is not None:
             self.abort()
         return False
+
+    def check(self, option=None) -> None:
+        """OutputError (naming `option`, "-o", and the path) unless the target can be written."""
+        check_target(self.path, option, store=self.store)
 
     def temporary(self) -> Path:
         """A fresh temporary path beside `path` (gearnet.files), for a sink that streams into it."""
@@ -174,11 +183,21 @@ def channel_signature(r: Results) -> tuple:
 
 
 def write_all(sink: Sink, results: Results) -> Path:
-    """Whole Results through one sink: open, write, close; abort on any failure."""
+    """Whole Results through one sink: open, write, close; abort on any failure (an OSError
+    raised as OutputError naming the path)."""
     try:
         sink.open(results.info, results.meta)
         sink.write(results)
         return sink.close(results.status)
-    except BaseException:
+    except BaseException as exc:
         sink.abort()
+        raise_output_error(sink, exc)
         raise
+
+
+def raise_output_error(sink, exc: BaseException) -> None:
+    """Raise OutputError naming the sink's path for an OSError that is not one yet; else return."""
+    if isinstance(exc, OSError) and getattr(sink, "path", None) is not None:
+        err = output_error(sink.path, exc)
+        if err is not exc:
+            raise err from exc

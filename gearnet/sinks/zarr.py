@@ -34,7 +34,9 @@ reach the operating system, not the disk (no fsync): a power loss can lose more.
 The path, unlike other sinks' (written whole at close): at open the store's skeleton is made in
 a temporary directory beside the path (gearnet.files) and moved there; an older file or store at
 the path is first renamed aside, to a temporary name of this process, and removed at close.
-`abort()` (an exception in the run, Ctrl-C) removes the new store and puts the older one back.
+`abort()` (an exception in the run, Ctrl-C, a full disk) renames the new store aside, puts the
+older one back, then removes the new one (renames need no space: the older store is back whatever
+the disk holds; a new store that cannot be removed stays as a temporary, removed by the next write).
 After a kill, the older store stays aside as a temporary until the next write to the path
 removes it (it can be renamed back by hand until then); a kill between the two renames of open
 leaves no store at the path and both temporaries beside it. Opening a path that an unfinished
@@ -61,11 +63,11 @@ except ImportError as exc:  # the optional extra
     raise ImportError(f"install gearnet[store] for .zarr output ({exc})") from None
 
 from .. import __version__
+from ..errors import OutputError
 from ..files import remove_path, running, temporary_path
-from ..model_info import ModelInfo
 from ..results import Results
 from .base import Sink, check_shapes
-from ..channels import TIME, Layout, long_name, select
+from ..channels import TIME, Layout, long_name
 
 FORMAT = 3
 DIMENSION = TIME
@@ -76,6 +78,7 @@ MIN_CHUNK, MAX_CHUNK = 256, 2**20  # samples per chunk (and block)
 
 class ZarrSink(Sink):
     suffix = ".zarr"
+    store = True
 
     def __init__(self, path, block_bytes: int = BLOCK_BYTES, flush_seconds: float = FLUSH_SECONDS, **options):
         super().__init__(path, **options)
@@ -84,6 +87,13 @@ class ZarrSink(Sink):
         self.older = None  # where an older file or store at the path waits for close
 
     # --- the contract -----------------------------------------------------------------------
+    def check(self, option=None) -> None:
+        super().check(option)
+        try:
+            _refuse_a_live_writer(self.path)
+        except ValueError as exc:
+            raise OutputError(f"{option} {exc}" if option else str(exc)) from None
+
     def open(self, info, meta: dict) -> None:
         self.info, self.meta = info, dict(meta or {})
         self.only = self.meta.get("channels")  # the run's selected outputs (gearnet.outputs); None: all
@@ -152,9 +162,16 @@ class ZarrSink(Sink):
         if self.group is None and self.older is None:
             return
         self.group = None
-        if self.path.exists():
-            remove_path(self.path)
+        failed = None
+        if self.path.exists() or self.path.is_symlink():
+            failed = temporary_path(self.path)
+            os.replace(self.path, failed)  # a rename: the path is free for the older store at once
         self._put_older_back()
+        if failed is not None:
+            try:
+                remove_path(failed)
+            except OSError:
+                pass  # a temporary of this process: the next write to the path removes it
 
     # --- inside -----------------------------------------------------------------------------
     def _root_attributes(self) -> dict:
@@ -174,8 +191,9 @@ class ZarrSink(Sink):
         self.buffer = np.empty((len(channels), samples))
 
         async def create():
-            return await asyncio.gather(*(self.group.create_array(
+            return await _all(*(self.group.create_array(
                 c.name, shape=(0,), dtype="float64", chunks=(samples,), fill_value=np.nan,
+                config={"write_empty_chunks": True},  # every chunk a file: a missing one is a damaged store
                 dimension_names=[DIMENSION], attributes={"units": c.unit, "long_name": long_name(c, self.info)})
                 for c in channels))
 
@@ -192,8 +210,8 @@ class ZarrSink(Sink):
         stop, region = self.base + self.filled, slice(self.base, self.base + self.filled)
 
         async def store():
-            await asyncio.gather(*(a.resize((stop,)) for a in self.arrays))
-            await asyncio.gather(*(a.setitem(region, self.buffer[i, :self.filled]) for i, a in enumerate(self.arrays)))
+            await _all(*(a.resize((stop,)) for a in self.arrays))
+            await _all(*(a.setitem(region, self.buffer[i, :self.filled]) for i, a in enumerate(self.arrays)))
 
         _run(store())
         self._consolidate()
@@ -227,6 +245,16 @@ def _run(coroutine):
             _loop = asyncio.new_event_loop()
             threading.Thread(target=_loop.run_forever, name="gearnet-zarr", daemon=True).start()
     return asyncio.run_coroutine_threadsafe(coroutine, _loop).result()
+
+
+async def _all(*awaitables) -> list:
+    """asyncio.gather that lets every write end before it raises the first failure (a full disk):
+    no write of the store is still running when abort() moves it."""
+    done = await asyncio.gather(*awaitables, return_exceptions=True)
+    for d in done:
+        if isinstance(d, BaseException):
+            raise d
+    return done
 
 
 def _readers(channels) -> list:
@@ -265,30 +293,5 @@ def _refuse_a_live_writer(path: Path) -> None:
         raise ValueError(f"{path} is being written by process {pid}; stop it or write to another path")
 
 
-# --- reading ---------------------------------------------------------------------------------
-
-def read_store(path, channels=None) -> Results:
-    """A store's samples as Results, only the `channels` asked for (names or glob patterns, None:
-    all) read from disk; an incomplete store gives what it holds. meta["complete"] says which."""
-    path = Path(path)
-    if not (path / "zarr.json").is_file():
-        raise FileNotFoundError(f"{path}: not a Zarr store")
-    group = zarr.open_group(LocalStore(path, read_only=True), mode="r")
-    attrs = group.attrs.asdict()
-    meta = json.loads(attrs.get("meta") or "{}")
-    meta["complete"] = bool(attrs.get("complete", False))
-    status = str(attrs.get("status", ""))
-    if not meta["complete"]:
-        status = f"incomplete (the run was killed or is still running; its status was {status!r})"
-    info = ModelInfo.from_dict(json.loads(attrs["model_info"])) if attrs.get("model_info") else None
-    if "layout" not in attrs:  # killed before its first samples
-        return Results(time=np.empty(0), dof_names=[], q=np.empty((0, 0)), v=np.empty((0, 0)),
-                       status=status, meta=meta, info=info)
-    layout = Layout.from_dict(json.loads(attrs["layout"]))
-    written = json.loads(attrs["channels"]) if attrs.get("channels") else layout.names  # a run's outputs
-    keep = set(written) if channels is None else {*select(written, channels), TIME}
-    chosen = [c for c in layout.channels if c.name in keep]
-    arrays = {c.name: group[c.name] for c in chosen}
-    n = min(a.shape[0] for a in arrays.values())  # equal but for a store written by another tool
-    series = {name: a[:n] for name, a in arrays.items()}
-    return layout.assemble(series, status=status, meta=meta, info=info)
+# --- reading: gearnet.sinks.zarr_read --------------------------------------------------------
+from .zarr_read import read_store  # noqa: E402,F401 - gearnet.open's reader of these stores

@@ -33,6 +33,7 @@ then replayed into the long run's accumulators. The sink never reads chunk.v.
 from __future__ import annotations
 
 import math
+import os
 import uuid
 from pathlib import Path
 
@@ -53,6 +54,8 @@ from .schematic import log_schematic
 from .series import SeriesWriter
 from .spectra import log_spectra
 from .style import APPLICATION_ID, markdown
+
+PROBE_BYTES = 2**16  # written after a failed flush to learn why rerun's file writer stopped
 
 
 def write_recording(results, path, spectra_skip=None, schematic_scale=None) -> Path:
@@ -97,7 +100,10 @@ class RrdSink(Sink):
         self.tmp = self.temporary()
         self.rec = rr.RecordingStream(APPLICATION_ID, recording_id=f"{info.name}-{uuid.uuid4()}")
         try:
-            self.rec.save(self.tmp)
+            try:
+                self.rec.save(self.tmp)
+            except RuntimeError as exc:  # rerun's "Failed to create file: ..."
+                raise self._file_error(exc) from exc
             self.rec.send_recording_name(info.name)
         except BaseException:
             self.abort()
@@ -172,8 +178,11 @@ class RrdSink(Sink):
             log_graph(rec, self.info)
             log_info(rec, ctx, sch, summary, status)
             rec.send_blueprint(blueprint(sections))
-            rec.flush()
-            rec.disconnect()
+            try:
+                rec.flush()
+                rec.disconnect()
+            except RuntimeError as exc:  # "File-writer thread shut down prematurely": its cause
+                raise self._file_error(exc) from exc
             self.rec = None
         path = self.commit(finish)
         self.chunks, self.long = Chunks(), None
@@ -188,10 +197,29 @@ class RrdSink(Sink):
         window = f"over {fatigue.t_start:.6g} - {fatigue.t_end:.6g} s, at {fatigue.n_ref:.4g} cycles ({fatigue.n_ref_rule})"
         return log_design_loads(rec, *run_tables(fatigue, lives), window)
 
+    def _file_error(self, exc: RuntimeError) -> OSError:
+        """The OSError behind a failure of rerun's file writer, which says only that it stopped:
+        found by writing to the temporary file as it did (ENOSPC, EFBIG, ...)."""
+        try:
+            with open(self.tmp, "ab") as f:
+                f.write(bytes(PROBE_BYTES))
+                f.flush()
+                os.fsync(f.fileno())
+        except OSError as cause:
+            return cause
+        return OSError(f"the Rerun file writer failed ({' '.join(str(exc).split())[:200]})")
+
     def abort(self) -> None:
         rec, self.rec = self.rec, None
         self.long = None
-        self.discard(lambda: rec is not None and rec.disconnect())
+
+        def release():
+            if rec is not None:
+                try:
+                    rec.disconnect()
+                except RuntimeError:  # its file writer had failed: the temporary goes anyway
+                    pass
+        self.discard(release)
 
 
 def log_info(rec, ctx, schematic, long=None, status=None):

@@ -97,10 +97,13 @@ class Sink(ABC):
 
     def discard(self, release) -> None:
         """Abort a sink that streams into `self.tmp`: release() closes its stream (if open), and the
-        temporary is removed whatever happens."""
+        temporary is removed whatever happens. An OSError of the close (the flush of a file on a
+        full disk) is dropped: the data go with the temporary, and the caller raises its own error."""
         tmp, self.tmp = self.tmp, None
         try:
             release()
+        except OSError:
+            pass
         finally:
             if tmp is not None:
                 Path(tmp).unlink(missing_ok=True)

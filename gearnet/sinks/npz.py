@@ -84,7 +84,10 @@ class SampleFile:
         self.path.unlink()  # the disk holds each sample array twice only while it is copied
 
     def close(self) -> None:
-        self.file.close()
+        try:
+            self.file.close()
+        except OSError:  # its flush on a full disk: the folder is removed next (NpzSink.abort)
+            pass
 
 
 class NpzSink(Sink):

@@ -67,3 +67,26 @@ def test_wrong_keys_are_reported_like_yaml_errors(capsys):
                                 "--set loads.rotor_torque.wind.mean: '9 kg' is a mass, expected speed (m/s)"]
     code, out, err = run_cli(capsys, "info", REN, "--set", "bodies.gaer1.mass=1 kg")
     assert code == 2 and err.startswith("--set bodies.gaer1: no body 'gaer1' in the file (did you mean 'gear1'?)")
+
+
+def test_a_run_with_set_names_its_default_output_after_the_overrides(tmp_path, monkeypatch, capsys):
+    """Without -o, a run with --set writes <stem>.set-<hash>.rrd, says which overrides it holds, and
+    never replaces the run of the file as it is (<stem>.rrd) or of other overrides."""
+    import hashlib
+    monkeypatch.chdir(tmp_path)
+    model = ROOT / "assemblies" / "helical_pair.yaml"
+    common = ["--t-end", "0.001", "--output-dt", "1e-4"]
+    assert run_cli(capsys, "run", model, *common)[0] == 0
+    plain = (tmp_path / "helical_pair.rrd").read_bytes()
+    one = ["loads.input.value=40 kN*m"]
+    code, out, err = run_cli(capsys, "run", model, *common, *sets(*one))
+    assert code == 0, err
+    named = tmp_path / f"helical_pair.set-{hashlib.sha256(one[0].encode()).hexdigest()[:8]}.rrd"
+    assert named.is_file() and (tmp_path / "helical_pair.rrd").read_bytes() == plain
+    assert "overrides:        loads.input.value=40 kN*m" in out
+    assert f"saved:            {named}\n" in out
+    code, out, err = run_cli(capsys, "run", model, *common, *sets(*one))  # the same overrides: the same file
+    assert code == 0 and f"saved:            {named} (replaced the older file)" in out, err
+    code, out, err = run_cli(capsys, "run", model, *common, *sets("loads.input.value=30 kN*m"))
+    assert code == 0, err
+    assert len(list(tmp_path.glob("helical_pair.set-*.rrd"))) == 2

@@ -98,6 +98,8 @@ def clean_patterns(patterns) -> list:
     PatternError for one that is not a string, or empty."""
     if isinstance(patterns, str):
         patterns = [patterns]
+    if isinstance(patterns, (bytes, bytearray)):
+        raise PatternError(f"channel patterns: a list of strings, not {type(patterns).__name__}")
     try:
         patterns = list(patterns)
     except TypeError:
@@ -105,7 +107,7 @@ def clean_patterns(patterns) -> list:
     out = []
     for p in patterns:
         if not isinstance(p, str):
-            raise PatternError(f"channel pattern {quoted(repr(p))}: a string (a name or a glob), "
+            raise PatternError(f"channel pattern {quoted(p)}: a string (a name or a glob), "
                                f"not {type(p).__name__}")
         p = p.strip()
         if p.startswith(EXCLUDE):

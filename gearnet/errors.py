@@ -64,7 +64,7 @@ class UnknownChannel(GearnetError, KeyError):
 QUOTE_MAX = 80  # characters of user text an error message quotes
 
 
-def quoted(text, limit: int = QUOTE_MAX) -> str:
-    """repr(text), cut to `limit` characters with "..." (a long pattern or path in a message)."""
-    r = repr(text) if isinstance(text, str) else repr(str(text))
-    return r if len(r) <= limit else r[:limit - 4] + "...'"
+def quoted(value, limit: int = QUOTE_MAX) -> str:
+    """repr(value), cut to `limit` characters with "..." (a long pattern or value in a message)."""
+    r = repr(value)
+    return r if len(r) <= limit else r[:limit - 4] + "..." + r[-1]

@@ -5,6 +5,7 @@ file and what is wrong, never read as results (no NaN times, no string for a fla
 from __future__ import annotations
 
 import json
+import math
 
 import numpy as np
 
@@ -47,18 +48,25 @@ def model_info(path, text):
     from .model_info import ModelInfo
     data = json_object(path, "info", text)
     try:
-        return ModelInfo.from_dict(data)
+        info = ModelInfo.from_dict(data)
     except GearnetError:
         raise
     except Exception as exc:  # noqa: BLE001 - any field missing or of the wrong type
         raise bad(path, "metadata 'info' is not a gearnet model description", exc) from None
+    if not (isinstance(info.name, str) and isinstance(info.file, str)
+            and all(isinstance(d.name, str) and isinstance(d.unit, str) for d in info.dofs)):
+        raise bad(path, "metadata 'info': a name, file or DOF that is not a string")
+    hz = [*info.natural_frequencies, *info.characteristic_frequencies.values()]
+    if not all(math.isfinite(f) and f >= 0 for f in hz):
+        raise bad(path, "metadata 'info': a frequency that is negative, NaN or infinite")
+    return info
 
 
 def flag(path, key: str, value) -> bool:
     """A true/false metadata value, refused when it is anything else (the string "false")."""
     if isinstance(value, (bool, np.bool_)):
         return bool(value)
-    raise bad(path, f"metadata {key!r} is {quoted(repr(value))}, not true or false")
+    raise bad(path, f"metadata {key!r} is {quoted(value)}, not true or false")
 
 
 def text(path, key: str, value) -> str:

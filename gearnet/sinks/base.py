@@ -15,7 +15,8 @@ wrote; it keeps an older file at the path aside until close, and `abort()` puts 
 
 A sink class registers itself for its file suffix when it is defined (`suffix = ".rrd"`).
 
-`check(option)` refuses, before any work, a target that cannot be written (gearnet.files.check_target);
+`check(option)` refuses a target that cannot be written (gearnet.files.check_target): the command
+line calls it before any work, and every sink's open() again;
 an OSError of a sink's write (a full disk) reaches the caller as gearnet.errors.OutputError, one
 line naming the path (`raise_output_error`), after the sink was aborted.
 """

@@ -27,6 +27,7 @@ class CsvSink(Sink):
         self.names = None
 
     def open(self, info, meta: dict) -> None:
+        self.check()  # the folder takes a file; no folder at the path
         self.only = (meta or {}).get("channels")  # the run's selected outputs (gearnet.outputs)
         self.tmp = self.temporary()
         self.file = open(self.tmp, "w", newline="", encoding="utf-8")

@@ -99,6 +99,7 @@ class NpzSink(Sink):
         self.entries = None
 
     def open(self, info, meta: dict) -> None:
+        self.check()  # the folder takes a file; no folder at the path
         self.info, self.meta = info, dict(meta or {})
         self.entries = None  # .npz key -> SampleFile or small array, in the file's order
         self.signature = None

@@ -30,6 +30,7 @@ class ParquetSink(Sink):
         self.writer = self.tmp = self.schema = None
 
     def open(self, info, meta: dict) -> None:
+        self.check()  # the folder takes a file; no folder at the path
         self.info, self.meta = info, dict(meta or {})
         self.only = self.meta.get("channels")  # the run's selected outputs (gearnet.outputs)
         self.tmp = self.temporary()

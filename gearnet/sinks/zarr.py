@@ -7,7 +7,9 @@
 Layout (Zarr format 3): one 1-D float64 array per channel of the run's catalogue, gearnet.channels
 (`time`, `<dof>`, `<dof>.velocity` when recorded, `<mesh>.force`, `<mesh>.dte`, `<connector>.Fx`,
 `.T`, `loads.<name>`, `wind.speed`, ...), each with `dimension_names: ["time"]` and the attributes `units` (SI) and
-`long_name`, compressed by zarr's default codec (zstd) in chunks of one block (below). The root's
+`long_name`, compressed by zstd (zarr's default codec) with zstd's checksum, so that a damaged chunk
+is an error and not other numbers, in chunks of one block (below), every chunk written (also one
+all NaN), so that a missing chunk file is a damaged store (gearnet.sinks.zarr_read). The root's
 attributes: `complete` (false until close), `status` ("running", then the run's status: "ok" or
 why it stopped), `model_info` (the ModelInfo as JSON), `meta` (the run's metadata as JSON),
 `layout` (the channels as JSON) and `chunk_samples` (both written with the first samples),
@@ -56,8 +58,8 @@ from pathlib import Path
 import numpy as np
 
 try:
-    import zarr
     import zarr.api.asynchronous as zarr_async
+    from zarr.codecs import ZstdCodec
     from zarr.storage import LocalStore
 except ImportError as exc:  # the optional extra
     raise ImportError(f"install gearnet[store] for .zarr output ({exc})") from None
@@ -100,6 +102,7 @@ class ZarrSink(Sink):
         self.layout, self.arrays, self.buffer, self.same_layout = None, [], None, None
         self.base = self.filled = self.stored = 0  # buffer start, samples in it, of them in the store
         self.last_store = clock.monotonic()
+        Sink.check(self)  # the folder takes a store; the path is no folder of something else
         _refuse_a_live_writer(self.path)
         building = self.temporary()  # removes the temporaries of dead writers first
         _run(zarr_async.open_group(LocalStore(building), mode="w-", zarr_format=FORMAT,
@@ -194,6 +197,7 @@ class ZarrSink(Sink):
             return await _all(*(self.group.create_array(
                 c.name, shape=(0,), dtype="float64", chunks=(samples,), fill_value=np.nan,
                 config={"write_empty_chunks": True},  # every chunk a file: a missing one is a damaged store
+                compressors=[ZstdCodec(level=0, checksum=True)],  # zarr's default, with a checksum: a bad chunk is an error
                 dimension_names=[DIMENSION], attributes={"units": c.unit, "long_name": long_name(c, self.info)})
                 for c in channels))
 

@@ -48,7 +48,7 @@ def _read(path: Path, channels) -> Results:
         return Results(time=np.empty(0), dof_names=[], q=np.empty((0, 0)), v=np.empty((0, 0)),
                        status=status, meta=meta, info=info)
     try:
-        layout = Layout.from_dict(check.json_object(path, "layout", attrs["layout"]))
+        layout = Layout.from_dict(_layout_dict(path, check.json_object(path, "layout", attrs["layout"])))
         layout.channels  # noqa: B018 - ValueError when two channels would share a name
     except GearnetError:
         raise
@@ -77,6 +77,21 @@ def _read(path: Path, channels) -> Results:
     series = {name: a[:n] for name, a in arrays.items()}
     series[TIME] = check.times(path, series[TIME])
     return layout.assemble(series, status=status, meta=meta, info=info)
+
+
+def _layout_dict(path: Path, d: dict) -> dict:
+    """The layout's JSON object, its lists of names checked (Layout.from_dict takes any iterable)."""
+    for key in ("dof_names", "dof_units", "mesh_names", "channel_names"):
+        if key in d or key in ("dof_names", "dof_units"):
+            check.names(path, f"layout.{key}", d.get(key))
+    if len(d["dof_units"]) != len(d["dof_names"]):
+        raise check.bad(path, "metadata 'layout': dof_units and dof_names differ in length")
+    supports = d.get("support_dofs", {})
+    if not isinstance(supports, dict):
+        raise check.bad(path, "metadata 'layout': support_dofs is not an object")
+    for name, dofs in supports.items():
+        check.names(path, f"layout.support_dofs.{name}", dofs)
+    return d
 
 
 def _check_chunks(path: Path, name: str, a, n: int) -> None:

@@ -77,6 +77,6 @@ def test_the_library_raises_one_line_output_errors(tmp_path):
     from gearnet.results import Results
     import numpy as np
     r = Results(time=np.arange(3.0), dof_names=["a.x"], q=np.zeros((3, 1)), v=None)
-    with pytest.raises(OutputError, match=r"^.*missing.*No such file or directory$") as e:
+    with pytest.raises(OutputError, match=r"^.*missing/x.npz: folder .*missing does not exist$") as e:
         write_results(r, tmp_path / "missing" / "x.npz")
     assert "\n" not in str(e.value) and "Errno" not in str(e.value)

@@ -92,6 +92,7 @@ class RrdSink(Sink):
         self.long = None
 
     def open(self, info, meta: dict) -> None:
+        self.check()  # the folder takes a file; no folder at the path
         if info is None:
             raise ValueError("write_recording: the results carry no model metadata (results.info); "
                              "use Results from Model.simulate, or an .npz saved with them")

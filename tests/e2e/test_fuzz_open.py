@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import json
 import os
+from dataclasses import replace
 import resource
 import shutil
 import signal
@@ -38,7 +39,6 @@ from hypothesis import HealthCheck, given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 import gearnet  # noqa: E402
-from gearnet.channels import Layout  # noqa: E402
 from gearnet.errors import GearnetError, OutputError  # noqa: E402
 from gearnet.sinks import SUFFIXES, write_results  # noqa: E402
 from gearnet.sinks.base import write_all  # noqa: E402
@@ -56,6 +56,8 @@ ATTRIBUTES = {"complete": ["false", 1, None, "true", [], 0.0], "status": [5, Non
               "meta": [5, "[]", "{", '"x"', "null", '{"complete": "false"}'],
               "layout": ["[]", "{}", '{"dof_names": 5}', "5", 7], "channels": ["[1]", '["nothing"]', "{}", 3, "[]"],
               "model_info": ["{}", "[", '{"name": 5}', 5]}
+STORE_CHANNELS = ["time", "gear3.x", "gear3.theta", "gear4.x.velocity", "mesh34.force", "mesh34.dte", "bearing3.Fx",
+                  "loads.input"]
 NPZ_META = ['{"complete": "false"}', '{"complete": 0}', "[1, 2]", '"text"', "{", "null"]
 
 
@@ -69,8 +71,9 @@ def run():
 def originals(run, tmp_path_factory):
     folder = tmp_path_factory.mktemp("originals")
     write_results(run, folder / "run.npz")
-    channels = len(Layout.of(run).channels)
-    write_all(ZarrSink(folder / "run.zarr", block_bytes=8 * 256 * channels), run)  # chunks of 256 samples
+    # A store of a few channels, of every kind (fewer files to copy per case), in chunks of 256 samples.
+    kept = replace(run, meta={**run.meta, "channels": STORE_CHANNELS})
+    write_all(ZarrSink(folder / "run.zarr", block_bytes=8 * 256 * len(STORE_CHANNELS)), kept)
     assert len(list((folder / "run.zarr" / "time" / "c").iterdir())) >= 3
     return folder
 

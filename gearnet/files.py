@@ -133,6 +133,15 @@ def check_target(path, option=None, store: bool = False) -> Path:
     the target where a file goes. `store`: the target is a directory store (.zarr), which may
     replace an older store or file but not a folder of something else."""
     path = Path(path)
+    try:
+        return _check_target(path, option, store)
+    except OutputError:
+        raise
+    except OSError as exc:  # a stat that fails: a name too long, a loop of links, ...
+        raise output_error(path, exc, option) from None
+
+
+def _check_target(path: Path, option, store: bool) -> Path:
     where = f"{option} {shown(path)}" if option else shown(path)
     folder = path.parent
     if not folder.exists():

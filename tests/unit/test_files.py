@@ -49,3 +49,34 @@ def test_stale_temporary_directories_are_removed(tmp_path):
     (stale / "zarr.json").write_text("{}")
     assert remove_stale_temporaries(tmp_path / "run.zarr") == [stale]
     assert list(tmp_path.iterdir()) == []
+
+
+def test_check_target_refuses_what_cannot_be_written_and_leaves_nothing(tmp_path):
+    from gearnet.errors import OutputError
+    from gearnet.files import check_target
+    (tmp_path / "a_file").write_text("x")
+    (tmp_path / "a_folder").mkdir()
+    (tmp_path / "store.zarr").mkdir()
+    (tmp_path / "store.zarr" / "zarr.json").write_text("{}")
+    (tmp_path / "other.zarr").mkdir()
+    (tmp_path / "other.zarr" / "notes.txt").write_text("mine")
+    for target, store, says in [(tmp_path / "no" / "x.npz", False, "folder .* does not exist"),
+                                (tmp_path / "a_file" / "x.npz", False, ".*a_file is not a folder"),
+                                (tmp_path / "a_folder", False, "is a folder; name a file"),
+                                (tmp_path / "other.zarr", True, "is a folder but not a Zarr store; not replacing it"),
+                                (tmp_path / ("n" * 300 + ".npz"), False, "File name too long")]:
+        with pytest.raises(OutputError, match=f"^-o .*: {says}$"):
+            check_target(target, "-o", store=store)
+    assert check_target(tmp_path / "store.zarr", "-o", store=True) == tmp_path / "store.zarr"  # an older store
+    assert check_target(tmp_path / "a_file", "-o") == tmp_path / "a_file"  # an older file
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a_file", "a_folder", "other.zarr", "store.zarr"]
+
+
+def test_output_error_is_the_os_words_on_one_line():
+    from gearnet.files import PATH_MAX_SHOWN, output_error
+    err = output_error("/data/run.npz", OSError(28, "No space left on device"), "-o")
+    assert str(err) == "-o /data/run.npz: No space left on device" and err.errno == 28
+    pyarrow_like = OSError(28, "Error writing bytes to file. Detail: [errno 28] No space left on device")
+    assert str(output_error("/d/x.parquet", pyarrow_like)) == "/d/x.parquet: No space left on device"
+    long = "/" + "d" * 1000 + "/x.npz"
+    assert len(str(output_error(long, OSError(27, "File too large")))) < PATH_MAX_SHOWN + 40

@@ -92,7 +92,7 @@ class SelectedSink(Sink):
         self.inner, self.selection, self.path = inner, selection, inner.path
 
     def check(self, option=None) -> None:
-        self.inner.check(option)
+        self.inner.check(option or self.option)
 
     def open(self, info, meta: dict) -> None:
         meta = dict(meta or {})

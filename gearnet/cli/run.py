@@ -18,7 +18,6 @@ from pathlib import Path
 from .common import UsageError, add_set_option, positive  # --set KEY=VALUE (gearnet.input.overrides)
 from . import stages
 from .console import seconds
-from ..errors import OutputError
 from ..outputs import run_channels
 
 METHODS = ("dopri5", "tsit5", "rk4", "DOP853", "Radau", "RK45", "LSODA")
@@ -92,7 +91,8 @@ def _output_sink(args):
         sink = sink_for(out, **options)
     except (ValueError, ImportError) as exc:  # an unknown suffix; a missing optional dependency
         raise UsageError(f"-o {out}: {exc}") from None
-    sink.check("-o")  # the folder takes a file (OutputError, exit 2), before any work
+    sink.option = "-o"  # named in its errors: a failed write (a full disk) is "-o PATH: ..." (exit 2)
+    sink.check()  # the folder takes a file (OutputError, exit 2), before any work
     return sink
 
 
@@ -171,10 +171,7 @@ def run(args):
             return 0
         if check is not None and not check.ok:
             con.warn(f"the step is too coarse for this model: {check.summary()}")
-    try:
-        run, wall = stages.stream(con, m, t_end, dt, output_dt, args.method, [sink], channels, rtol=rtol, atol=atol)
-    except OutputError as exc:  # a write that failed part-way (a full disk): the older file is kept
-        raise OutputError(f"-o {exc}") from exc
+    run, wall = stages.stream(con, m, t_end, dt, output_dt, args.method, [sink], channels, rtol=rtol, atol=atol)
     out = run.closed[0]
     simulated = run.simulated
     rtf = simulated / wall if wall > 0 else float("inf")

@@ -40,6 +40,7 @@ class Sink(ABC):
 
     suffix: str | None = None  # file suffix the class registers for, lower case with the dot
     store = False  # the output is a directory store (.zarr), not a file
+    option = None  # the command-line option that names the output ("-o"), for its error messages
 
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)
@@ -77,8 +78,8 @@ class Sink(ABC):
         return False
 
     def check(self, option=None) -> None:
-        """OutputError (naming `option`, "-o", and the path) unless the target can be written."""
-        check_target(self.path, option, store=self.store)
+        """OutputError (naming `option` or self.option, "-o", and the path) unless the target can be written."""
+        check_target(self.path, option or self.option, store=self.store)
 
     def temporary(self) -> Path:
         """A fresh temporary path beside `path` (gearnet.files), for a sink that streams into it."""
@@ -202,6 +203,6 @@ def write_all(sink: Sink, results: Results) -> Path:
 def raise_output_error(sink, exc: BaseException) -> None:
     """Raise OutputError naming the sink's path for an OSError that is not one yet; else return."""
     if isinstance(exc, OSError) and getattr(sink, "path", None) is not None:
-        err = output_error(sink.path, exc)
+        err = output_error(sink.path, exc, getattr(sink, "option", None))
         if err is not exc:
             raise err from exc

@@ -91,6 +91,7 @@ class ZarrSink(Sink):
     # --- the contract -----------------------------------------------------------------------
     def check(self, option=None) -> None:
         super().check(option)
+        option = option or self.option
         try:
             _refuse_a_live_writer(self.path)
         except ValueError as exc:

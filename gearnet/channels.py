@@ -119,8 +119,8 @@ def clean_patterns(patterns) -> list:
 
 
 def unmatched(names, patterns) -> list:
-    """The patterns (exclusions among them) that match none of `names`."""
-    names = list(names)
+    """The patterns (exclusions among them; as clean_patterns gives them) that match none of `names`."""
+    names, patterns = list(names), clean_patterns(patterns)
     return [p for p in patterns if not any(fnmatch.fnmatchcase(n, p.removeprefix(EXCLUDE)) for n in names)]
 
 

@@ -84,7 +84,10 @@ class SampleFile:
         self.path.unlink()  # the disk holds each sample array twice only while it is copied
 
     def close(self) -> None:
-        self.file.close()
+        try:
+            self.file.close()
+        except OSError:  # its flush on a full disk: the folder is removed next (NpzSink.abort)
+            pass
 
 
 class NpzSink(Sink):
@@ -96,6 +99,7 @@ class NpzSink(Sink):
         self.entries = None
 
     def open(self, info, meta: dict) -> None:
+        self.check()  # the folder takes a file; no folder at the path
         self.info, self.meta = info, dict(meta or {})
         self.entries = None  # .npz key -> SampleFile or small array, in the file's order
         self.signature = None

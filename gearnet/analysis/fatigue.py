@@ -95,6 +95,7 @@ from ..channels import select
 from ..sinks.base import Sink
 
 DEFAULT_EXPONENTS = (3.0, 5.0, 8.0, 10.0)
+WOEHLER_RANGE = (1.0, 30.0)  # S-N slopes: welded steel 3 to 5, gears (ISO 6336) and composites to ~15
 EQUIVALENT_FREQUENCY = 1.0  # Hz: the default N_ref is this times the window's duration
 DEFAULT_GATE = 1e-4  # of the running range
 DEFAULT_LDD_BINS = 128
@@ -561,8 +562,9 @@ class FatigueSink(Sink):
         self.path, self.t_from = None, float(t_from)
         self.patterns = None if channels is None else list([channels] if isinstance(channels, str) else channels)
         self.exponents = tuple(float(m) for m in exponents)
-        if not self.exponents or any(not m > 0 for m in self.exponents):
-            raise ValueError(f"FatigueSink: Woehler exponents must be > 0, got {exponents!r}")
+        lo, hi = WOEHLER_RANGE
+        if not self.exponents or any(not lo <= m <= hi for m in self.exponents):
+            raise ValueError(f"FatigueSink: Woehler exponents must be from {lo:g} to {hi:g}, got {exponents!r}")
         if n_ref is not None and not n_ref > 0:
             raise ValueError(f"FatigueSink: n_ref must be > 0 (or None for 1 Hz x duration), got {n_ref!r}")
         self.n_ref, self.gate, self.ldd_bins, self.keep_cycles = n_ref, float(gate), int(ldd_bins), keep_cycles

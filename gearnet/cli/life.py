@@ -7,9 +7,11 @@ and the L10 of each bearing against the design life.
 Exit codes: 0 done; 2 a bad option, or a table without what the lifetime needs (one line)."""
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
-from .common import UsageError, positive
+from ..input.units import shown
+from .common import UsageError, si
 
 
 def add_parser(sub, common):
@@ -37,32 +39,41 @@ def add_parser(sub, common):
 
 def _climate(args):
     from ..physics.wind_climate import WindClimate
-    if args.annual_mean is not None:
-        return WindClimate.rayleigh(positive(args.annual_mean, "velocity", "--annual-mean"))
-    if args.weibull is not None:
-        shape, sep, scale = args.weibull.partition(":")
-        if not sep:
-            raise UsageError(f"--weibull: expected K:C (shape:scale, '2.1:9.5 m/s'), got {args.weibull!r}")
-        return WindClimate.weibull(_number(shape, "--weibull (shape)"), positive(scale.strip() or "nan", "velocity",
-                                                                                "--weibull"))
+    try:
+        if args.annual_mean is not None:
+            option = "--annual-mean"
+            return WindClimate.rayleigh(si(args.annual_mean, "speed", option))
+        if args.weibull is not None:
+            option = "--weibull"
+            shape, sep, scale = args.weibull.partition(":")
+            if not sep or not scale.strip():
+                raise UsageError(f"--weibull: expected K:C (shape:scale, '2.1:9.5 m/s'), got {shown(args.weibull)!r}")
+            return WindClimate.weibull(_number(shape, "--weibull (shape K)"), si(scale.strip(), "speed",
+                                                                                 "--weibull (scale C)"))
+    except ValueError as exc:
+        raise UsageError(f"{option}: {exc}") from None
     return WindClimate.iec_class(args.iec_class or "II")
 
 
-def _number(text, option):
+def _number(text, option, lo=0.0, hi=math.inf, unit="", lo_open=True):
+    """A plain number of an option, within lo..hi (lo excluded with lo_open)."""
     try:
         value = float(text)
     except ValueError:
-        raise UsageError(f"{option}: {text!r} is not a number") from None
-    if not value > 0:
-        raise UsageError(f"{option}: must be positive, got {text!r}")
+        raise UsageError(f"{option}: {shown(text)!r} is not a number") from None
+    if not ((lo < value if lo_open else lo <= value) and value <= hi):
+        low = "positive" if lo == 0 and lo_open else f"{'>' if lo_open else '>='} {lo:g}"
+        high = "" if hi == math.inf else f" and at most {hi:g}{unit}"
+        raise UsageError(f"{option}: must be {low}{high}, got {shown(text)!r}")
     return value
 
 
 def run(args):
-    from ..design.lifetime import DEFAULT_WIND_KEY, lifetime
+    from ..design.lifetime import DEFAULT_WIND_KEY, MAX_YEARS, N_LIFE_RANGE, lifetime
     from ..sweep.deps import MissingDependency
     climate = _climate(args)
-    years, n_life = _number(args.years, "--years"), _number(args.n_life, "--n-life")
+    years = _number(args.years, "--years", 0.0, MAX_YEARS, " years")
+    n_life = _number(args.n_life, "--n-life", *N_LIFE_RANGE, " cycles", lo_open=False)
     for option, value, suffix in (("-o", args.output, ".parquet"), ("--rrd", args.rrd, ".rrd"),
                                   ("--json", args.json, ".json")):
         if value and value != "-" and not value.endswith(suffix):
@@ -76,6 +87,8 @@ def run(args):
         raise UsageError(str(exc)) from None
     except FileNotFoundError as exc:
         raise UsageError(f"{args.table}: {exc}") from None
+    except (OSError, ValueError) as exc:  # not Parquet (pyarrow's ArrowInvalid is a ValueError)
+        raise UsageError(f"{args.table}: not a sweep table ({shown(' '.join(str(exc).split()))})") from None
     try:
         result = lifetime(df, climate, years, args.wind_key or DEFAULT_WIND_KEY, n_life)
     except (KeyError, ValueError) as exc:
@@ -123,17 +136,35 @@ def render(result, units) -> str:
 
 
 def _write(result, units, args) -> list:
+    """The outputs asked for; one that cannot be written is a usage error naming its option."""
+    jobs = [("-o", args.output, _parquet), ("--json", args.json if args.json != "-" else None, _json),
+            ("--rrd", args.rrd, _recording)]
     written = []
-    if args.output:
-        from ..design.life_outputs import write_parquet
-        written.append(write_parquet(result, units, args.output))
-    if args.json and args.json != "-":
-        import json
-        from ..files import atomic_path
-        with atomic_path(Path(args.json)) as tmp:
-            Path(tmp).write_text(json.dumps(result.to_dict(), indent=1))
-        written.append(Path(args.json))
-    if args.rrd:
-        from ..sinks.rrd.design_loads import write_life_recording
-        written.append(write_life_recording(result, units, args.rrd))
+    for option, path, write in jobs:
+        if not path:
+            continue
+        try:
+            written.append(write(result, units, path))
+        except (OSError, RuntimeError) as exc:  # RuntimeError: the Rerun SDK's, for a file it cannot create
+            why = exc.strerror if getattr(exc, "errno", None) and exc.strerror else "the folder does not take the file"
+            raise UsageError(f"{option} {shown(str(path))}: cannot write it ({why})"
+                             f"{'; written: ' + ', '.join(map(str, written)) if written else ''}") from None
     return written
+
+
+def _parquet(result, units, path):
+    from ..design.life_outputs import write_parquet
+    return write_parquet(result, units, path)
+
+
+def _json(result, units, path):
+    import json
+    from ..files import atomic_path
+    with atomic_path(Path(path)) as tmp:
+        Path(tmp).write_text(json.dumps(result.to_dict(), indent=1))
+    return Path(path)
+
+
+def _recording(result, units, path):
+    from ..sinks.rrd.design_loads import write_life_recording
+    return write_life_recording(result, units, path)

@@ -19,7 +19,6 @@ and said so (LifetimeResult.notes).
 """
 from __future__ import annotations
 
-import json
 import math
 from dataclasses import dataclass, field
 
@@ -27,8 +26,11 @@ import numpy as np
 
 from ..physics.wind_climate import WindClimate, life_hours
 from .case_loads import BEARING_FIELDS, N_REF, WINDOW
+from .life_table import MAX_LDD_BINS, LifeTableError, check_table, del_exponent, load_duration
 
 DEFAULT_N_LIFE = 1e7  # cycles the lifetime DELs refer to (a common S-N reference)
+MAX_YEARS = 100.0  # a design life (IEC 61400-1: at least 20 years)
+N_LIFE_RANGE = (1.0, 1e12)  # cycles a lifetime DEL may refer to (1 Hz for 30000 years at most)
 DEFAULT_WIND_KEY = "loads.rotor_torque.wind.mean"
 
 
@@ -60,8 +62,11 @@ def lifetime(df, climate: WindClimate, years: float = 20.0, wind_key: str = DEFA
     if WINDOW not in df.columns:
         raise KeyError("the sweep table holds no design loads (no 'fatigue.window' column): run the sweep with "
                        "this gearnet")
-    if not (years > 0 and n_life > 0):
-        raise ValueError(f"years and n_life must be positive, got {years!r}, {n_life!r}")
+    if not 0 < years <= MAX_YEARS:
+        raise ValueError(f"years must be > 0 and <= {MAX_YEARS:g}, got {years!r}")
+    if not N_LIFE_RANGE[0] <= n_life <= N_LIFE_RANGE[1]:
+        raise ValueError(f"n_life must be from {N_LIFE_RANGE[0]:g} to {N_LIFE_RANGE[1]:g} cycles, got {n_life!r}")
+    check_table(df, wind_key)
     speeds = np.asarray(df[wind_key], dtype=float)
     edges, _ = climate.bin_probabilities(speeds)
     hours_of = life_hours(climate, speeds, years)
@@ -94,28 +99,32 @@ def _loads(df, weights, used, n_life, out):
     by_load = {}
     for col in df.columns:
         if ".DEL_m" in col:
-            load, m = col.rsplit(".DEL_m", 1)
-            by_load.setdefault(load, []).append((float(m), col))
+            by_load.setdefault(col.rsplit(".DEL_m", 1)[0], []).append((del_exponent(col), col))
     for load, cols in by_load.items():
         row = {"load": load}
         for m, col in sorted(cols):
-            values = np.asarray(df[col], dtype=float)
-            damage = np.nansum(weights[used] * n_ref[used] * values[used] ** m)
-            row[f"DEL_m{m:g}"] = float((damage / n_life) ** (1.0 / m))
+            values = np.asarray(df[col], dtype=float)[used]
+            top = float(values.max()) if values.size else 0.0
+            # scaled by the largest DEL: 1e7 N m to the 30th would overflow float64
+            damage = float(np.sum(weights[used] * n_ref[used] * (values / top) ** m)) if top > 0 else 0.0
+            row[f"DEL_m{m:g}"] = top * (damage / n_life) ** (1.0 / m)
         out.loads.append(row)
 
 
 def _load_duration(df, weights, used, out):
     for col in [c for c in df.columns if c.endswith(".LDD")]:
-        cases = [(w, json.loads(text)) for w, text, u in zip(weights, df[col], used) if u and isinstance(text, str)]
+        cases = [(weights[i], ldd) for i in np.flatnonzero(used) for ldd in [load_duration(df, i, col)] if ldd]
         if not cases:
             continue
         width = max(c["bin_width"] for _, c in cases)
         lo = min(math.floor(c["edges"][0] / width) for _, c in cases)
         hi = max(math.ceil(c["edges"][-1] / width) for _, c in cases)
+        if hi - lo > MAX_LDD_BINS:
+            raise LifeTableError(f"column {col!r}: the cases' load durations span {hi - lo:.3g} bins of the coarsest "
+                                 f"width {width:g} N m, over the limit of {MAX_LDD_BINS}")
         hours, revs = np.zeros(hi - lo), np.zeros(hi - lo)
         for w, c in cases:
-            centres = 0.5 * (np.asarray(c["edges"][1:]) + np.asarray(c["edges"][:-1]))
+            centres = 0.5 * (c["edges"][1:] + c["edges"][:-1])
             index = np.floor(centres / width).astype(int) - lo
             np.add.at(hours, index, w * np.asarray(c["time"]) / 3600.0)
             np.add.at(revs, index, w * np.asarray(c["revolutions"]))
@@ -128,7 +137,7 @@ def _bearings(df, weights, used, out):
     for name in names:
         col = {k: np.asarray(df[f"{name}.{k}"], dtype=float) for k in BEARING_FIELDS}
         good = used & np.isfinite(col["P_eq"]) & (col["revolutions"] > 0)
-        if not good.any():
+        if not good.any() or not out.operating_hours > 0:
             continue
         c, p = float(col["C"][good][0]), float(col["p"][good][0])
         revs = weights[good] * col["revolutions"][good]

@@ -21,6 +21,11 @@ import numpy as np
 
 HOURS_PER_YEAR = 8766.0  # 365.25 days
 CLASS_V_AVE = {"I": 10.0, "II": 8.5, "III": 7.5}  # m/s, 0.2 V_ref (IEC 61400-1 ed. 3 table 1)
+# Physical ranges: the windiest sites on record have annual means near 20 m/s; measured Weibull
+# shapes of 10-minute means lie between about 1 and 4.
+MAX_ANNUAL_MEAN = 25.0  # m/s
+MAX_SCALE = 30.0  # m/s, the Weibull scale C (1.13 V_ave for k = 2)
+SHAPE_RANGE = (0.5, 10.0)
 
 
 @dataclass(frozen=True)
@@ -39,14 +44,16 @@ class WindClimate:
 
     @classmethod
     def rayleigh(cls, annual_mean: float) -> "WindClimate":
-        if not (annual_mean > 0 and math.isfinite(annual_mean)):
-            raise ValueError(f"annual mean wind speed must be positive, got {annual_mean!r}")
+        if not 0 < annual_mean <= MAX_ANNUAL_MEAN:
+            raise ValueError(f"annual mean wind speed must be > 0 and <= {MAX_ANNUAL_MEAN:g} m/s, got {annual_mean!r}")
         return cls(2.0, 2.0 * annual_mean / math.sqrt(math.pi))
 
     @classmethod
     def weibull(cls, shape: float, scale: float) -> "WindClimate":
-        if not (shape > 0 and scale > 0 and math.isfinite(shape) and math.isfinite(scale)):
-            raise ValueError(f"Weibull shape and scale must be positive, got k={shape!r}, C={scale!r}")
+        if not SHAPE_RANGE[0] <= shape <= SHAPE_RANGE[1]:
+            raise ValueError(f"Weibull shape k must be from {SHAPE_RANGE[0]:g} to {SHAPE_RANGE[1]:g}, got {shape!r}")
+        if not 0 < scale <= MAX_SCALE:
+            raise ValueError(f"Weibull scale C must be > 0 and <= {MAX_SCALE:g} m/s, got {scale!r}")
         return cls(float(shape), float(scale))
 
     @property

@@ -8,6 +8,7 @@ Exit codes: 0 done; 2 a bad option, or a table without what the lifetime needs (
 from __future__ import annotations
 
 import math
+import os
 from pathlib import Path
 
 from ..input.units import shown
@@ -146,7 +147,8 @@ def _write(result, units, args) -> list:
         try:
             written.append(write(result, units, path))
         except (OSError, RuntimeError) as exc:  # RuntimeError: the Rerun SDK's, for a file it cannot create
-            why = exc.strerror if getattr(exc, "errno", None) and exc.strerror else "the folder does not take the file"
+            errno = getattr(exc, "errno", None)
+            why = os.strerror(errno) if errno else "the folder does not take the file"
             raise UsageError(f"{option} {shown(str(path))}: cannot write it ({why})"
                              f"{'; written: ' + ', '.join(map(str, written)) if written else ''}") from None
     return written

@@ -1,12 +1,11 @@
 """`gearnet sweep SWEEP.yaml [--scheduler ADDRESS] [--workers N] [-o TABLE.parquet]`: run the cases
 of a sweep file on Dask distributed (a local cluster by default) and write their table.
 
-Exit codes: 0 every case ok; 1 some case diverged or failed (the table says why, the other cases
-completed); 2 a problem in the sweep file or a case's overrides (nothing is run), or the `sweep`
-extra is not installed."""
+Exit codes: 0 the sweep ran: every case is a row, those that diverged or failed say why (their
+count is printed; with --strict, 1 when there are any); 2 a problem in the sweep file or a case's
+overrides, or a table that cannot be written (nothing is run), or the `sweep` extra is not
+installed."""
 from __future__ import annotations
-
-import sys
 
 from .common import UsageError
 
@@ -22,6 +21,8 @@ def add_parser(sub, common):
     s.add_argument("-o", "--output", default=None, metavar="TABLE",
                    help="the table (Parquet; default <sweep stem>.parquet in the current folder); cases already "
                         "in it are skipped")
+    s.add_argument("--strict", action="store_true",
+                   help="exit 1 when a case diverged or failed (default: 0, their count printed)")
     s.set_defaults(func=run)
 
 
@@ -33,11 +34,14 @@ def run(args):
         raise UsageError("--workers sets the local cluster's size; with --scheduler the cluster's own workers run")
     if args.output and not str(args.output).endswith(".parquet"):
         raise UsageError(f"-o {args.output}: the table is a Parquet file (.parquet)")
+    from ..sweep.run import TableNotWritable
     try:
         from ..sweep.run import run_sweep
         outcome = run_sweep(args.file, output=args.output, scheduler=args.scheduler, workers=args.workers)
     except MissingDependency as exc:
         raise UsageError(str(exc)) from None
+    except TableNotWritable as exc:
+        raise UsageError(f"{'-o ' if args.output else 'the table '}{exc}") from None
     t = outcome.totals
     print(f"table:   {outcome.table} ({outcome.cases} cases: {t['ok']} ok, {t['diverged']} diverged, {t['failed']} "
           f"failed; {outcome.skipped} done before, {outcome.ran} run now)")
@@ -47,7 +51,7 @@ def run(args):
         print(f"time:    {outcome.seconds['cases']:.1f} s for the cases ({outcome.seconds['cluster']:.1f} s to start "
               f"the cluster){rate}")
     if not outcome.complete:
-        print(f"gearnet sweep: {outcome.cases - t['ok']} of {outcome.cases} cases did not complete; their rows say "
-              f"why (status, error)", file=sys.stderr)
-        return 1
+        print(f"{outcome.cases - t['ok']} of {outcome.cases} cases failed ({t['diverged']} diverged, "
+              f"{t['failed']} failed); their rows say why (status, error)")
+        return 1 if args.strict else 0
     return 0

@@ -110,9 +110,16 @@ def int_within(lo, hi, what=""):
         if n < lo:
             return f"must be at least {lo}" if lo != 1 else "must be a positive integer"
         if n > hi:
-            return f"{n if abs(n) < 1e12 else f'{n:.3g}'} is above the limit of {hi}{' ' + what if what else ''}"
+            return f"{_int_text(n)} is above the limit of {hi}{' ' + what if what else ''}"
         return None
     return check
+
+
+def _int_text(n) -> str:
+    """An integer as a message shows it: 12, 1.23e+15, or about 1e400 (beyond a float)."""
+    if abs(n) < 10 ** 12:
+        return str(n)
+    return f"{n:.3g}" if abs(n) < 10 ** 300 else f"about 1e{len(str(abs(n))) - 1}"
 
 
 _PROBES = (0.0, -1.0, 1e12, 0.5, 3.0)

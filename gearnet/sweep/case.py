@@ -13,13 +13,14 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
 from .. import __version__
-from ..analysis.fatigue import DEFAULT_EXPONENTS
+from ..analysis.fatigue import DEFAULT_EXPONENTS, WOEHLER_RANGE
 from ..assembly.bundled import LIBRARY_DIR
-from ..assembly.parse import load_spec
+from ..assembly.parse import MAX_RUN_STEPS, load_spec
 from ..errors import SpecError, SpecErrors
 from ..input.overrides import plain
 from ..input.yamlio import parse_yaml
@@ -27,6 +28,7 @@ from .spec import SweepSpec
 
 DEFAULT_RUN = {"t_end": 1.0, "dt": 1e-5, "output_dt": 1e-4, "method": "rk4"}  # as gearnet run
 DEFAULT_CHANNELS = ("*",)
+MAX_SKIP_SHARE = 0.9  # of t_end: the analysed window keeps a tenth of the run (gearnet.analysis.window)
 
 
 @dataclass
@@ -63,12 +65,18 @@ def resolve_cases(sweep: SweepSpec) -> list:
         if len(errors) > n_err:
             continue
         skip = c.analysis.get("skip")
+        if skip is not None and not skip < MAX_SKIP_SHARE * run["t_end"]:  # else the window would be 10 % silently
+            errors.append(SpecError(f"analysis.skip ({skip:g} s) must leave at least a tenth of the run (t_end "
+                                    f"{run['t_end']:g} s)", c.where[0], c.where[1], f"case {c.index} ({c.label})"))
+            continue
         skip = spec.run.get("spectrum_skip") if skip is None else skip
         channels = [str(p) for p in plain(c.outputs.get("channels") or DEFAULT_CHANNELS)]
         store = bool(c.outputs.get("store"))
         exponents = tuple(c.analysis.get("woehler_exponents") or DEFAULT_EXPONENTS)
-        if any(not m > 0 for m in exponents):
-            errors.append(SpecError("woehler_exponents: every S-N slope must be positive", *c.where))
+        lo, hi = WOEHLER_RANGE
+        if any(not isinstance(m, (int, float)) or not lo <= m <= hi for m in exponents):
+            errors.append(SpecError(f"woehler_exponents: every S-N slope must be positive, from {lo:g} to {hi:g}",
+                                    c.where[0], c.where[1], f"case {c.index} ({c.label}): analysis"))
             continue
         overrides = [(o.key, o.value, o.file, o.line, o.prefix) for o in c.overrides]
         h = case_hash(sweep.base_text, library, overrides, run, skip, channels, store, exponents)
@@ -96,6 +104,9 @@ def _run_settings(c, assembly_run: dict, errors) -> dict:
             errors.append(SpecError(f"output_dt ({output_dt:g} s) must be a multiple of dt ({dt:g} s)", *where))
         if t_end < dt:
             errors.append(SpecError(f"t_end ({t_end:g} s) must be at least one step dt ({dt:g} s)", *where))
+        elif t_end / dt > MAX_RUN_STEPS:  # checked for every case before the sweep starts
+            errors.append(SpecError(f"t_end / dt = {t_end / dt:.3g} steps, over the limit of {MAX_RUN_STEPS:.0e}",
+                                    *where))
     elif t_end < output_dt:
         errors.append(SpecError(f"t_end ({t_end:g} s) must be at least one output_dt ({output_dt:g} s)", *where))
     return run
@@ -147,8 +158,10 @@ def _si_number(value):
     """(float in SI base units, unit text) of a number or '<number> <unit>'; None otherwise."""
     if isinstance(value, bool):
         return None
-    if isinstance(value, (int, float)):
-        return float(value), ""
+    if isinstance(value, int):
+        return (float(value), "") if abs(value) < 10 ** 300 else None  # 10**400 has no float: text
+    if isinstance(value, float):
+        return (value, "") if math.isfinite(value) else None
     if not isinstance(value, str):
         return None
     from ..input import units
@@ -158,6 +171,8 @@ def _si_number(value):
         q = units._ureg()(value).to_base_units()
         magnitude = float(q.magnitude)
     except Exception:  # not a quantity pint knows: the value stays text
+        return None
+    if not math.isfinite(magnitude):
         return None
     return magnitude, f"{q.units:~}".replace(" ", "")
 

@@ -39,6 +39,25 @@ SAVE_INTERVAL = 2.0  # s: the table is rewritten when a case finishes, at most t
 SAVE_SHARE = 50  # and at most every 50 times the last rewrite took (the driver shares the cores)
 
 
+class TableNotWritable(OSError):
+    """The table's place does not take a file: said before any case runs."""
+
+
+def check_writable(table: Path) -> None:
+    """TableNotWritable unless a file can be made beside the table (the atomic rewrite's
+    temporary) and the table itself is a file or absent."""
+    import tempfile
+    if table.exists() and not table.is_file():
+        raise TableNotWritable(f"{table}: is not a file")
+    try:
+        fd, probe = tempfile.mkstemp(prefix=f".{table.name}.", suffix=".probe", dir=table.parent)
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as exc:
+        why = os.strerror(exc.errno) if exc.errno else "the folder does not take a file"
+        raise TableNotWritable(f"{table}: cannot write the table there ({why})") from None
+
+
 @dataclass
 class SweepOutcome:
     table: Path
@@ -71,6 +90,7 @@ def run_sweep(sweep, output=None, scheduler=None, workers=None, stream=None, tty
     table = Path(output) if output else Path.cwd() / f"{Path(spec.file).stem}.parquet"
     if not table.parent.is_dir():
         raise FileNotFoundError(f"folder {table.parent} does not exist")
+    check_writable(table)
     old, old_meta = read_rows(table)
     values = value_columns(cases, spec.varied)
     integers = [k for k, (v, _) in values.items() if all(isinstance(x, int) for x in v.values() if x is not None)]

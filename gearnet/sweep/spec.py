@@ -30,16 +30,18 @@ from pathlib import Path
 from ..assembly.bundled import bundled_assemblies, resolve_assembly
 from ..errors import SpecError, SpecErrors
 from ..input.overrides import Override, plain
-from ..input.params import Param, positive, read_params
+from ..assembly.parse import RUN_PARAMS
+from ..input.params import Param, nonnegative, read_params
 from ..input.suggest import did_you_mean
-from ..input.yamlio import LocatedList, LocatedMap, load_yaml
+from ..input.units import shown
+from ..input.yamlio import LocatedList, LocatedMap, load_yaml, parse_yaml, read_input_file
 
 METHODS = ("rk4", "DOP853", "Radau", "RK45", "LSODA")
 TOP = ("name", "description", "base", "set", "grid", "cases", "run", "outputs", "analysis")
-RUN = {
-    "t_end": Param("time", None, check=positive),
-    "dt": Param("time", None, check=positive, doc="rk4 step"),
-    "output_dt": Param("time", None, check=positive, doc="sample interval of the results"),
+RUN = {  # the ranges of an assembly's run section
+    "t_end": Param("time", None, check=RUN_PARAMS["t_end"].check),
+    "dt": Param("time", None, check=RUN_PARAMS["dt"].check, doc="rk4 step"),
+    "output_dt": Param("time", None, check=RUN_PARAMS["output_dt"].check, doc="sample interval of the results"),
     "method": Param(kind="choice", default=None, choices=METHODS),
 }
 OUTPUTS = {
@@ -47,7 +49,8 @@ OUTPUTS = {
     "channels": Param(kind="any", default=None,
                       doc="name patterns of the channels in the table (fnmatch, in order; a leading ! leaves out)"),
 }
-ANALYSIS = {"skip": Param("time", None, doc="start-up time left out of the statistics"),
+ANALYSIS = {"skip": Param("time", None, check=nonnegative,
+                          doc="start-up time left out of the statistics (at most 90 % of the run)"),
             "woehler_exponents": Param(kind="list", default=None,
                                        doc="S-N slopes m of the damage-equivalent loads (default 3, 5, 8, 10)")}
 CASE_RESERVED = ("label", "run", "outputs", "analysis")  # the other keys of a case are overrides
@@ -133,11 +136,23 @@ def _base(doc, file, errors):
         errors.append(doc.error("base", f"file not found: {base} (relative to {Path(file).parent or '.'}; "
                                         f"or a bundled assembly{hint})"))
         return "", ""
-    try:
-        return str(path), path.read_text(encoding="utf-8")
-    except OSError as exc:
-        errors.append(doc.error("base", f"cannot read {path}: {exc.strerror or exc}"))
+    if path.suffix.lower() not in (".yaml", ".yml"):
+        errors.append(doc.error("base", f"{shown(base)!r} is not an assembly file (.yaml)"))
         return "", ""
+    try:
+        text = read_input_file(path, what="assembly file").decode("utf-8")
+        assembly = parse_yaml(text, str(path))
+    except SpecError as exc:  # located in the base file
+        errors.append(exc)
+        return "", ""
+    except UnicodeDecodeError:
+        errors.append(doc.error("base", f"{shown(base)!r} is not UTF-8 text"))
+        return "", ""
+    if not isinstance(assembly, LocatedMap):  # never a bundled assembly's name: the base is a file's content
+        errors.append(doc.error("base", f"{shown(base)!r}: expected an assembly (a mapping of keys at the top of the "
+                                        f"file)"))
+        return "", ""
+    return str(path), text
 
 
 def _grid(grid: LocatedMap, errors) -> list:

@@ -8,6 +8,7 @@ shared by every process (gearnet/kernel/__pycache__).
 """
 from __future__ import annotations
 
+import math
 import os
 import socket
 import time
@@ -71,6 +72,9 @@ def _simulate(p: dict, row: dict) -> None:
         row["_units"] = {**units, **loads_units}
         row["_unmatched"] = unmatched
         row["status"] = "ok"
+        bad = next((k for k, v in loads.items() if _fatigue_column(k) and not math.isfinite(v)), None)
+        if bad is not None:  # a row marked ok carries numbers the lifetime can combine
+            row["status"], row["error"] = "failed", f"design load {bad} is {loads[bad]!r}: not a finite number"
     else:
         row["status"] = "diverged"
         row["error"] = summary.status
@@ -162,6 +166,12 @@ class StoreSink:
     def outcome(self) -> tuple:
         """(path written, '') or ('', why not)."""
         return (str(self.written), "") if self.written is not None and not self.error else ("", self.error)
+
+
+def _fatigue_column(column) -> bool:
+    """The window, its N_ref and the DELs: every ok row has them finite."""
+    from ..design.case_loads import N_REF, WINDOW
+    return column in (WINDOW, N_REF) or ".DEL_m" in column
 
 
 def _one_line(exc) -> str:

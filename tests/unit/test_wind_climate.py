@@ -34,3 +34,17 @@ def test_life_hours_add_up_with_the_share_outside_the_bins():
     inside = sum(h for v, h in hours.items() if v is not None)
     assert inside + hours[None] * 20 * HOURS_PER_YEAR == pytest.approx(20 * HOURS_PER_YEAR, rel=1e-12)
     assert hours[None] == pytest.approx(float(c.cdf(3.0) + 1 - c.cdf(25.0)), rel=1e-9)
+
+
+def test_a_climate_outside_the_physical_range_is_refused():
+    # the windiest sites have annual means near 20 m/s; measured Weibull shapes are about 1 to 4
+    for bad in (0.0, -8.0, math.nan, math.inf, 26.0):
+        with pytest.raises(ValueError, match="annual mean wind speed must be > 0 and <= 25 m/s"):
+            WindClimate.rayleigh(bad)
+    for k in (0.0, 0.4, 11.0, math.nan, math.inf):
+        with pytest.raises(ValueError, match="shape k must be from 0.5 to 10"):
+            WindClimate.weibull(k, 9.0)
+    for c in (0.0, -1.0, 31.0, math.nan, math.inf):
+        with pytest.raises(ValueError, match="scale C must be > 0 and <= 30 m/s"):
+            WindClimate.weibull(2.0, c)
+    assert WindClimate.weibull(10.0, 30.0).annual_mean == pytest.approx(30.0 * math.gamma(1.1), rel=1e-12)

@@ -137,7 +137,7 @@ def _base(doc, file, errors):
                                         f"or a bundled assembly{hint})"))
         return "", ""
     if path.suffix.lower() not in (".yaml", ".yml"):
-        errors.append(doc.error("base", f"{shown(base)!r} is not an assembly file (.yaml)"))
+        errors.append(doc.error("base", f"{shown(base, 240)!r} is not an assembly file (.yaml)"))
         return "", ""
     try:
         text = read_input_file(path, what="assembly file").decode("utf-8")
@@ -146,11 +146,11 @@ def _base(doc, file, errors):
         errors.append(exc)
         return "", ""
     except UnicodeDecodeError:
-        errors.append(doc.error("base", f"{shown(base)!r} is not UTF-8 text"))
+        errors.append(doc.error("base", f"{shown(base, 240)!r} is not UTF-8 text"))
         return "", ""
     if not isinstance(assembly, LocatedMap):  # never a bundled assembly's name: the base is a file's content
-        errors.append(doc.error("base", f"{shown(base)!r}: expected an assembly (a mapping of keys at the top of the "
-                                        f"file)"))
+        errors.append(doc.error("base", f"{shown(base, 240)!r}: expected an assembly (a mapping of keys at the "
+                                        f"top of the file)"))
         return "", ""
     return str(path), text
 

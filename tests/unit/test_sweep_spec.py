@@ -1,5 +1,7 @@
 """The sweep file, a case's resolved inputs and hash, the statistics and one case run on its own
 (without Dask): the pieces of `gearnet sweep` that do not need a cluster."""
+import math
+import re
 import subprocess
 import sys
 import textwrap
@@ -188,3 +190,104 @@ def test_woehler_exponents_of_the_design_loads(tmp_path):
     with pytest.raises(SpecErrors, match="S-N slope must be positive"):
         resolve_cases(load_sweep(sweep_file(tmp_path, BASIC.replace("analysis: {skip: 0.5 ms}",
                                                                     "analysis: {woehler_exponents: [0]}"), "bad.yaml")))
+
+
+def test_run_settings_have_the_assemblys_ranges_and_every_case_its_step_count(tmp_path):
+    # issue 15: dt 1e-12 s ran for minutes on a worker; now the file is refused before anything runs
+    path = sweep_file(tmp_path, BASIC.replace("run: {dt: 1e-5 s, output_dt: 1e-4 s}",
+                                              "run: {dt: 1e-12 s, output_dt: 1e-4 s}"))
+    with pytest.raises(SpecErrors, match=r"s.yaml:8: run.dt: 1e-12 s is below the minimum of 1e-09 s"):
+        load_sweep(path)
+    path = sweep_file(tmp_path, BASIC.replace("set: {run.t_end: 2 ms}", "set: {run.t_end: 2000 s}")
+                      .replace("run: {dt: 1e-5 s, output_dt: 1e-4 s}", "run: {dt: 1e-8 s, output_dt: 1e-4 s}"),
+                      "steps.yaml")
+    with pytest.raises(SpecErrors) as exc:
+        resolve_cases(load_sweep(path))
+    lines = str(exc.value).splitlines()
+    assert len(lines) == 6  # the grid's cases; the listed one has its own dt: 1e8 steps
+    assert lines[0] == f"{path}:3: case 0 (value=1000 rpm, damping_ratio=0.02): run: t_end / dt = 2e+11 steps, " \
+                       f"over the limit of 1e+11"
+
+
+def test_a_skip_that_leaves_less_than_a_tenth_of_the_run_is_refused(tmp_path):
+    # before: silently replaced by 10 % of the run
+    for skip, message in (("1.9 ms", "analysis.skip (0.0019 s) must leave at least a tenth of the run (t_end "
+                                     "0.002 s)"),
+                          ("5 s", "analysis.skip (5 s) must leave at least a tenth"),
+                          ("-1 ms", "analysis.skip: must not be negative")):
+        path = sweep_file(tmp_path, BASIC.replace("skip: 0.5 ms", f"skip: {skip}"), "skip.yaml")
+        with pytest.raises(SpecErrors, match=re.escape(message)):
+            resolve_cases(load_sweep(path))
+    assert resolve_cases(load_sweep(sweep_file(tmp_path, BASIC.replace("skip: 0.5 ms", "skip: 1.7 ms"), "ok.yaml")))
+
+
+def test_woehler_exponents_have_a_physical_range(tmp_path):
+    for bad in ("[1e-9]", "[1000]", "[3, 31]", "[0.5]"):
+        path = sweep_file(tmp_path, BASIC.replace("analysis: {skip: 0.5 ms}",
+                                                  f"analysis: {{woehler_exponents: {bad}}}"), "m.yaml")
+        with pytest.raises(SpecErrors, match="every S-N slope must be positive, from 1 to 30"):
+            resolve_cases(load_sweep(path))
+    from gearnet.analysis.fatigue import FatigueSink
+    for bad in ((1e-9,), (1000,), (math.inf,)):
+        with pytest.raises(ValueError, match="Woehler exponents must be from 1 to 30"):
+            FatigueSink(0.0, exponents=bad)
+
+
+def test_a_base_that_is_not_an_assembly_file_is_refused_without_quoting_it(tmp_path):
+    secret = tmp_path / "notes.txt"
+    secret.write_text("root:x:0:0:root:/root:/bin/bash\npassword: hunter2\n")
+    one_string = tmp_path / "one.yaml"
+    one_string.write_text("helical_pair\n")  # before: read as the bundled assembly of that name
+    for base, message in ((secret, "is not an assembly file (.yaml)"),
+                          (one_string, "expected an assembly (a mapping of keys at the top of the file)")):
+        path = sweep_file(tmp_path, f"base: {base}\n", "b.yaml")
+        with pytest.raises(SpecErrors) as exc:
+            load_sweep(path)
+        assert str(exc.value) == f"{path}:1: base: {str(base)!r}{':' if base == one_string else ''} {message}"
+        assert "root:x" not in str(exc.value) and "hunter2" not in str(exc.value)
+    bad_yaml = tmp_path / "bad.yaml"
+    bad_yaml.write_text("name: x\nbodies: [1\n")
+    with pytest.raises(SpecErrors, match=r"bad.yaml:\d+: bodies"):
+        load_sweep(sweep_file(tmp_path, f"base: {bad_yaml}\n", "c.yaml"))
+
+
+def test_huge_values_are_reported_or_kept_as_text(tmp_path):
+    big = 10 ** 400  # no float holds it: before, an OverflowError (exit 3)
+    path = sweep_file(tmp_path, f"base: ren2015_wind_turbine\ngrid: {{loads.rotor_torque.wind.seed: [{big}, 1]}}\n")
+    with pytest.raises(SpecErrors, match=r"s.yaml:2: grid.loads.rotor_torque.wind.seed: about 1e400 is above the "
+                                         r"limit of 9223372036854775807"):
+        resolve_cases(load_sweep(path))
+    path = sweep_file(tmp_path, f"base: helical_pair\nset: {{run.t_end: 2 ms}}\ngrid: {{description: [{big}, 1]}}\n",
+                      "d.yaml")
+    spec = load_sweep(path)
+    cases = resolve_cases(spec)
+    per_case, unit = value_columns(cases, spec.varied)["description"]
+    assert per_case == {0: str(big), 1: "1"} and unit == ""
+
+
+def test_a_table_that_cannot_be_written_is_said_before_any_case_runs(tmp_path):
+    from gearnet.sweep.run import TableNotWritable, check_writable
+    folder = tmp_path / "table.parquet"
+    folder.mkdir()
+    with pytest.raises(TableNotWritable, match="table.parquet: is not a file"):
+        check_writable(folder)
+    with pytest.raises(TableNotWritable, match=r"^/proc/t.parquet: cannot write the table there \(.+\)$"):
+        check_writable(Path("/proc/t.parquet"))
+    check_writable(tmp_path / "t.parquet")
+    assert list(tmp_path.iterdir()) == [folder]  # the probe is gone
+
+
+def test_an_ok_case_with_a_non_finite_design_load_fails(tmp_path, monkeypatch):
+    import gearnet.design.case_loads as case_loads
+    spec = load_sweep(sweep_file(tmp_path, BASIC))
+    real = case_loads.row_columns
+
+    def infinite(*results):
+        columns, units = real(*results)
+        columns["mesh34.force.DEL_m10"] = math.inf
+        return columns, units
+
+    monkeypatch.setattr(case_loads, "row_columns", infinite)
+    row = run_case(resolve_cases(spec)[0].payload(spec, None))
+    assert row["status"] == "failed"
+    assert row["error"] == "design load mesh34.force.DEL_m10 is inf: not a finite number"

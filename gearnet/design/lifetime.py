@@ -88,6 +88,9 @@ def lifetime(df, climate: WindClimate, years: float = 20.0, wind_key: str = DEFA
     out.notes.append(f"{100 * outside:.1f} % of the life has mean winds outside the bins ({edges[0]:g} to "
                      f"{edges[-1]:g} m/s): left out")
     used = weights > 0
+    if not used.any():
+        raise LifeTableError("no case ran to the end (status ok) in a wind bin with hours of the climate: nothing "
+                             "to combine")
     _loads(df, weights, used, n_life, out)
     _load_duration(df, weights, used, out)
     _bearings(df, weights, used, out)
@@ -142,6 +145,9 @@ def _bearings(df, weights, used, out):
         c, p = float(col["C"][good][0]), float(col["p"][good][0])
         revs = weights[good] * col["revolutions"][good]
         p_eq = float((np.sum(revs * col["P_eq"][good] ** p) / np.sum(revs)) ** (1.0 / p))
+        if not p_eq > 0:
+            out.notes.append(f"{name}: no load over the life: no L10")
+            continue
         life_revolutions = float(np.sum(revs))
         speed = life_revolutions / (out.operating_hours * 60.0)  # rpm over the operating hours
         l10 = (c / p_eq) ** p  # 1e6 revolutions

@@ -4,6 +4,7 @@ a run's recording and report with their design loads."""
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import numpy as np
@@ -13,6 +14,7 @@ from rerun.chunk import RrdReader
 
 import gearnet
 from gearnet.cli import main
+from gearnet.physics.wind_climate import HOURS_PER_YEAR
 
 ROOT = Path(__file__).resolve().parents[2]
 SMOKE = ROOT / "sweeps" / "ren2015_dlc12_smoke.yaml"
@@ -73,6 +75,44 @@ def test_life_refuses_bad_options_on_one_line(table, capsys):
         assert main(["life", str(table), *argv]) == 2
         err = capsys.readouterr().err.strip().splitlines()
         assert len(err) == 1 and fragment in err[0], err
+
+
+def test_life_in_a_rayleigh_or_a_weibull_climate(table, tmp_path, capsys):
+    # issue 15: --annual-mean and --weibull exited 2 ("unknown quantity 'velocity'")
+    def life(*options):
+        js = tmp_path / "life.json"
+        code = main(["life", str(table), *options, "--json", str(js)])
+        out, err = capsys.readouterr()
+        assert code == 0, err
+        assert "damage-equivalent loads over the life" in out
+        return json.loads(js.read_text())
+
+    iec = life("--class", "II")
+    assert life("--annual-mean", "8.5 m/s") == iec  # class II: Rayleigh of annual mean 8.5 m/s
+    assert life("--annual-mean", "30.6 km/h")["annual_mean_wind"] == pytest.approx(8.5, rel=1e-12)
+    rayleigh = life("--weibull", f"2:{2 * 8.5 / math.sqrt(math.pi)!r} m/s")  # k = 2, C = 2 V_ave / sqrt(pi)
+    assert [b["hours"] for b in rayleigh["bins"]] == pytest.approx([b["hours"] for b in iec["bins"]], rel=1e-12)
+    assert rayleigh["loads"][0]["DEL_m3"] == pytest.approx(iec["loads"][0]["DEL_m3"], rel=1e-12)
+    site = life("--weibull", "2.1:9.5 m/s")
+    assert (site["weibull_shape"], site["weibull_scale"]) == (2.1, 9.5)
+    assert site["annual_mean_wind"] == pytest.approx(9.5 * math.gamma(1 + 1 / 2.1), rel=1e-12)
+    # the 12 m/s bin reaches midway to 6 and 20 m/s: P(9 < V < 16) of the Weibull, over 20 years
+    p12 = math.exp(-(9 / 9.5) ** 2.1) - math.exp(-(16 / 9.5) ** 2.1)
+    assert site["bins"][1]["hours"] == pytest.approx(p12 * 20 * HOURS_PER_YEAR, rel=1e-12)
+
+
+def test_life_options_out_of_their_physical_range(table, capsys):
+    for argv, fragment in ((["--years", "inf"], "--years: must be positive and at most 100 years, got 'inf'"),
+                           (["--n-life", "inf"], "--n-life: must be >= 1 and at most 1e+12 cycles, got 'inf'"),
+                           (["--n-life", "nan"], "--n-life: must be >= 1"),
+                           (["--annual-mean", "8 kg"], "--annual-mean: '8 kg' is a mass, expected speed (m/s)"),
+                           (["--annual-mean", "40 m/s"], "--annual-mean: annual mean wind speed must be > 0 and <= 25"),
+                           (["--weibull", "2:40 m/s"], "--weibull: Weibull scale C must be > 0 and <= 30 m/s"),
+                           (["--weibull", "50:9 m/s"], "--weibull: Weibull shape k must be from 0.5 to 10"),
+                           (["-o", "/proc/life.parquet"], "-o /proc/life.parquet: cannot write it (")):
+        assert main(["life", str(table), *argv]) == 2, argv
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and fragment in err[0] and "Errno" not in err[0], err
 
 
 def test_a_runs_recording_and_report_carry_its_design_loads(tmp_path, capsys):

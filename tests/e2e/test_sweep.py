@@ -2,7 +2,8 @@
 cases of the wind turbine gearbox and one that diverges on purpose): on a local cluster, and on a
 cluster started separately (`dask scheduler` and `dask worker` processes) reached through
 `--scheduler`, the same table; the diverging case is reported and the others complete; a rerun
-skips the finished cases and runs only those missing or failed."""
+skips the finished cases and runs only those missing or failed. The sweep exits 0 with the failed
+cases counted (--strict: 1)."""
 import os
 import shutil
 import subprocess
@@ -94,7 +95,7 @@ def comparable(df):
 
 def test_local_cluster_the_diverging_case_is_reported_and_the_rest_complete(local_table):
     code, path = local_table
-    assert code == 1  # a case did not complete
+    assert code == 0  # a case diverged: its row says why; the sweep ran (--strict: exit 1)
     df = gearnet.open_sweep(path)
     assert list(df["case"]) == [0, 1, 2, 3, 4]
     assert list(df["status"]) == ["ok", "ok", "ok", "ok", "diverged"]
@@ -134,7 +135,7 @@ def test_a_cluster_reached_through_scheduler_gives_the_same_table(local_table, c
     _, local = local_table
     out = tmp_path / "remote.parquet"
     code, stdout, err = run_cli(capsys, "sweep", SMOKE, "--scheduler", cluster, "-o", out)
-    assert code == 1, err
+    assert code == 0, err
     assert f"5 cases to run on the cluster at {cluster}" in err
     assert "[5/5]" in err and "diverged at t = 0.001 s" in err
     a, b = gearnet.open_sweep(local), gearnet.open_sweep(out)
@@ -147,7 +148,7 @@ def test_a_rerun_skips_the_finished_cases(local_table, cluster, tmp_path, capsys
     table = tmp_path / "smoke.parquet"
     shutil.copy(local, table)
     code, stdout, err = run_cli(capsys, "sweep", SMOKE, "--scheduler", cluster, "-o", table)
-    assert code == 1  # the diverged case is still in the table
+    assert code == 0  # the diverged case is still in the table, counted
     assert "5 of 5 cases are in" in err and "0 run now" in stdout and "to run on" not in err
     pd.testing.assert_frame_equal(gearnet.open_sweep(table), gearnet.open_sweep(local))  # untouched
     # a sweep stopped after three cases, one of which failed: the failed one and the missing two run
@@ -160,6 +161,24 @@ def test_a_rerun_skips_the_finished_cases(local_table, cluster, tmp_path, capsys
     again = gearnet.open_sweep(table)
     assert list(again["case"]) == [0, 1, 2, 3, 4]
     pd.testing.assert_frame_equal(comparable(again), comparable(df))
+
+
+def test_failed_cases_are_counted_exit_0_and_1_with_strict(local_table, tmp_path, capsys):
+    # issue 15: `gearnet sweep ... && gearnet life ...` stopped at a sweep whose failures are rows
+    _, local = local_table
+    table = tmp_path / "smoke.parquet"
+    shutil.copy(local, table)  # every case done: nothing runs, no cluster starts
+    said = "1 of 5 cases failed (1 diverged, 0 failed); their rows say why (status, error)\n"
+    code, stdout, err = run_cli(capsys, "sweep", SMOKE, "-o", table)
+    assert code == 0 and stdout.endswith(said), stdout
+    code, stdout, err = run_cli(capsys, "sweep", SMOKE, "-o", table, "--strict")
+    assert code == 1 and stdout.endswith(said), stdout
+
+
+def test_a_table_that_cannot_be_written_is_refused_before_the_cluster_starts(tmp_path, capsys):
+    code, out, err = run_cli(capsys, "sweep", SMOKE, "-o", "/proc/smoke.parquet")
+    assert code == 2 and err.startswith("gearnet sweep: error: -o /proc/smoke.parquet: cannot write the table there (")
+    assert "Errno" not in err and len(err.splitlines()) == 1 and out == ""
 
 
 def test_sweep_usage_errors(tmp_path, capsys):

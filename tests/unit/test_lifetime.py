@@ -192,3 +192,14 @@ def test_a_steep_woehler_exponent_combines_without_overflow():
     damage = w6 * 100 * ((0.25) ** 30 + 0.5 ** 30) + w12 * 50 * 1.0
     assert res.loads[0]["DEL_m30"] == pytest.approx(top * (damage / 1e7) ** (1 / 30), rel=1e-12)
     assert math.isfinite(res.loads[0]["DEL_m30"])
+
+
+def test_nothing_to_combine_is_refused_and_an_unloaded_bearing_has_no_l10():
+    df = numbered()
+    df["status"] = "failed"
+    with pytest.raises(LifeTableError, match="no case ran to the end"):  # before: DELs of 0 as a result
+        lifetime(df, WindClimate.rayleigh(8.0), 20.0, WIND)
+    df = numbered()
+    df["b.P_eq"] = 0.0
+    res = lifetime(df, WindClimate.rayleigh(8.0), 20.0, WIND)
+    assert res.bearings == [] and "b: no load over the life: no L10" in res.notes

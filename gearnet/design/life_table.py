@@ -77,7 +77,7 @@ def check_table(df, wind_key) -> None:
     if "status" not in df.columns:
         raise LifeTableError("the sweep table has no 'status' column: not a gearnet sweep table")
     for i, s in enumerate(df["status"]):
-        if s not in STATUSES:
+        if _missing(s) or not isinstance(s, str) or s not in STATUSES:
             raise LifeTableError(f"{where(df, i, 'status')}: expected one of {', '.join(STATUSES)}, "
                                  f"got {shown(repr(s))}")
     every = np.ones(len(df), dtype=bool)
@@ -94,6 +94,22 @@ def check_table(df, wind_key) -> None:
                 load_duration(df, i, col)
         elif col.endswith(".P_eq"):
             _bearing(df, col.removesuffix(".P_eq"), ok)
+    _same_exponents(df)
+
+
+def _same_exponents(df) -> None:
+    """Every load has DELs for the same Woehler exponents (the lifetime's table has a column each)."""
+    by_load = {}
+    for col in df.columns:
+        if ".DEL_m" in col:
+            load, m = col.rsplit(".DEL_m", 1)
+            by_load.setdefault(load, set()).add(m)
+    every = set().union(*by_load.values()) if by_load else set()
+    for load, ms in by_load.items():
+        if ms != every:
+            missing = sorted(every - ms)[0]
+            raise LifeTableError(f"the sweep table has no column {shown(f'{load}.DEL_m{missing}')!r} (the other loads "
+                                 f"have DELs for m = {', '.join(sorted(every))})")
 
 
 def del_exponent(column) -> float:

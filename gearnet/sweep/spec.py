@@ -34,7 +34,7 @@ from ..assembly.parse import RUN_PARAMS
 from ..input.params import Param, nonnegative, read_params
 from ..input.suggest import did_you_mean
 from ..input.units import shown
-from ..input.yamlio import LocatedList, LocatedMap, load_yaml, parse_yaml, read_input_file
+from ..input.yamlio import TOP as TOP_OF_FILE, LocatedList, LocatedMap, load_yaml, parse_yaml, read_input_file
 
 METHODS = ("rk4", "DOP853", "Radau", "RK45", "LSODA")
 TOP = ("name", "description", "base", "set", "grid", "cases", "run", "outputs", "analysis")
@@ -87,7 +87,7 @@ def load_sweep(path) -> SweepSpec:
     doc = load_yaml(file)
     errors: list = []
     if not isinstance(doc, LocatedMap):
-        raise SpecErrors([SpecError("expected a mapping at the top of the sweep file", file, 1)])
+        raise SpecErrors([SpecError("expected a mapping at the top of the sweep file", file, 1, TOP_OF_FILE)])
     for key in doc:
         if key not in TOP:
             errors.append(doc.error(key, f"unknown key{did_you_mean(key, TOP)}; a sweep has {', '.join(TOP)}"))
@@ -127,7 +127,7 @@ def _base(doc, file, errors):
     if not isinstance(base, str) or not base:
         errors.append(doc.error("base", "give the base assembly: a path relative to this file or a bundled "
                                         "assembly's name") if "base" in doc else
-                      doc.error_here("missing key 'base' (the assembly the cases change)"))
+                      SpecError("missing key (the assembly the cases change)", file, doc.line or 1, "base"))
         return "", ""
     candidate = Path(file).parent / base
     path = candidate if candidate.is_file() else Path(resolve_assembly(base))

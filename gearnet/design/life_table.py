@@ -3,8 +3,8 @@ number the lifetime reads is in its physical range, or a ValueError names the ro
 the column and the value, on one line. The rows checked are those the lifetime uses (status ok);
 the wind column and the status of every row.
 
-Ranges: the mean wind of a case as the wind load takes it (at most 100 m/s); a window of at most
-an assembly's longest run (1e5 s); loads, ratings and counts finite and at most 1e12 (N, N m,
+Ranges: the mean wind of a case as the wind load takes it (at most 100 m/s); a window from an
+assembly's smallest step to its longest run (1e-9 to 1e5 s); loads, ratings and counts finite and at most 1e12 (N, N m,
 cycles, revolutions: beyond any drivetrain); Woehler exponents and bearing life exponents as
 gearnet.analysis.fatigue.WOEHLER_RANGE and ISO 281 allow; load duration bins increasing, the
 merged bins of all cases at most MAX_LDD_BINS.
@@ -21,8 +21,10 @@ from ..input.units import shown
 from .case_loads import N_REF, WINDOW
 
 MAX_WIND = 100.0  # m/s, as the wind load's `mean`
-MAX_WINDOW = 1e5  # s, an assembly's longest run (run.t_end)
+MIN_WINDOW, MAX_WINDOW = 1e-9, 1e5  # s, an assembly's smallest step (run.dt) and longest run (run.t_end)
+MIN_N_REF = 1e-9  # 1 Hz times the shortest window
 MAX_VALUE = 1e12  # N, N m, cycles, revolutions
+MIN_RATING = 1.0  # N, a dynamic load rating (the smallest bearings have about 100 N)
 LIFE_EXPONENT = (1.0, 10.0)  # ISO 281: 3 ball, 10/3 roller bearings
 MAX_LDD_TEXT = 1_000_000  # characters of one case's load duration JSON
 MAX_LDD_BINS = 100_000  # bins of one case, and of the merged lifetime distribution
@@ -83,8 +85,8 @@ def check_table(df, wind_key) -> None:
     every = np.ones(len(df), dtype=bool)
     check_range(df, wind_key, numbers(df, wind_key), every, 0.0, MAX_WIND, "m/s", lo_open=False)
     ok = np.asarray(df["status"] == "ok", dtype=bool)
-    check_range(df, WINDOW, numbers(df, WINDOW, ok), ok, 0.0, MAX_WINDOW, "s")
-    check_range(df, N_REF, numbers(df, N_REF, ok), ok, 0.0, MAX_VALUE, "")
+    check_range(df, WINDOW, numbers(df, WINDOW, ok), ok, MIN_WINDOW, MAX_WINDOW, "s", lo_open=False)
+    check_range(df, N_REF, numbers(df, N_REF, ok), ok, MIN_N_REF, MAX_VALUE, "", lo_open=False)
     for col in df.columns:
         if ".DEL_m" in col:
             del_exponent(col)
@@ -178,6 +180,6 @@ def _bearing(df, name, ok) -> None:
     check_range(df, cols["revolutions"], revs, ok, 0.0, MAX_VALUE, "", lo_open=False)
     turned = ok & (revs > 0)  # a bearing that did not turn has no equivalent load (nan)
     check_range(df, cols["P_eq"], numbers(df, cols["P_eq"], ok), turned, 0.0, MAX_VALUE, "N", lo_open=False)
-    check_range(df, cols["C"], numbers(df, cols["C"], ok), turned, 0.0, MAX_VALUE, "N")
+    check_range(df, cols["C"], numbers(df, cols["C"], ok), turned, MIN_RATING, MAX_VALUE, "N", lo_open=False)
     check_range(df, cols["p"], numbers(df, cols["p"], ok), turned, LIFE_EXPONENT[0], LIFE_EXPONENT[1], "",
                 lo_open=False)

@@ -66,8 +66,8 @@ def resolve_cases(sweep: SweepSpec) -> list:
             continue
         skip = c.analysis.get("skip")
         if skip is not None and not skip < MAX_SKIP_SHARE * run["t_end"]:  # else the window would be 10 % silently
-            errors.append(SpecError(f"analysis.skip ({skip:g} s) must leave at least a tenth of the run (t_end "
-                                    f"{run['t_end']:g} s)", c.where[0], c.where[1], f"case {c.index} ({c.label})"))
+            errors.append(SpecError(f"{skip:g} s must leave at least a tenth of the run (t_end {run['t_end']:g} s)",
+                                    c.where[0], c.where[1], f"case {c.index} ({c.label}): analysis.skip"))
             continue
         skip = spec.run.get("spectrum_skip") if skip is None else skip
         channels = [str(p) for p in plain(c.outputs.get("channels") or DEFAULT_CHANNELS)]
@@ -75,8 +75,8 @@ def resolve_cases(sweep: SweepSpec) -> list:
         exponents = tuple(c.analysis.get("woehler_exponents") or DEFAULT_EXPONENTS)
         lo, hi = WOEHLER_RANGE
         if any(not isinstance(m, (int, float)) or not lo <= m <= hi for m in exponents):
-            errors.append(SpecError(f"woehler_exponents: every S-N slope must be positive, from {lo:g} to {hi:g}",
-                                    c.where[0], c.where[1], f"case {c.index} ({c.label}): analysis"))
+            errors.append(SpecError(f"every S-N slope must be positive, from {lo:g} to {hi:g}", c.where[0], c.where[1],
+                                    f"case {c.index} ({c.label}): analysis.woehler_exponents"))
             continue
         overrides = [(o.key, o.value, o.file, o.line, o.prefix) for o in c.overrides]
         h = case_hash(sweep.base_text, library, overrides, run, skip, channels, store, exponents)

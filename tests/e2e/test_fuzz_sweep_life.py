@@ -13,8 +13,9 @@ number that gets through.
   columns dropped or renamed) and `gearnet life` options (climate, years, cycles) in-process; what
   exits 0 has only finite, non-negative figures in its JSON.
 
-GEARNET_FUZZ_CASES sets the number of cases of each test (100 by default; CI sets 1000); derandomized
-and without an example database, as the other fuzz test.
+Each test runs a fifth of GEARNET_FUZZ_CASES (150 by default, as tests/e2e/test_fuzz.py; CI sets 1000:
+200 cases each, about 40 s in all); derandomized and without an example database, as the other fuzz
+test.
 """
 from __future__ import annotations
 
@@ -43,7 +44,7 @@ from hypothesis import strategies as st  # noqa: E402
 from gearnet.cli import main  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
-CASES = int(os.environ.get("GEARNET_FUZZ_CASES", "100"))
+CASES = max(int(os.environ.get("GEARNET_FUZZ_CASES", "150")) // 5, 10)  # of each test
 TIME_LIMIT = 10  # s per case
 MEMORY_LIMIT = 1 << 30  # bytes per case
 # file:line: key: message; a case's key names it: `case 4 (its label): run`
@@ -301,7 +302,8 @@ def mutate_rows(rows, op, pick):
     """One mutation of the table's rows in place; the columns keep one type each (Parquet's rule)."""
     i = pick(len(rows))
     if op == "cell":
-        rows[i][NUMBER_COLUMNS[pick(len(NUMBER_COLUMNS))]] = CELL_EXTREMES[pick(len(CELL_EXTREMES))]
+        column, value = NUMBER_COLUMNS[pick(len(NUMBER_COLUMNS))], CELL_EXTREMES[pick(len(CELL_EXTREMES))]
+        rows[i][column] = str(value) if isinstance(rows[0].get(column), str) else value  # a text column stays text
     elif op == "text column":
         column = NUMBER_COLUMNS[pick(len(NUMBER_COLUMNS))]
         for r in rows:

@@ -109,18 +109,20 @@ def ldd(**changes):
 
 
 BAD = [
-    (0, "fatigue.window", math.nan, "must be > 0 and <= 100000 s"),
-    (0, "fatigue.window", -100.0, "must be > 0 and <= 100000 s"),
-    (1, "fatigue.window", math.inf, "must be > 0 and <= 100000 s"),
-    (2, "fatigue.n_ref", 0.0, "must be > 0"),
-    (2, "fatigue.n_ref", math.nan, "must be > 0"),
+    (0, "fatigue.window", math.nan, "must be >= 1e-09 and <= 100000 s"),
+    (0, "fatigue.window", -100.0, "must be >= 1e-09 and <= 100000 s"),
+    (1, "fatigue.window", math.inf, "must be >= 1e-09 and <= 100000 s"),
+    (1, "fatigue.window", 5e-324, "must be >= 1e-09 and <= 100000 s"),  # weights of inf
+    (2, "fatigue.n_ref", 0.0, "must be >= 1e-09"),
+    (2, "fatigue.n_ref", math.nan, "must be >= 1e-09"),
     (1, "s.T.DEL_m3", math.inf, "must be >= 0"),
     (1, "s.T.DEL_m3", math.nan, "must be >= 0"),
     (0, "s.T.DEL_m3", -1.0, "must be >= 0"),
     (0, "b.P_eq", -1000.0, "must be >= 0"),
     (0, "b.P_eq", math.inf, "must be >= 0"),
     (0, "b.revolutions", -5.0, "must be >= 0"),
-    (0, "b.C", 0.0, "must be > 0"),
+    (0, "b.C", 0.0, "must be >= 1 and <= 1e+12 N"),
+    (0, "b.C", 5e-324, "must be >= 1 and <= 1e+12 N"),  # an L10h of 0
     (0, "b.p", 0.5, "must be >= 1 and <= 10"),
     (0, "s.LDD", ldd(bin_width=0.0), "bin_width must be > 0"),
     (0, "s.LDD", ldd(edges=[]), "edges must be a list of 2 to"),

@@ -211,9 +211,9 @@ def test_run_settings_have_the_assemblys_ranges_and_every_case_its_step_count(tm
 
 def test_a_skip_that_leaves_less_than_a_tenth_of_the_run_is_refused(tmp_path):
     # before: silently replaced by 10 % of the run
-    for skip, message in (("1.9 ms", "analysis.skip (0.0019 s) must leave at least a tenth of the run (t_end "
-                                     "0.002 s)"),
-                          ("5 s", "analysis.skip (5 s) must leave at least a tenth"),
+    for skip, message in (("1.9 ms", "skip.yaml:3: case 0 (value=1000 rpm, damping_ratio=0.02): analysis.skip: "
+                                     "0.0019 s must leave at least a tenth of the run (t_end 0.002 s)"),
+                          ("5 s", "analysis.skip: 5 s must leave at least a tenth"),
                           ("-1 ms", "analysis.skip: must not be negative")):
         path = sweep_file(tmp_path, BASIC.replace("skip: 0.5 ms", f"skip: {skip}"), "skip.yaml")
         with pytest.raises(SpecErrors, match=re.escape(message)):

@@ -1,5 +1,5 @@
-"""`gearnet sweep SWEEP.yaml [--scheduler ADDRESS] [--workers N] [-o TABLE.parquet]`: run the cases
-of a sweep file on Dask distributed (a local cluster by default) and write their table.
+"""`gearnet sweep SWEEP.yaml [--scheduler ADDRESS] [--workers N] [-o TABLE.parquet] [--strict]`: run
+the cases of a sweep file on Dask distributed (a local cluster by default) and write their table.
 
 Exit codes: 0 the sweep ran: every case is a row, those that diverged or failed say why (their
 count is printed; with --strict, 1 when there are any); 2 a problem in the sweep file or a case's
@@ -45,13 +45,12 @@ def run(args):
     t = outcome.totals
     print(f"table:   {outcome.table} ({outcome.cases} cases: {t['ok']} ok, {t['diverged']} diverged, {t['failed']} "
           f"failed; {outcome.skipped} done before, {outcome.ran} run now)")
+    if not outcome.complete:
+        print(f"{outcome.cases - t['ok']} of {outcome.cases} cases failed ({t['diverged']} diverged, "
+              f"{t['failed']} failed); their rows say why (status, error)")
     if "cases" in outcome.seconds:
         hours = outcome.seconds["cases"] / 3600
         rate = f", {outcome.ran / hours:.0f} cases per hour" if hours > 0 else ""
         print(f"time:    {outcome.seconds['cases']:.1f} s for the cases ({outcome.seconds['cluster']:.1f} s to start "
               f"the cluster){rate}")
-    if not outcome.complete:
-        print(f"{outcome.cases - t['ok']} of {outcome.cases} cases failed ({t['diverged']} diverged, "
-              f"{t['failed']} failed); their rows say why (status, error)")
-        return 1 if args.strict else 0
-    return 0
+    return 1 if args.strict and not outcome.complete else 0

@@ -170,9 +170,9 @@ def test_failed_cases_are_counted_exit_0_and_1_with_strict(local_table, tmp_path
     shutil.copy(local, table)  # every case done: nothing runs, no cluster starts
     said = "1 of 5 cases failed (1 diverged, 0 failed); their rows say why (status, error)\n"
     code, stdout, err = run_cli(capsys, "sweep", SMOKE, "-o", table)
-    assert code == 0 and stdout.endswith(said), stdout
+    assert code == 0 and "0 run now)\n" + said in stdout, stdout
     code, stdout, err = run_cli(capsys, "sweep", SMOKE, "-o", table, "--strict")
-    assert code == 1 and stdout.endswith(said), stdout
+    assert code == 1 and "0 run now)\n" + said in stdout, stdout
 
 
 def test_a_table_that_cannot_be_written_is_refused_before_the_cluster_starts(tmp_path, capsys):

@@ -122,7 +122,11 @@ def run_sweep(sweep, output=None, scheduler=None, workers=None, stream=None, tty
         if any(c.store for c in pending) and zarr_sink_missing():
             stream.write(f"outputs.store: {zarr_sink_missing().split(':')[0]}: the cases' stores are skipped\n")
         elif any(c.store for c in pending):
-            stores.mkdir(exist_ok=True)
+            try:
+                stores.mkdir(exist_ok=True)
+            except OSError as exc:
+                raise TableNotWritable(f"{stores}: cannot make the cases' stores folder ({os.strerror(exc.errno)})"
+                                       if exc.errno else f"{stores}: cannot make the cases' stores folder") from None
         t = time.perf_counter()
         with _client(scheduler, workers, pending, spec) as (client, where):
             seconds["cluster"] = time.perf_counter() - t

@@ -291,3 +291,12 @@ def test_an_ok_case_with_a_non_finite_design_load_fails(tmp_path, monkeypatch):
     row = run_case(resolve_cases(spec)[0].payload(spec, None))
     assert row["status"] == "failed"
     assert row["error"] == "design load mesh34.force.DEL_m10 is inf: not a finite number"
+
+
+def test_a_stores_folder_that_cannot_be_made_is_said_before_any_case_runs(tmp_path):
+    from gearnet.sweep.run import TableNotWritable, run_sweep
+    path = sweep_file(tmp_path, BASIC + "    outputs: {store: true}\n")
+    (tmp_path / "t.stores").write_text("a file where the folder goes")
+    with pytest.raises(TableNotWritable, match=r"t.stores: cannot make the cases' stores folder \(File exists\)"):
+        run_sweep(path, output=tmp_path / "t.parquet")
+    assert not (tmp_path / "t.parquet").exists()

@@ -8,9 +8,10 @@ Exit codes: 0 done; 2 a bad option, or a table without what the lifetime needs (
 from __future__ import annotations
 
 import math
-import os
 from pathlib import Path
 
+from ..errors import OutputError
+from ..files import check_target, output_error
 from ..input.units import shown
 from .common import UsageError, si
 
@@ -79,8 +80,8 @@ def run(args):
                                   ("--json", args.json, ".json")):
         if value and value != "-" and not value.endswith(suffix):
             raise UsageError(f"{option} {value}: expected a {suffix} file")
-        if value and value != "-" and not Path(value).resolve().parent.is_dir():
-            raise UsageError(f"{option} {value}: folder {Path(value).parent} does not exist")
+        if value and value != "-":
+            check_target(value, option)  # the folder takes the file (OutputError), before any work
     try:
         from ..sweep.table import open_sweep
         df = open_sweep(args.table)
@@ -137,7 +138,7 @@ def render(result, units) -> str:
 
 
 def _write(result, units, args) -> list:
-    """The outputs asked for; one that cannot be written is a usage error naming its option."""
+    """The outputs asked for; one that cannot be written is an OutputError naming its option."""
     jobs = [("-o", args.output, _parquet), ("--json", args.json if args.json != "-" else None, _json),
             ("--rrd", args.rrd, _recording)]
     written = []
@@ -146,11 +147,10 @@ def _write(result, units, args) -> list:
             continue
         try:
             written.append(write(result, units, path))
-        except (OSError, RuntimeError) as exc:  # RuntimeError: the Rerun SDK's, for a file it cannot create
-            errno = getattr(exc, "errno", None)
-            why = os.strerror(errno) if errno else "the folder does not take the file"
-            raise UsageError(f"{option} {shown(str(path))}: cannot write it ({why})"
-                             f"{'; written: ' + ', '.join(map(str, written)) if written else ''}") from None
+        except OSError as exc:
+            raise output_error(path, exc, option) from None
+        except RuntimeError as exc:  # the Rerun SDK's, for a file it cannot create
+            raise OutputError(f"{option} {shown(str(path))}: cannot write it ({shown(str(exc))})") from None
     return written
 
 

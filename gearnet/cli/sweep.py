@@ -34,14 +34,11 @@ def run(args):
         raise UsageError("--workers sets the local cluster's size; with --scheduler the cluster's own workers run")
     if args.output and not str(args.output).endswith(".parquet"):
         raise UsageError(f"-o {args.output}: the table is a Parquet file (.parquet)")
-    from ..sweep.run import TableNotWritable
     try:
         from ..sweep.run import run_sweep
         outcome = run_sweep(args.file, output=args.output, scheduler=args.scheduler, workers=args.workers)
     except MissingDependency as exc:
         raise UsageError(str(exc)) from None
-    except TableNotWritable as exc:
-        raise UsageError(f"{'-o ' if args.output else 'the table '}{exc}") from None
     t = outcome.totals
     print(f"table:   {outcome.table} ({outcome.cases} cases: {t['ok']} ok, {t['diverged']} diverged, {t['failed']} "
           f"failed; {outcome.skipped} done before, {outcome.ran} run now)")

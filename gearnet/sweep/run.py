@@ -28,6 +28,7 @@ import uuid
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..files import check_target, output_error
 from .case import resolve_cases, value_columns
 from .deps import require
 from .progress import Progress
@@ -37,25 +38,6 @@ from .table import read_rows, write_table
 DONE = ("ok", "diverged")  # statuses a restart does not run again
 SAVE_INTERVAL = 2.0  # s: the table is rewritten when a case finishes, at most this often (and at the end),
 SAVE_SHARE = 50  # and at most every 50 times the last rewrite took (the driver shares the cores)
-
-
-class TableNotWritable(OSError):
-    """The table's place does not take a file: said before any case runs."""
-
-
-def check_writable(table: Path) -> None:
-    """TableNotWritable unless a file can be made beside the table (the atomic rewrite's
-    temporary) and the table itself is a file or absent."""
-    import tempfile
-    if table.exists() and not table.is_file():
-        raise TableNotWritable(f"{table}: is not a file")
-    try:
-        fd, probe = tempfile.mkstemp(prefix=f".{table.name}.", suffix=".probe", dir=table.parent)
-        os.close(fd)
-        os.unlink(probe)
-    except OSError as exc:
-        why = os.strerror(exc.errno) if exc.errno else "the folder does not take a file"
-        raise TableNotWritable(f"{table}: cannot write the table there ({why})") from None
 
 
 @dataclass
@@ -88,9 +70,7 @@ def run_sweep(sweep, output=None, scheduler=None, workers=None, stream=None, tty
     spec = sweep if isinstance(sweep, SweepSpec) else load_sweep(resolve_sweep(sweep))
     cases = resolve_cases(spec)
     table = Path(output) if output else Path.cwd() / f"{Path(spec.file).stem}.parquet"
-    if not table.parent.is_dir():
-        raise FileNotFoundError(f"folder {table.parent} does not exist")
-    check_writable(table)
+    check_target(table, "-o" if output else None)  # the folder takes the table (OutputError), before any case
     old, old_meta = read_rows(table)
     values = value_columns(cases, spec.varied)
     integers = [k for k, (v, _) in values.items() if all(isinstance(x, int) for x in v.values() if x is not None)]
@@ -124,9 +104,8 @@ def run_sweep(sweep, output=None, scheduler=None, workers=None, stream=None, tty
         elif any(c.store for c in pending):
             try:
                 stores.mkdir(exist_ok=True)
-            except OSError as exc:
-                raise TableNotWritable(f"{stores}: cannot make the cases' stores folder ({os.strerror(exc.errno)})"
-                                       if exc.errno else f"{stores}: cannot make the cases' stores folder") from None
+            except OSError as exc:  # before any case runs
+                raise output_error(stores, exc) from None
         t = time.perf_counter()
         with _client(scheduler, workers, pending, spec) as (client, where):
             seconds["cluster"] = time.perf_counter() - t

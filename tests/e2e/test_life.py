@@ -109,7 +109,7 @@ def test_life_options_out_of_their_physical_range(table, capsys):
                            (["--annual-mean", "40 m/s"], "--annual-mean: annual mean wind speed must be > 0 and <= 25"),
                            (["--weibull", "2:40 m/s"], "--weibull: Weibull scale C must be > 0 and <= 30 m/s"),
                            (["--weibull", "50:9 m/s"], "--weibull: Weibull shape k must be from 0.5 to 10"),
-                           (["-o", "/proc/life.parquet"], "-o /proc/life.parquet: cannot write it (")):
+                           (["-o", "/proc/life.parquet"], "-o /proc/life.parquet: cannot write a file in /proc: ")):
         assert main(["life", str(table), *argv]) == 2, argv
         err = capsys.readouterr().err.strip().splitlines()
         assert len(err) == 1 and fragment in err[0] and "Errno" not in err[0], err

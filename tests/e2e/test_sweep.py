@@ -177,7 +177,7 @@ def test_failed_cases_are_counted_exit_0_and_1_with_strict(local_table, tmp_path
 
 def test_a_table_that_cannot_be_written_is_refused_before_the_cluster_starts(tmp_path, capsys):
     code, out, err = run_cli(capsys, "sweep", SMOKE, "-o", "/proc/smoke.parquet")
-    assert code == 2 and err.startswith("gearnet sweep: error: -o /proc/smoke.parquet: cannot write the table there (")
+    assert code == 2 and err.startswith("gearnet sweep: error: -o /proc/smoke.parquet: cannot write a file in /proc: ")
     assert "Errno" not in err and len(err.splitlines()) == 1 and out == ""
 
 

@@ -266,15 +266,16 @@ def test_huge_values_are_reported_or_kept_as_text(tmp_path):
 
 
 def test_a_table_that_cannot_be_written_is_said_before_any_case_runs(tmp_path):
-    from gearnet.sweep.run import TableNotWritable, check_writable
+    from gearnet.errors import OutputError
+    from gearnet.sweep.run import run_sweep
+    path = sweep_file(tmp_path, BASIC)
     folder = tmp_path / "table.parquet"
     folder.mkdir()
-    with pytest.raises(TableNotWritable, match="table.parquet: is not a file"):
-        check_writable(folder)
-    with pytest.raises(TableNotWritable, match=r"^/proc/t.parquet: cannot write the table there \(.+\)$"):
-        check_writable(Path("/proc/t.parquet"))
-    check_writable(tmp_path / "t.parquet")
-    assert list(tmp_path.iterdir()) == [folder]  # the probe is gone
+    with pytest.raises(OutputError, match="-o .*table.parquet: is a folder; name a file"):
+        run_sweep(path, output=folder)
+    with pytest.raises(OutputError, match=r"^-o /proc/t.parquet: cannot write a file in /proc: [^\[]+$"):
+        run_sweep(path, output="/proc/t.parquet")  # before: the errno text after every case had run
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["s.yaml", "table.parquet"]  # no probe left
 
 
 def test_an_ok_case_with_a_non_finite_design_load_fails(tmp_path, monkeypatch):
@@ -294,9 +295,10 @@ def test_an_ok_case_with_a_non_finite_design_load_fails(tmp_path, monkeypatch):
 
 
 def test_a_stores_folder_that_cannot_be_made_is_said_before_any_case_runs(tmp_path):
-    from gearnet.sweep.run import TableNotWritable, run_sweep
+    from gearnet.errors import OutputError
+    from gearnet.sweep.run import run_sweep
     path = sweep_file(tmp_path, BASIC + "    outputs: {store: true}\n")
     (tmp_path / "t.stores").write_text("a file where the folder goes")
-    with pytest.raises(TableNotWritable, match=r"t.stores: cannot make the cases' stores folder \(File exists\)"):
+    with pytest.raises(OutputError, match=r"t.stores: File exists$"):
         run_sweep(path, output=tmp_path / "t.parquet")
     assert not (tmp_path / "t.parquet").exists()

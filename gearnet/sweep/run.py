@@ -28,6 +28,7 @@ import uuid
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..files import check_target, output_error
 from .case import resolve_cases, value_columns
 from .deps import require
 from .progress import Progress
@@ -69,8 +70,7 @@ def run_sweep(sweep, output=None, scheduler=None, workers=None, stream=None, tty
     spec = sweep if isinstance(sweep, SweepSpec) else load_sweep(resolve_sweep(sweep))
     cases = resolve_cases(spec)
     table = Path(output) if output else Path.cwd() / f"{Path(spec.file).stem}.parquet"
-    if not table.parent.is_dir():
-        raise FileNotFoundError(f"folder {table.parent} does not exist")
+    check_target(table, "-o" if output else None)  # the folder takes the table (OutputError), before any case
     old, old_meta = read_rows(table)
     values = value_columns(cases, spec.varied)
     integers = [k for k, (v, _) in values.items() if all(isinstance(x, int) for x in v.values() if x is not None)]
@@ -102,7 +102,10 @@ def run_sweep(sweep, output=None, scheduler=None, workers=None, stream=None, tty
         if any(c.store for c in pending) and zarr_sink_missing():
             stream.write(f"outputs.store: {zarr_sink_missing().split(':')[0]}: the cases' stores are skipped\n")
         elif any(c.store for c in pending):
-            stores.mkdir(exist_ok=True)
+            try:
+                stores.mkdir(exist_ok=True)
+            except OSError as exc:  # before any case runs
+                raise output_error(stores, exc) from None
         t = time.perf_counter()
         with _client(scheduler, workers, pending, spec) as (client, where):
             seconds["cluster"] = time.perf_counter() - t

@@ -272,28 +272,7 @@ def make_results(cm, times, Y, status, meta) -> Results:
 
 
 def load_channels(cm, times, v) -> dict:
-    """Each load's torque at the output times ("loads.<name>", N m) and the wind speed ("wind.speed")."""
-    out = {}
+    """Each load's torque at the output times ("loads.<name>", N m: its laws, LoweredLoads.channels)
+    and the wind speed ("wind.speed")."""
     index = {name: i for i, name in enumerate(cm.dof_names)}
-    for name, law in cm.loads.channels.items():
-        kind = law[0]
-        if kind == "constant":
-            out[f"loads.{name}"] = np.full(len(times), law[1])
-        elif kind == "series":
-            _, t0, dt, vals = law
-            out[f"loads.{name}"] = np.interp(times, t0 + dt * np.arange(len(vals)), vals)
-        elif kind == "power":
-            _, p, w0, body, extra = law
-            torque = p / (w0 + v[:, index[f"{body}.theta"]])
-            if extra is not None:
-                t0, dt, vals = extra
-                torque = torque + np.interp(times, t0 + dt * np.arange(len(vals)), vals)
-            out[f"loads.{name}"] = torque
-        else:
-            _, k, w0, body = law
-            w = w0 + v[:, index[f"{body}.theta"]]
-            out[f"loads.{name}"] = -k * w * np.abs(w)
-    if cm.loads.wind is not None:
-        t, speed = cm.loads.wind
-        out["wind.speed"] = np.interp(times, t, speed)
-    return out
+    return cm.loads.channels(times, lambda body: v[:, index[f"{body}.theta"]])

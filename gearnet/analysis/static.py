@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
+from ..components.load_laws import LAWS
 from ..kernel.rhs import forces
 
 RIGID_TOL = 1e-12  # of the largest eigenvalue of M^-1/2 K M^-1/2 (omega^2)
@@ -47,17 +48,18 @@ def mean_kernel(cm):
 
 def loads_at_rest(cm, d) -> dict:
     """Kernel arrays that hold every load at its static torque (LoweredLoads.static_torque, t = 0,
-    theta' = 0) in f_const, its series and speed laws left out: the static solve's loads are the
-    ones the Campbell diagram holds (gearnet.analysis.campbell)."""
+    theta' = 0) in f_const, the load laws' kernel blocks left empty: the static solve's loads are
+    the ones the Campbell diagram holds (gearnet.analysis.campbell)."""
     f = d.f_const.copy()
     index = {name: i for i, name in enumerate(cm.dof_names)}
-    for body, torque in cm.loads.constant.items():
-        f[index[f"{body}.theta"]] -= torque
+    def theta(body):
+        return index[f"{body}.theta"]
+    for i, torque in cm.loads.folded(theta).items():
+        f[i] -= torque
     for body, torque in cm.loads.static_torque.values():
-        f[index[f"{body}.theta"]] += torque
-    none_i, none_f = np.zeros(0, np.int64), np.zeros(0)
-    return dict(f_const=f, ts_dof=none_i, ts_t0=none_f, ts_dt=none_f, ts_len=none_i, ts_val=np.zeros((0, 1)),
-                sp_dof=none_i, sp_k=none_f, sp_w=none_f, pw_dof=none_i, pw_p=none_f, pw_w=none_f)
+        f[theta(body)] += torque
+    empty = {name: a for law in LAWS.values() for name, a in law.empty_block().items()}
+    return dict(f_const=f, **empty)
 
 
 def static_forces(cm, q, d=None) -> np.ndarray:

@@ -1,9 +1,10 @@
 """Lowering: component objects -> flat arrays (the compiled model).
 
 Everything linear and constant (masses, linear connectors, gyroscopic and centripetal terms of
-rotating frames, constant loads) is folded into matrices once. Each nonlinear connector type
-lowers its items to the arrays of its kernel block (`Connector.lower_block`); the kernel reads
-nothing else (gearnet.kernel.schema names every array).
+rotating frames, constant torques) is folded into matrices once. Each nonlinear connector type
+lowers its items to the arrays of its kernel block (`Connector.lower_block`), and so does each load
+law (`LoadLaw.lower_block`, gearnet.assembly.lower_loads); the kernel reads nothing else
+(gearnet.kernel.schema names every array).
 """
 from __future__ import annotations
 
@@ -42,7 +43,7 @@ class CompiledModel:
     support_dofs: dict  # name -> DOF names of the rows of its B
     torques: dict  # load name -> mean signed torque, N m
     groups: dict  # connector type name -> Group of its lowered items (nonlinear types)
-    loads: LoweredLoads  # series and laws, for the post-pass channels
+    loads: LoweredLoads  # the loads' parts and laws: the static solve's loads, the post-pass channels
     kernel: KernelData
 
     @cached_property
@@ -91,12 +92,14 @@ def lower(spec, layout: Layout, choices: dict) -> CompiledModel:
         groups[cls.type_name] = group
     _centrifugal_preload(spec, layout, K)
     loads = lower_loads(list(spec.loads.values()), layout.speeds, spec.where)
-    for body, T in loads.constant.items():
-        f[layout.dof(body, "theta")] += T
+    def theta(body):
+        return layout.dof(body, "theta")
+    for i, T in loads.folded(theta).items():
+        f[i] += T
     inv_mass = np.zeros(n)
     diag = np.diag(M)
     inv_mass[diag > 0] = 1.0 / diag[diag > 0]
-    arrays.update(inv_mass=inv_mass, f_const=f, **_csr(np.hstack([K, C + G])), **_series(loads, layout),
+    arrays.update(inv_mass=inv_mass, f_const=f, **_csr(np.hstack([K, C + G])), **loads.kernel_arrays(theta),
                   **_unbalance(layout, spec.gravity))
     kernel = kernel_data(n, arrays)
     return CompiledModel(list(layout.dof_names), _lock(M), _lock(K), _lock(C), _lock(G), kernel.f_const,
@@ -137,25 +140,6 @@ def _bodies(layout, g):
                     rot_f0=np.array(rot_f0, dtype=np.float64).reshape(-1, 2),
                     rot_rate=np.array(rot_rate, dtype=np.float64))
     return M, K, G, f, rotating
-
-
-def _series(loads, layout):
-    """Torque series (uniform grids, padded to the longest), speed laws and constant-power laws."""
-    ts_len = np.array([len(v) for _, _, _, v in loads.series], dtype=np.int64)
-    ts_val = np.zeros((len(loads.series), max(ts_len, default=1)))
-    for k, (_, _, _, vals) in enumerate(loads.series):
-        ts_val[k, :len(vals)] = vals
-    return dict(
-        ts_dof=np.array([layout.dof(b, "theta") for b, _, _, _ in loads.series], dtype=np.int64),
-        ts_t0=np.array([t0 for _, t0, _, _ in loads.series], dtype=np.float64),
-        ts_dt=np.array([dt for _, _, dt, _ in loads.series], dtype=np.float64),
-        ts_len=ts_len, ts_val=ts_val,
-        sp_dof=np.array([layout.dof(b, "theta") for b, _, _ in loads.speed], dtype=np.int64),
-        sp_k=np.array([k for _, k, _ in loads.speed], dtype=np.float64),
-        sp_w=np.array([w for _, _, w in loads.speed], dtype=np.float64),
-        pw_dof=np.array([layout.dof(b, "theta") for b, _, _ in loads.power], dtype=np.int64),
-        pw_p=np.array([p for _, p, _ in loads.power], dtype=np.float64),
-        pw_w=np.array([w for _, _, w in loads.power], dtype=np.float64))
 
 
 def _unbalance(layout, g):

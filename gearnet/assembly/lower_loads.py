@@ -1,9 +1,11 @@
 """Loads lowered for the kernel: every load's part at its body's nominal speed, `balance` resolved
 by power (sum T_k Omega_k = 0), `operating_curve` generators by the region of the wind torque's
-operating point (k w^2 below rated, P / w above), collected by kind."""
+operating point (k w^2 below rated, P / w above), and the parts' laws collected by law: each law
+lowers its terms to its kernel block (gearnet.components.load_laws), and the same laws give the
+static torque and the post-pass channels."""
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -14,18 +16,41 @@ MAX_SERIES_SAMPLES = 10_000_000  # of the balancing torque's grid (gearnet.compo
 
 @dataclass(frozen=True)
 class LoweredLoads:
-    """Loads as the kernel reads them."""
+    """Loads as the kernel, the static solve and the post-pass read them."""
 
-    constant: dict  # body -> N m
-    series: list  # (body, t0, dt, values) on uniform grids
-    speed: list  # (body, k, Omega) of -k w|w| laws
-    channels: dict  # load name -> ("constant", T) | ("series", t0, dt, values) | ("speed", k, Omega, body)
-    #                 | ("power", P, Omega, body, (t0, dt, values) or None): P / w plus the series
-    wind: tuple | None  # (t, v) of the wind speed, for the post-pass
+    parts: dict  # load name -> (body, Omega, LoadPart), in the file's order
+    # law class -> [(body, Omega, law)] in the kernel's order: the file's, the balancing load last
+    terms: dict
     mean_torque: dict  # load name -> mean torque, N m
-    power: list = ()  # (body, P, Omega) of P / w laws
-    # load name -> (body, N m) at rest at the nominal speed and t = 0 (LoadPart.static_torque): the static solve's
-    static_torque: dict = field(default_factory=dict)
+    static_torque: dict  # load name -> (body, N m) at rest at the nominal speed, t = 0: the static solve's
+
+    def folded(self, dof) -> dict:
+        """{theta DOF: torque} of the laws folded into f_const; dof(body) is the body's theta DOF."""
+        out = {}
+        for law, items in self.terms.items():
+            if law.kernel_block is None:
+                for i, torque in law.folded([(dof(body), w, term) for body, w, term in items]).items():
+                    out[i] = out.get(i, 0.0) + torque
+        return out
+
+    def kernel_arrays(self, dof) -> dict:
+        """{kernel array: array} of every law with a kernel block (a block without terms: not given)."""
+        out = {}
+        for law, items in self.terms.items():
+            if law.kernel_block is not None:
+                out.update(law.lower_block([(dof(body), w, term) for body, w, term in items]))
+        return out
+
+    def channels(self, times, speed) -> dict:
+        """Each load's torque at the output samples ("loads.<name>", N m: its laws at the samples'
+        speeds Omega + speed(body), speed(body) the body's theta' per sample) and the parts' signals."""
+        out, signals = {}, {}
+        for name, (body, w, part) in self.parts.items():
+            out[f"loads.{name}"] = part.channel(times, w + speed(body))
+            signals.update({signal: (t, values) for signal, t, values in part.signals})
+        for signal, (t, values) in signals.items():
+            out[signal] = np.interp(times, t, values)
+        return out
 
 
 def _balancing_series(parts: dict, loads: list, speeds: dict, w: float):
@@ -50,7 +75,7 @@ def _balancing_series(parts: dict, loads: list, speeds: dict, w: float):
 
 
 def lower_loads(loads: list, speeds: dict, where: dict | None = None) -> LoweredLoads:
-    """Constant, series and speed parts of every load; `balance` loads resolved by power.
+    """The part of every load, `balance` loads resolved by power, and their laws by law.
 
     With `where` ({load name: its located mapping}) a load that cannot be lowered is a SpecErrors
     located at it; without, a ValueError."""
@@ -86,32 +111,14 @@ def lower_loads(loads: list, speeds: dict, where: dict | None = None) -> Lowered
         except ValueError as exc:
             fail(ld, "value", str(exc))
         parts[ld.name] = ld.balanced(-power / w, w, series)
-    constant, series, speed, power_laws, channels = {}, [], [], [], {}
-    wind = None
-    others = [ld for ld in loads if ld not in balancing]
-    for ld in balancing + others:
-        part, w = parts[ld.name], speeds.get(ld.body, 0.0)
-        if part.speed_k is not None:
-            speed.append((ld.body, part.speed_k, w))
-            channels[ld.name] = ("speed", part.speed_k, w, ld.body)
-        elif part.power is not None:
-            power_laws.append((ld.body, part.power, w))
-        elif part.series is None:
-            constant[ld.body] = constant.get(ld.body, 0.0) + part.constant
-            channels[ld.name] = ("constant", part.constant)
-        wind = part.wind or wind
-    for ld in others + balancing:  # series in order, the balancing one last
-        part = parts[ld.name]
-        if part.series is not None:
-            t0, dt, vals = part.series
-            series.append((ld.body, t0, dt, np.asarray(vals, float)))
-            channels[ld.name] = ("series", t0, dt, np.asarray(vals, float))
-        if part.power is not None:
-            extra = None if part.series is None else channels[ld.name][1:]
-            channels[ld.name] = ("power", part.power, speeds.get(ld.body, 0.0), ld.body, extra)
-    static = {ld.name: (ld.body, parts[ld.name].static_torque(speeds.get(ld.body, 0.0))) for ld in loads}
-    return LoweredLoads(constant, series, speed, channels, wind, {ld.name: parts[ld.name].mean for ld in loads},
-                        power_laws, static)
+    terms = {}
+    for ld in [ld for ld in loads if ld not in balancing] + balancing:
+        w = speeds.get(ld.body, 0.0)
+        for term in parts[ld.name].laws:
+            terms.setdefault(type(term), []).append((ld.body, w, term))
+    lowered = {ld.name: (ld.body, speeds.get(ld.body, 0.0), parts[ld.name]) for ld in loads}
+    return LoweredLoads(lowered, terms, {name: part.mean for name, (_, _, part) in lowered.items()},
+                        {name: (body, part.static_torque(w)) for name, (body, w, part) in lowered.items()})
 
 
 def _curve_generator(ld, loads, power, w, fail):
@@ -120,6 +127,7 @@ def _curve_generator(ld, loads, power, w, fail):
     the constant power -power / w on the low-pass filtered speed, whose corner lies below the
     drivetrain's modes: the torque -power / Omega (docs/model.md section 14; the same law on the
     instantaneous speed would damp the first torsional mode negatively)."""
+    from ..components.load_laws import ConstantLaw, SpeedSquaredLaw
     from ..components.load_part import LoadPart
     curves = [o for o in loads if getattr(o, "curve", None) is not None]
     if len(curves) != 1:
@@ -127,5 +135,5 @@ def _curve_generator(ld, loads, power, w, fail):
                           f"{'' if not curves else ' (there are ' + ', '.join(o.name for o in curves) + ')'}")
     mean = -power / w
     if curves[0].operating_point().above_rated:
-        return LoadPart(mean=mean, constant=mean)
-    return LoadPart(mean=mean, speed_k=-mean / (w * abs(w)))
+        return LoadPart(mean=mean, laws=(ConstantLaw(mean),))
+    return LoadPart(mean=mean, laws=(SpeedSquaredLaw(-mean / (w * abs(w))),))

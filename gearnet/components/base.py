@@ -234,10 +234,19 @@ class Connector(Component):
 
 
 class Load(Component):
-    """Base of the load types: an external torque on one body's theta (a causal input)."""
+    """Base of the load types: an external torque on one body's theta (a causal input).
+
+    A load type gives `lowered(speed)` -> LoadPart (gearnet.components.load_part): its mean torque at
+    its body's nominal speed and the load laws (gearnet.components.load_laws) whose sum it applies;
+    the laws are its kernel blocks, its static torque and its post-pass channel. A `balance` load
+    (balance True) gives `balanced(mean, speed, series)` instead (gearnet.assembly.lower_loads).
+    """
 
     role = "load"
     body: str
+    balance: ClassVar[bool] = False  # resolved by power from the other loads
+    follows_curve: ClassVar[bool] = False  # a generator law taken from a wind torque's operating curve
+    _REQUIRED = ("from_spec", "lowered")
 
 
 def between_ports(spec, errors):

@@ -1,8 +1,10 @@
-"""A load as the kernel reads it (LoadPart), and the uniform time grids of its series.
+"""A load as the kernel reads it (LoadPart: a sum of load laws), and the uniform time grids of its series.
 
-Each load type of gearnet.components.loads lowers to a LoadPart at its body's nominal speed;
-gearnet.assembly.lower_loads collects the parts for the kernel, the static solve and the Campbell
-diagram (LoadPart.static_torque: the torque at rest, one definition for both).
+Each load type of gearnet.components.loads lowers to a LoadPart at its body's nominal speed: its
+mean torque and the laws (gearnet.components.load_laws) whose sum is its torque. The laws carry
+everything else: the kernel blocks, the static torque (the static solve and the Campbell diagram's
+held load) and the post-pass channel `loads.<name>`, one definition for all of them
+(gearnet.assembly.lower_loads collects the parts).
 """
 from __future__ import annotations
 
@@ -10,33 +12,40 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .load_laws import SeriesLaw
+
 MAX_SERIES_SAMPLES = 10_000_000  # samples of a load's time series on its uniform grid
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class LoadPart:
-    """A load as the kernel reads it, at its body's nominal speed."""
+    """A load at its body's nominal speed: the sum of its laws."""
 
     mean: float  # mean torque, N m
-    constant: float = 0.0  # N m
-    series: tuple | None = None  # (t0, dt, values) on a uniform grid, N m
-    speed_k: float | None = None  # k of -k w |w|
-    power: float | None = None  # P of P / w, W (with a series: the series is added to it)
-    wind: tuple | None = None  # (t, v) of the wind speed, for the post-pass
+    laws: tuple = ()  # LoadLaw terms, summed in this order
+    signals: tuple = ()  # (channel name, t, values): inputs the post-pass shows at its samples (the wind speed)
+
+    def torque(self, w, t):
+        """The sum of the laws' torques (N m) at body speed w = Omega + theta' and time t (scalars or
+        arrays of samples): what the kernel's blocks apply for this part."""
+        torque = 0.0
+        for law in self.laws:
+            torque = torque + law.torque(w, t)
+        return torque
 
     def static_torque(self, speed: float, t: float = 0.0) -> float:
-        """The torque at time t on a body turning steadily at `speed` (theta' = 0), N m: what the kernel
-        applies for this part (constant + series(t) - k w|w| + P / w, gearnet.kernel.rhs), the load of
+        """The torque at time t on a body turning steadily at `speed` (theta' = 0), N m: the load of
         the static solve at t = 0 and the held load of the Campbell diagram (one definition)."""
-        torque = self.constant
-        if self.series is not None:
-            t0, dt, values = self.series
-            torque += float(np.interp(t, t0 + dt * np.arange(len(values)), values))
-        if self.speed_k is not None:
-            torque -= self.speed_k * speed * abs(speed)
-        if self.power is not None:
-            torque += self.power / speed
-        return float(torque)
+        return float(self.torque(speed, t))
+
+    def channel(self, times, w) -> np.ndarray:
+        """The torque at the output samples (times, body speeds w): the post-pass channel."""
+        return np.array(np.broadcast_to(self.torque(w, times), np.shape(times)), dtype=float)
+
+    @property
+    def series(self) -> tuple | None:
+        """(t0, dt, values) of the part's series law (its variation in time), None without one."""
+        return next((law.grid for law in self.laws if isinstance(law, SeriesLaw)), None)
 
 
 def grid_samples(t, dt=None) -> float:

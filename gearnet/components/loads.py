@@ -13,8 +13,10 @@
   With an `operating_curve` the mean torque and the rotor speed follow the curve at the mean wind,
   and the turbulence acts through the torque's sensitivity to the wind (docs/model.md section 14).
 
-Each load lowers to a LoadPart (gearnet.components.load_part): a constant, a uniform-grid series, or
-a speed law (gearnet.assembly.lower_loads resolves `balance` and collects the parts).
+Each load lowers to a LoadPart (gearnet.components.load_part): the sum of load laws
+(gearnet.components.load_laws: a constant, a uniform-grid series, -k w|w|, P / w), which carry the
+kernel blocks, the static torque and the post-pass channel (gearnet.assembly.lower_loads resolves
+`balance` and collects the parts).
 """
 from __future__ import annotations
 
@@ -29,6 +31,7 @@ from ..input.units import UnitError, convert_to, shown, to_si
 from ..physics import wind as wind_model
 from ..physics.operating_curve import CurveError, OperatingCurve, high_pass
 from .base import Load, SinkHint
+from .load_laws import ConstantLaw, ConstantPowerLaw, SeriesLaw, SpeedSquaredLaw
 from .load_part import MAX_SERIES_SAMPLES, LoadPart, grid_samples, uniform
 
 __all__ = ["GeneratorTorque", "LoadPart", "MAX_SERIES_SAMPLES", "Torque", "TorqueSeries", "WindTorque", "grid_samples",
@@ -54,18 +57,6 @@ class _TorqueLoad(Load):
     """Shared parts of the load types: a body, and a balancing variant for some."""
 
     sink = SinkHint(group="loads", unit="N m")
-
-    @property
-    def balance(self) -> bool:
-        return False
-
-    @property
-    def follows_curve(self) -> bool:
-        """A generator law taken from the wind torque's operating curve (resolved with `balance`)."""
-        return False
-
-    def lowered(self, speed: float) -> LoadPart:
-        raise NotImplementedError
 
     def balanced(self, mean: float, speed: float, series) -> LoadPart:
         """The part of a `balance` load of mean torque `mean`; `series` (t0, dt, values) is the
@@ -120,10 +111,10 @@ class Torque(_TorqueLoad):
 
     def lowered(self, speed):
         T = self.signed(speed)
-        return LoadPart(mean=T, constant=T)
+        return LoadPart(mean=T, laws=(ConstantLaw(T),))
 
     def balanced(self, mean, speed, series):
-        return LoadPart(mean=mean, series=series) if series is not None else LoadPart(mean=mean, constant=mean)
+        return LoadPart(mean=mean, laws=(SeriesLaw(*series) if series is not None else ConstantLaw(mean),))
 
 
 @dataclass
@@ -164,7 +155,7 @@ class TorqueSeries(_TorqueLoad):
         return cls(name=name, body=p["body"], time=t, torque=p["scale"] * torque, file=str(path))
 
     def lowered(self, speed):
-        return LoadPart(mean=float(np.mean(self.torque)), series=uniform(self.time, self.torque))
+        return LoadPart(mean=float(np.mean(self.torque)), laws=(SeriesLaw(*uniform(self.time, self.torque)),))
 
 
 MAX_K = 1e12  # N m s^2/rad^2 of a k omega^2 law
@@ -210,10 +201,10 @@ class GeneratorTorque(_TorqueLoad):
         return self.k is None
 
     def lowered(self, speed):
-        return LoadPart(mean=-self.k * speed * abs(speed), speed_k=self.k)
+        return LoadPart(mean=-self.k * speed * abs(speed), laws=(SpeedSquaredLaw(self.k),))
 
     def balanced(self, mean, speed, series):
-        return LoadPart(mean=mean, speed_k=-mean / (speed * abs(speed)))
+        return LoadPart(mean=mean, laws=(SpeedSquaredLaw(-mean / (speed * abs(speed))),))
 
 
 WIND_PROCESS_PARAMS = {
@@ -356,7 +347,8 @@ class WindTorque(_TorqueLoad):
             return self._lowered_on_curve(speed)
         t, v = self.wind()
         torque = math.copysign(1.0, speed) * self.torque(v, abs(speed))
-        return LoadPart(mean=float(np.mean(torque)), series=uniform(t, torque), wind=(t, v))
+        return LoadPart(mean=float(np.mean(torque)), laws=(SeriesLaw(*uniform(t, torque)),),
+                        signals=self._signals(t, v))
 
     def _lowered_on_curve(self, speed):
         """Below rated: T + (dT/dV)(v - V) at the nominal speed. Above rated: the pitch holds the
@@ -371,7 +363,14 @@ class WindTorque(_TorqueLoad):
         sign = math.copysign(1.0, speed)
         fluctuation = op.torque_per_wind * (v - op.mean_wind)
         if not op.above_rated:
-            return LoadPart(mean=sign * op.torque, series=uniform(t, sign * (op.torque + fluctuation)), wind=(t, v))
+            series = SeriesLaw(*uniform(t, sign * (op.torque + fluctuation)))
+            return LoadPart(mean=sign * op.torque, laws=(series,), signals=self._signals(t, v))
         grid = uniform(t, fluctuation)
         pitched = high_pass(grid[2], grid[1], self.curve.pitch_time_constant)
-        return LoadPart(mean=sign * op.torque, power=op.power, series=(grid[0], grid[1], sign * pitched), wind=(t, v))
+        laws = (SeriesLaw(grid[0], grid[1], sign * pitched), ConstantPowerLaw(op.power))
+        return LoadPart(mean=sign * op.torque, laws=laws, signals=self._signals(t, v))
+
+    @staticmethod
+    def _signals(t, v):
+        """The wind speed as a post-pass channel (m/s)."""
+        return (("wind.speed", t, v),)

@@ -5,9 +5,10 @@ Compiled without numba's reference counting (`_nrt=False`: nothing here allocate
 sum with fused multiply-adds and reassociation allowed (never with the no-NaN/no-inf assumptions,
 so that a diverging run is still seen as one).
 
-`forces` is the core forces (the folded linear connectors, gravity seen from turning frames, load
-torques) followed by each block of gearnet.kernel.schema.BLOCKS; its source is generated from that
-list (FORCES_SOURCE) so that a new block needs no edit here. numba inlines every block's `apply`.
+`forces` is the core forces (the folded linear connectors and constant torques, gravity seen from
+turning frames) followed by each block of gearnet.kernel.schema.BLOCKS (the nonlinear connectors',
+then the load laws'); its source is generated from that list (FORCES_SOURCE) so that a new block
+needs no edit here. numba inlines every block's `apply`.
 """
 from __future__ import annotations
 
@@ -18,20 +19,6 @@ import numba as nb
 from .schema import BLOCKS, UB_G, UB_INERTIA, UB_MASS, UB_MRHO, UB_PHASE, UB_SPEED, UB_THETA, UB_X, UB_Y
 
 FASTMATH = {"contract", "arcp", "nsz", "reassoc"}
-
-
-@nb.njit(cache=True, inline="always", _nrt=False)
-def series_value(d, k, t):
-    """Linear interpolation of torque series k at t, held at its ends."""
-    x = (t - d.ts_t0[k]) / d.ts_dt[k]
-    last = d.ts_len[k] - 1
-    if x <= 0.0:
-        return d.ts_val[k, 0]
-    if x >= last:
-        return d.ts_val[k, last]
-    i = int(x)
-    fr = x - i
-    return d.ts_val[k, i] * (1.0 - fr) + d.ts_val[k, i + 1] * fr
 
 
 @nb.njit(cache=True, inline="always", _nrt=False)
@@ -57,23 +44,11 @@ def core_forces(t, q, v, d, f):
         f[d.rot_dof[r, 1]] += -sn * fx + c * fy
 
 
-@nb.njit(cache=True, inline="always", _nrt=False)
-def load_forces(t, q, v, d, f):
-    """Torque series, speed-law torques -k w |w| and constant-power torques P / w, w = Omega + theta'."""
-    for k in range(d.ts_dof.shape[0]):
-        f[d.ts_dof[k]] += series_value(d, k, t)
-    for k in range(d.sp_dof.shape[0]):
-        w = d.sp_w[k] + v[d.sp_dof[k]]
-        f[d.sp_dof[k]] -= d.sp_k[k] * w * abs(w)
-    for k in range(d.pw_dof.shape[0]):
-        f[d.pw_dof[k]] += d.pw_p[k] / (d.pw_w[k] + v[d.pw_dof[k]])
-
-
 def _forces_source() -> str:
     calls = "".join(f"    _block_{k}(t, q, v, d, f)  # {b.__name__}\n" for k, b in enumerate(BLOCKS))
     return ("def forces(t, q, v, d, f):\n"
             '    """Generalised force vector f(t, q, q\') into f (length n), unbalance inertia excluded."""\n'
-            "    core_forces(t, q, v, d, f)\n" + calls + "    load_forces(t, q, v, d, f)\n")
+            "    core_forces(t, q, v, d, f)\n" + calls)
 
 
 FORCES_SOURCE = _forces_source()

@@ -2,11 +2,12 @@
 
     KernelData: n (int), then the core arrays below, then each block's ARRAYS in BLOCKS order.
 
-The core arrays are what every drivetrain has (masses, the folded linear connectors, gravity seen
-from turning frames, load torques, unbalance). A block is one kind of nonlinear connector, lowered
-to its own arrays and evaluated by its own kernel function `apply(t, q, v, d, f)`; the right-hand
-side calls the blocks in BLOCKS order (gearnet.kernel.rhs). Adding a connector type with a kernel
-of its own is one new module and one line in BLOCKS.
+The core arrays are what every drivetrain has (masses, the folded linear connectors and constant
+torques, gravity seen from turning frames, unbalance). A block is one kind of nonlinear connector
+or one load law (a torque series, -k w |w|, P / w), lowered to its own arrays and evaluated by its
+own kernel function `apply(t, q, v, d, f)`; the right-hand side calls the blocks in BLOCKS order
+(gearnet.kernel.rhs). Adding a connector type or a load law with a kernel of its own is one new
+module and one line in BLOCKS.
 """
 from __future__ import annotations
 
@@ -31,26 +32,19 @@ CORE = (
     Array("rot_dof", "i8", ("nrot", 2), "x, y DOFs of a body whose frame turns (gravity seen from it)"),
     Array("rot_f0", "f8", ("nrot", 2), "its weight in its axes at t = 0, N"),
     Array("rot_rate", "f8", ("nrot",), "the frame's rate, rad/s (sorted: equal rates share their trig)"),
-    Array("ts_dof", "i8", ("nts",), "theta DOF of each torque series"),
-    Array("ts_t0", "f8", ("nts",), "its first time, s"),
-    Array("ts_dt", "f8", ("nts",), "its uniform step, s"),
-    Array("ts_len", "i8", ("nts",), "its number of samples"),
-    Array("ts_val", "f8", ("nts", "longest"), "its torques, N m, padded"),
-    Array("sp_dof", "i8", ("nsp",), "theta DOF of each speed-law torque -k w |w|"),
-    Array("sp_k", "f8", ("nsp",), "k, N m s^2 / rad^2"),
-    Array("sp_w", "f8", ("nsp",), "nominal speed Omega, rad/s (w = Omega + theta')"),
-    Array("pw_dof", "i8", ("npw",), "theta DOF of each constant-power torque P / w"),
-    Array("pw_p", "f8", ("npw",), "P, W (negative: braking along a positive w)"),
-    Array("pw_w", "f8", ("npw",), "nominal speed Omega, rad/s (w = Omega + theta')"),
     Array("ub_dof", "i8", ("nub", 3), "unbalanced body: columns UB_X, UB_Y, UB_THETA"),
     Array("ub_par", "f8", ("nub", UB_NPAR), "columns UB_MASS, UB_INERTIA, UB_MRHO, UB_SPEED, UB_PHASE, UB_G"),
 )
 
-# The connector blocks (modules of gearnet.kernel), in evaluation order: one line per block.
+# The blocks (modules of gearnet.kernel), in evaluation order: one line per block. The nonlinear
+# connectors', then the load laws' (gearnet.components.load_laws).
 BLOCKS = tuple(importlib.import_module(f"{__package__}.{name}") for name in (
     "mesh",
     "rolling",
     "coupling",
+    "load_series",
+    "load_speed",
+    "load_power",
 ))
 
 ARRAYS = {a.name: a for a in CORE + tuple(a for block in BLOCKS for a in block.ARRAYS)}

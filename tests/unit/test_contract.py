@@ -12,6 +12,7 @@ from gearnet.assembly.layout import Layout
 from gearnet.components import Connector, registry
 from gearnet.components.bearing import Bearing
 from gearnet.components.bodies import Gear
+from gearnet.components.load_laws import LAWS
 from gearnet.components.mesh import Mesh
 from gearnet.errors import SpecErrors
 from gearnet.kernel.schema import ARRAYS, BLOCKS, kernel_data
@@ -26,10 +27,11 @@ def test_registry_lists_every_type_once():
             assert cls.type_name == name and cls.role == role and cls.summary and cls.schema, name
 
 
-def test_every_kernel_block_is_lowered_by_one_connector_type():
+def test_every_kernel_block_is_lowered_by_one_connector_type_or_load_law():
     blocks = {b.__name__.rsplit(".", 1)[1] for b in BLOCKS}
-    lowered = {cls.kernel_block for cls in registry("connector").values() if cls.kernel_block}
-    assert lowered == blocks
+    connectors = [cls.kernel_block for cls in registry("connector").values() if cls.kernel_block]
+    laws = [law.kernel_block for law in LAWS.values() if law.kernel_block]
+    assert sorted(connectors + laws) == sorted(blocks)
 
 
 def test_a_broken_component_fails_when_defined():

@@ -1,0 +1,216 @@
+"""Loads are blocks (issue 15, item 12): each load law (gearnet/components/load_laws.py) is one kernel
+block, and the same law's Python twin gives the static torque and the post-pass channel.
+
+- For every registered load type, on a one-body model: the compiled right-hand side's force at
+  (t, theta') is the sum of the parts' laws (LoadPart.torque) at w = Omega + theta' and t, and at
+  theta' = 0 their static torque; the run's channels `loads.<name>` add up to the kernel's force
+  at every output sample.
+- A load type defined here from existing laws (a fan, T = a - k w |w|) works in the static solve,
+  a run, its channel and the Campbell diagram's held load with no production file edited.
+- A brand-new kernel law needs a kernel module: a law whose block is not in BLOCKS is refused when
+  it is defined (the compiled right-hand side is generated from BLOCKS at import).
+"""
+from __future__ import annotations
+
+import copy
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import pytest
+
+import gearnet
+from conftest import ROOT, read_yaml
+from gearnet.analysis.campbell import RPM, campbell
+from gearnet.analysis.campbell_loads import held_loads
+from gearnet.components import base, registry
+from gearnet.components.base import Load, SinkHint
+from gearnet.components.load_laws import LAWS, ConstantLaw, LoadLaw, SpeedSquaredLaw
+from gearnet.components.load_part import LoadPart
+from gearnet.input.params import Param
+from gearnet.kernel.rhs import forces
+from gearnet.kernel.schema import BLOCKS
+
+# Relative to the sum of the laws' magnitudes: the kernel interpolates a series as
+# v_i (1 - x) + v_i+1 x, numpy's interp as v_i + slope (t - t_i); the other laws are the same
+# operations (fused multiply-adds allowed in the kernel). Round-off of a few operations.
+ROUND_OFF = 1e-12
+OPERATING = ROOT / "assemblies" / "ren2015_wind_turbine_operating.yaml"
+SERIES_T = np.arange(0.0, 3.0 + 1e-9, 0.02)
+
+
+def _series_csv(tmp_path):
+    path = tmp_path / "ripple.csv"
+    rows = "".join(f"{t:.2f},{40.0 * math.sin(5.0 * t) - 15.0:.6f}\n" for t in SERIES_T)
+    path.write_text("time,torque\n" + rows)
+    return path.name
+
+
+def _curve_wind(mean):
+    wind = copy.deepcopy(read_yaml(OPERATING)["loads"]["rotor_torque"])
+    wind["wind"].update(mean=mean, duration="4 s")
+    return {**wind, "body": "rotor"}
+
+
+FIXED_WIND = {"type": "WindTorque", "body": "rotor", "rotor_radius": "0.3 m", "power_coefficient": 0.45,
+              "wind": {"mean": "10 m/s", "duration": "4 s", "dt": "0.05 s", "seed": 3}}
+
+# One-body cases (id -> (loads, speed of the rotor)), every registered load type among them and
+# every law: a constant, a series, -k w|w|, P / w and `balance` of each kind.
+CASES = {
+    "Torque": (lambda tmp: {"t": {"type": "Torque", "body": "rotor", "value": "-350 N*m"}}, "300 rpm"),
+    "Torque_driving": (lambda tmp: {"t": {"type": "Torque", "body": "rotor", "value": "350 N*m",
+                                          "sense": "driving"}}, "-300 rpm"),
+    "TorqueSeries_balance": (lambda tmp: {"ripple": {"type": "TorqueSeries", "body": "rotor", "file": _series_csv(tmp)},
+                                          "bal": {"type": "Torque", "body": "rotor", "value": "balance"}}, "300 rpm"),
+    "GeneratorTorque": (lambda tmp: {"g": {"type": "GeneratorTorque", "body": "rotor", "k": 0.02}}, "300 rpm"),
+    "GeneratorTorque_balance": (lambda tmp: {"t": {"type": "Torque", "body": "rotor", "value": "100 N*m"},
+                                             "g": {"type": "GeneratorTorque", "body": "rotor", "k": "balance"}},
+                                "300 rpm"),
+    "WindTorque": (lambda tmp: {"w": FIXED_WIND}, "300 rpm"),
+    "WindTorque_curve_below": (lambda tmp: {"w": _curve_wind("6 m/s"),
+                                            "g": {"type": "Torque", "body": "rotor", "value": "operating_curve"}},
+                               "operating_curve"),
+    "WindTorque_curve_above": (lambda tmp: {"w": _curve_wind("18 m/s"),
+                                            "g": {"type": "Torque", "body": "rotor", "value": "operating_curve"}},
+                               "operating_curve"),
+}
+
+
+def one_body(loads, speed) -> dict:
+    return {"options": {"gravity": False}, "speed": {"body": "rotor", "value": speed},
+            "bodies": {"rotor": {"type": "Inertia", "inertia": "5e6 kg*m^2"}}, "loads": loads}
+
+
+def test_the_cases_cover_every_load_type_and_law(tmp_path):
+    types = {ld["type"] for make, _ in CASES.values() for ld in make(tmp_path).values()}
+    assert set(registry("load")) <= types
+    used = set()
+    for make, speed in CASES.values():
+        cm = gearnet.load(one_body(make(tmp_path), speed)).compiled
+        used |= {law.__name__ for law in cm.loads.terms}
+    assert used == set(LAWS)
+
+
+def _scale(cm, w, t):
+    return sum(abs(float(law.torque(w, t))) for _, _, part in cm.loads.parts.values() for law in part.laws)
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_the_kernel_applies_each_laws_torque(case, tmp_path):
+    """f(t, theta') of the compiled right-hand side = sum of LoadPart.torque(Omega + theta', t) (at the
+    series' start, inside, between its samples and past its end); at theta' = 0 the static torque."""
+    make, speed = CASES[case]
+    model = gearnet.load(one_body(make(tmp_path), speed))
+    cm = model.compiled
+    assert cm.dof_names == ["rotor.theta"]
+    omega = model.speeds["rotor"]
+    for t in (0.0, 0.37, 1.234567, 2.999, 50.0):
+        for rate in (0.0, 0.03 * omega, -0.02 * omega):
+            f = np.zeros(1)
+            forces(t, np.zeros(1), np.array([rate]), cm.kernel, f)
+            expected = sum(part.torque(omega + rate, t) for _, _, part in cm.loads.parts.values())
+            assert f[0] == pytest.approx(expected, rel=0, abs=ROUND_OFF * _scale(cm, omega + rate, t))
+            if rate == 0.0:
+                static = sum(part.static_torque(omega, t) for _, _, part in cm.loads.parts.values())
+                assert f[0] == pytest.approx(static, rel=0, abs=ROUND_OFF * _scale(cm, omega, t))
+    at_rest = {name: (body, part.static_torque(omega)) for name, (body, _, part) in cm.loads.parts.items()}
+    assert cm.loads.static_torque == at_rest
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_the_channels_are_the_kernels_force_at_the_samples(case, tmp_path):
+    """Sum over loads of `loads.<name>` at each output sample = the kernel's force at that sample's
+    (t, theta'); the wind speed is shown with every wind torque."""
+    make, speed = CASES[case]
+    model = gearnet.load(one_body(make(tmp_path), speed))
+    r = model.simulate(0.3, dt=1e-3, output_dt=1e-2)
+    assert r.status == "ok"
+    omega = model.speeds["rotor"]
+    total = sum(r.channels[f"loads.{name}"] for name in model.spec.loads)
+    for s, t in enumerate(r.time):
+        f = np.zeros(1)
+        forces(t, r.q[s], r.v[s], model.compiled.kernel, f)
+        assert total[s] == pytest.approx(f[0], rel=0, abs=ROUND_OFF * _scale(model.compiled, omega + r.v[s, 0], t))
+    assert ("wind.speed" in r.channels) == case.startswith("WindTorque")
+
+
+# --- a load type from existing laws, defined here ------------------------------------------------
+
+A_FAN, OMEGA, DRIVE, K_SHAFT = 200.0, 1000 * RPM, 1000.0, 2.5e5
+K_FAN = (A_FAN + DRIVE) / OMEGA ** 2  # a - k Omega^2 = -DRIVE: the fan balances the drive
+
+
+@pytest.fixture
+def fan_type():
+    """FanTorque: T = a - k w |w| (a constant and a k omega^2 law), registered for one test."""
+    @dataclass
+    class FanTorque(Load):
+        name: str
+        body: str
+        a: float
+        k: float
+
+        type_name = "FanTorque"
+        summary = "a fan: a - k w |w|"
+        schema = {"body": Param(kind="str"), "a": Param("torque"), "k": Param("dimensionless")}
+        sink = SinkHint(group="loads", unit="N m")
+
+        @classmethod
+        def from_spec(cls, name, spec, errors):
+            p = cls.read(spec, errors, ignore=("type",))
+            return None if p is None else cls(name=name, body=p["body"], a=p["a"], k=p["k"])
+
+        def lowered(self, speed):
+            laws = (ConstantLaw(self.a), SpeedSquaredLaw(self.k))
+            return LoadPart(mean=self.a - self.k * speed * abs(speed), laws=laws)
+
+    try:
+        yield FanTorque
+    finally:
+        base._REGISTRY["load"].pop("FanTorque", None)  # the registry as other tests expect it
+
+
+def fan_model() -> dict:
+    return {"options": {"gravity": False}, "speed": {"body": "rotor", "value": "1000 rpm"},
+            "bodies": {"rotor": {"type": "Inertia", "inertia": 0.4}, "fan": {"type": "Inertia", "inertia": 1.7}},
+            "connectors": {"shaft": {"type": "Shaft", "between": ["rotor", "fan"], "stiffness": K_SHAFT}},
+            "loads": {"drive": {"type": "Torque", "body": "rotor", "value": f"{DRIVE} N*m"},
+                      "fan": {"type": "FanTorque", "body": "fan", "a": f"{A_FAN} N*m", "k": K_FAN}}}
+
+
+def test_a_new_load_type_from_existing_laws(fan_type):
+    """Hand calculation: at Omega the fan brakes with a - k Omega^2 = -1000 N m, so the shaft carries
+    the drive's 1000 N m: twist T / k_shaft = 4 mrad, balanced (no rigid-body acceleration). The run
+    from there stays at Omega, its channel is a - k w|w| at the samples' speeds (ROUND_OFF), and the
+    Campbell diagram holds the fan at -1000 N m: its one mode sqrt(k (1/J1 + 1/J2)) / 2 pi."""
+    assert "FanTorque" in registry("load")
+    model = gearnet.load(fan_model())
+    static = model.static()
+    names = model.dof_names
+    twist = static.q[names.index("rotor.theta")] - static.q[names.index("fan.theta")]
+    assert twist == pytest.approx(DRIVE / K_SHAFT, rel=1e-9)
+    assert static.load_imbalance < 1e-12
+    r = model.simulate(0.05, dt=1e-4, output_dt=1e-3)
+    assert r.status == "ok"
+    w = OMEGA + r.v[:, names.index("fan.theta")]
+    np.testing.assert_allclose(r.channels["loads.fan"], A_FAN - K_FAN * w * np.abs(w), rtol=ROUND_OFF)
+    np.testing.assert_allclose(r.channels["loads.fan"], -DRIVE, rtol=1e-6)  # balanced: the speed holds
+    assert held_loads(model)["fan"] == pytest.approx(-DRIVE, rel=ROUND_OFF)
+    diagram = campbell(model, [500.0, 1000.0])
+    f0 = math.sqrt(K_SHAFT * (1 / 0.4 + 1 / 1.7)) / (2 * math.pi)
+    np.testing.assert_allclose(diagram.frequency_hz[:, 0], f0, rtol=1e-9)
+
+
+def test_a_law_needs_its_kernel_block():
+    """A brand-new kernel law (a + b w, say) needs its block module in gearnet/kernel/ and its line
+    in BLOCKS; without them it is refused when defined, and so is a second law for one block."""
+    with pytest.raises(TypeError, match="not in gearnet.kernel.schema.BLOCKS"):
+        class LinearSpeedLaw(LoadLaw):  # noqa: F841
+            kernel_block = "load_linear_speed"
+    with pytest.raises(TypeError, match="lowered by SpeedSquaredLaw already"):
+        class AnotherSpeedLaw(LoadLaw):  # noqa: F841
+            kernel_block = "load_speed"
+    assert "LinearSpeedLaw" not in LAWS and "AnotherSpeedLaw" not in LAWS
+    blocks = {b.__name__.rsplit(".", 1)[1] for b in BLOCKS}
+    assert {law.kernel_block for law in LAWS.values() if law.kernel_block} <= blocks

@@ -43,7 +43,7 @@ def _series_csv(tmp_path):
     path = tmp_path / "ripple.csv"
     rows = "".join(f"{t:.2f},{40.0 * math.sin(5.0 * t) - 15.0:.6f}\n" for t in SERIES_T)
     path.write_text("time,torque\n" + rows)
-    return path.name
+    return str(path)
 
 
 def _curve_wind(mean):
@@ -78,8 +78,22 @@ CASES = {
 
 
 def one_body(loads, speed) -> dict:
+    """The loads on a rotor, and an undamped shaft to a second inertia (a body must be connected):
+    the kernel is evaluated at rigid rotations (both bodies alike), where the shaft adds nothing
+    (undamped: c theta'_a - c theta'_b with fused multiply-adds would leave the rounding of c theta')."""
     return {"options": {"gravity": False}, "speed": {"body": "rotor", "value": speed},
-            "bodies": {"rotor": {"type": "Inertia", "inertia": "5e6 kg*m^2"}}, "loads": loads}
+            "bodies": {"rotor": {"type": "Inertia", "inertia": "5e6 kg*m^2"},
+                       "tail": {"type": "Inertia", "inertia": "1e6 kg*m^2"}},
+            "connectors": {"shaft": {"type": "Shaft", "between": ["rotor", "tail"], "stiffness": "1e9 N*m/rad",
+                                     "damping": 0}},
+            "loads": loads}
+
+
+def rotor_force(cm, t, angle, rate) -> float:
+    """The compiled right-hand side's force on rotor.theta with both bodies at (angle, rate)."""
+    f = np.zeros(2)
+    forces(t, np.full(2, angle), np.full(2, rate), cm.kernel, f)
+    return f[cm.dof_names.index("rotor.theta")]
 
 
 def test_the_cases_cover_every_load_type_and_law(tmp_path):
@@ -103,17 +117,15 @@ def test_the_kernel_applies_each_laws_torque(case, tmp_path):
     make, speed = CASES[case]
     model = gearnet.load(one_body(make(tmp_path), speed))
     cm = model.compiled
-    assert cm.dof_names == ["rotor.theta"]
     omega = model.speeds["rotor"]
     for t in (0.0, 0.37, 1.234567, 2.999, 50.0):
         for rate in (0.0, 0.03 * omega, -0.02 * omega):
-            f = np.zeros(1)
-            forces(t, np.zeros(1), np.array([rate]), cm.kernel, f)
+            f = rotor_force(cm, t, 0.0, rate)
             expected = sum(part.torque(omega + rate, t) for _, _, part in cm.loads.parts.values())
-            assert f[0] == pytest.approx(expected, rel=0, abs=ROUND_OFF * _scale(cm, omega + rate, t))
+            assert f == pytest.approx(expected, rel=0, abs=ROUND_OFF * _scale(cm, omega + rate, t))
             if rate == 0.0:
                 static = sum(part.static_torque(omega, t) for _, _, part in cm.loads.parts.values())
-                assert f[0] == pytest.approx(static, rel=0, abs=ROUND_OFF * _scale(cm, omega, t))
+                assert f == pytest.approx(static, rel=0, abs=ROUND_OFF * _scale(cm, omega, t))
     at_rest = {name: (body, part.static_torque(omega)) for name, (body, _, part) in cm.loads.parts.items()}
     assert cm.loads.static_torque == at_rest
 
@@ -127,11 +139,11 @@ def test_the_channels_are_the_kernels_force_at_the_samples(case, tmp_path):
     r = model.simulate(0.3, dt=1e-3, output_dt=1e-2)
     assert r.status == "ok"
     omega = model.speeds["rotor"]
+    i = r.dof_names.index("rotor.theta")
     total = sum(r.channels[f"loads.{name}"] for name in model.spec.loads)
     for s, t in enumerate(r.time):
-        f = np.zeros(1)
-        forces(t, r.q[s], r.v[s], model.compiled.kernel, f)
-        assert total[s] == pytest.approx(f[0], rel=0, abs=ROUND_OFF * _scale(model.compiled, omega + r.v[s, 0], t))
+        f = rotor_force(model.compiled, t, r.q[s, i], r.v[s, i])
+        assert total[s] == pytest.approx(f, rel=0, abs=ROUND_OFF * _scale(model.compiled, omega + r.v[s, i], t))
     assert ("wind.speed" in r.channels) == case.startswith("WindTorque")
 
 
@@ -176,7 +188,7 @@ def fan_model() -> dict:
             "bodies": {"rotor": {"type": "Inertia", "inertia": 0.4}, "fan": {"type": "Inertia", "inertia": 1.7}},
             "connectors": {"shaft": {"type": "Shaft", "between": ["rotor", "fan"], "stiffness": K_SHAFT}},
             "loads": {"drive": {"type": "Torque", "body": "rotor", "value": f"{DRIVE} N*m"},
-                      "fan": {"type": "FanTorque", "body": "fan", "a": f"{A_FAN} N*m", "k": K_FAN}}}
+                      "fan_drag": {"type": "FanTorque", "body": "fan", "a": f"{A_FAN} N*m", "k": K_FAN}}}
 
 
 def test_a_new_load_type_from_existing_laws(fan_type):
@@ -194,9 +206,9 @@ def test_a_new_load_type_from_existing_laws(fan_type):
     r = model.simulate(0.05, dt=1e-4, output_dt=1e-3)
     assert r.status == "ok"
     w = OMEGA + r.v[:, names.index("fan.theta")]
-    np.testing.assert_allclose(r.channels["loads.fan"], A_FAN - K_FAN * w * np.abs(w), rtol=ROUND_OFF)
-    np.testing.assert_allclose(r.channels["loads.fan"], -DRIVE, rtol=1e-6)  # balanced: the speed holds
-    assert held_loads(model)["fan"] == pytest.approx(-DRIVE, rel=ROUND_OFF)
+    np.testing.assert_allclose(r.channels["loads.fan_drag"], A_FAN - K_FAN * w * np.abs(w), rtol=ROUND_OFF)
+    np.testing.assert_allclose(r.channels["loads.fan_drag"], -DRIVE, rtol=1e-6)  # balanced: the speed holds
+    assert held_loads(model)["fan_drag"] == pytest.approx(-DRIVE, rel=ROUND_OFF)
     diagram = campbell(model, [500.0, 1000.0])
     f0 = math.sqrt(K_SHAFT * (1 / 0.4 + 1 / 1.7)) / (2 * math.pi)
     np.testing.assert_allclose(diagram.frequency_hz[:, 0], f0, rtol=1e-9)

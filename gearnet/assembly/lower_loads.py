@@ -92,13 +92,13 @@ def lower_loads(loads: list, speeds: dict, where: dict | None = None) -> Lowered
                 parts[ld.name] = ld.lowered(speeds.get(ld.body, 0.0))
             except ValueError as exc:
                 fail(ld, "body", str(exc).removeprefix(f"load {ld.name!r}: "))
-    balancing = [ld for ld in loads if ld.balance or getattr(ld, "follows_curve", False)]
+    balancing = [ld for ld in loads if ld.balance or ld.follows_curve]
     if len(balancing) > 1:
         fail(balancing[1], "value", f"only one load may be 'balance' or 'operating_curve' "
                                     f"({', '.join(ld.name for ld in balancing)})")
     for ld in balancing:
         w = speeds.get(ld.body, 0.0)
-        curve_law = getattr(ld, "follows_curve", False)
+        curve_law = ld.follows_curve
         word = "operating_curve" if curve_law else "balance"
         if w == 0.0:
             fail(ld, "body", f"'{word}' needs a body with a nominal speed")

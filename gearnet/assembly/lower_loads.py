@@ -69,8 +69,9 @@ def _balancing_series(parts: dict, loads: list, speeds: dict, w: float):
     p = np.zeros_like(grid)
     steady = sum(part.mean * speeds.get(ld.body, 0.0) for ld in loads if ld.name in parts
                  for part in (parts[ld.name],) if part.series is None)
-    for ld, (s0, sdt, vals) in varying:
-        p += np.interp(grid, s0 + sdt * np.arange(len(vals)), vals) * speeds.get(ld.body, 0.0)
+    for ld, _ in varying:  # each varying load's every law at its nominal speed (a series, P / w, ...)
+        w_load = speeds.get(ld.body, 0.0)
+        p += parts[ld.name].torque(w_load, grid) * w_load
     return float(t0), float(dt), -(p + steady) / w
 
 

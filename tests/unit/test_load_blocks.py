@@ -226,3 +226,21 @@ def test_a_law_needs_its_kernel_block():
     assert "LinearSpeedLaw" not in LAWS and "AnotherSpeedLaw" not in LAWS
     blocks = {b.__name__.rsplit(".", 1)[1] for b in BLOCKS}
     assert {law.kernel_block for law in LAWS.values() if law.kernel_block} <= blocks
+
+
+def test_balance_follows_every_law_of_the_varying_loads():
+    """`balance` follows the varying loads instantaneously (docs/model.md section 8.8): the kernel's
+    torque on its body times its speed is minus the others' power at the nominal speeds at every t,
+    whichever laws they apply. Above rated a wind torque is P / w plus its pitched fluctuation: the
+    balance once took the fluctuation alone and left out P. Round-off (1e-12 of P)."""
+    loads = {"w": _curve_wind("18 m/s"), "bal": {"type": "Torque", "body": "tail", "value": "balance"}}
+    model = gearnet.load(one_body(loads, "operating_curve"))
+    cm, omega = model.compiled, model.speeds["rotor"]
+    names = cm.dof_names
+    for t in (0.0, 0.5, 1.025, 2.0, 3.95):
+        f = np.zeros(2)
+        forces(t, np.zeros(2), np.zeros(2), cm.kernel, f)  # at rest: the shaft adds nothing
+        wind, balance = f[names.index("rotor.theta")] * omega, f[names.index("tail.theta")] * omega
+        if t == 0.0:
+            assert wind == pytest.approx(2e6, rel=ROUND_OFF)  # the rated power (the high-pass starts at 0)
+        assert balance == pytest.approx(-wind, rel=0, abs=ROUND_OFF * 2e6)

@@ -1,7 +1,7 @@
 """Loads are blocks (issue 15, item 12): each load law (gearnet/components/load_laws.py) is one kernel
 block, and the same law's Python twin gives the static torque and the post-pass channel.
 
-- For every registered load type, on a one-body model: the compiled right-hand side's force at
+- For every registered load type, on a rotor (and the tail its shaft needs): the kernel's force at
   (t, theta') is the sum of the parts' laws (LoadPart.torque) at w = Omega + theta' and t, and at
   theta' = 0 their static torque; the run's channels `loads.<name>` add up to the kernel's force
   at every output sample.
@@ -9,6 +9,7 @@ block, and the same law's Python twin gives the static torque and the post-pass 
   a run, its channel and the Campbell diagram's held load with no production file edited.
 - A brand-new kernel law needs a kernel module: a law whose block is not in BLOCKS is refused when
   it is defined (the compiled right-hand side is generated from BLOCKS at import).
+- `balance` follows every law of the varying loads.
 """
 from __future__ import annotations
 
@@ -55,13 +56,14 @@ def _curve_wind(mean):
 FIXED_WIND = {"type": "WindTorque", "body": "rotor", "rotor_radius": "0.3 m", "power_coefficient": 0.45,
               "wind": {"mean": "10 m/s", "duration": "4 s", "dt": "0.05 s", "seed": 3}}
 
-# One-body cases (id -> (loads, speed of the rotor)), every registered load type among them and
+# Cases on the rotor (id -> (loads, speed of the rotor)), every registered load type among them and
 # every law: a constant, a series, -k w|w|, P / w and `balance` of each kind.
 CASES = {
     "Torque": (lambda tmp: {"t": {"type": "Torque", "body": "rotor", "value": "-350 N*m"}}, "300 rpm"),
     "Torque_driving": (lambda tmp: {"t": {"type": "Torque", "body": "rotor", "value": "350 N*m",
                                           "sense": "driving"}}, "-300 rpm"),
-    "TorqueSeries_balance": (lambda tmp: {"ripple": {"type": "TorqueSeries", "body": "rotor", "file": _series_csv(tmp)},
+    "TorqueSeries_balance": (lambda tmp: {"ripple": {"type": "TorqueSeries", "body": "rotor",
+                                                     "file": _series_csv(tmp)},
                                           "bal": {"type": "Torque", "body": "rotor", "value": "balance"}}, "300 rpm"),
     "GeneratorTorque": (lambda tmp: {"g": {"type": "GeneratorTorque", "body": "rotor", "k": 0.02}}, "300 rpm"),
     "GeneratorTorque_balance": (lambda tmp: {"t": {"type": "Torque", "body": "rotor", "value": "100 N*m"},
@@ -195,7 +197,8 @@ def test_a_new_load_type_from_existing_laws(fan_type):
     """Hand calculation: at Omega the fan brakes with a - k Omega^2 = -1000 N m, so the shaft carries
     the drive's 1000 N m: twist T / k_shaft = 4 mrad, balanced (no rigid-body acceleration). The run
     from there stays at Omega, its channel is a - k w|w| at the samples' speeds (ROUND_OFF), and the
-    Campbell diagram holds the fan at -1000 N m: its one mode sqrt(k (1/J1 + 1/J2)) / 2 pi."""
+    Campbell diagram holds the fan at -1000 N m (or lowers it at each speed): its one mode
+    sqrt(k (1/J1 + 1/J2)) / 2 pi (1e-9: an eigenvalue of a 2 x 2)."""
     assert "FanTorque" in registry("load")
     model = gearnet.load(fan_model())
     static = model.static()
@@ -209,9 +212,10 @@ def test_a_new_load_type_from_existing_laws(fan_type):
     np.testing.assert_allclose(r.channels["loads.fan_drag"], A_FAN - K_FAN * w * np.abs(w), rtol=ROUND_OFF)
     np.testing.assert_allclose(r.channels["loads.fan_drag"], -DRIVE, rtol=1e-6)  # balanced: the speed holds
     assert held_loads(model)["fan_drag"] == pytest.approx(-DRIVE, rel=ROUND_OFF)
-    diagram = campbell(model, [500.0, 1000.0])
     f0 = math.sqrt(K_SHAFT * (1 / 0.4 + 1 / 1.7)) / (2 * math.pi)
-    np.testing.assert_allclose(diagram.frequency_hz[:, 0], f0, rtol=1e-9)
+    for loads in ("operating", "speed"):  # held, or lowered at each speed (the fan's own law there)
+        diagram = campbell(model, [500.0, 1000.0], loads=loads)
+        np.testing.assert_allclose(diagram.frequency_hz[:, 0], f0, rtol=1e-9)
 
 
 def test_a_law_needs_its_kernel_block():

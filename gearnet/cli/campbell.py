@@ -83,6 +83,10 @@ def run(args):
             raise UsageError(f"--operating: speeds must lie within +/-{MAX_SPEED_RPM:.6g} rpm, got {args.operating!r}")
     if args.output and not str(args.output).lower().endswith(".rrd"):
         raise UsageError(f"-o: a Campbell diagram is written as .rrd, got {args.output!r}")
+    from ..files import check_target
+    for option, target in (("-o", args.output), ("--json", args.json)):
+        if target and target != "-":
+            check_target(target, option)  # before any work: OutputError, exit 2
     con = console_of(args)
     model = load(con, args.file, overrides=args.set)
     if model.spec.input_speed is None:
@@ -95,18 +99,24 @@ def run(args):
         diagram = campbell(model, speeds, harmonics=args.harmonics, operating_rpm=operating, loads=args.loads,
                            progress=lambda done, total: st.update(note=f"{done}/{total} speeds"))
         st.update(note=f"{len(speeds)} speeds, {diagram.seconds:.1f} s")
+    from ..files import atomic_path, output_error
     if args.output:
         from ..sinks.rrd.campbell import write_campbell
-        write_campbell(diagram, args.output)
+        try:
+            write_campbell(diagram, args.output)
+        except OSError as exc:  # a disk that fills part-way: the older file stays (atomic_path)
+            raise output_error(args.output, exc, "-o") from None
         con.detail(f"wrote {args.output}")
     if args.json:
         text = json.dumps({"model": model.name, **diagram.to_json()}, indent=2)
         if args.json == "-":
             print(text)
             return 0
-        from ..files import atomic_path
-        with atomic_path(args.json) as tmp:
-            tmp.write_text(text + "\n")
+        try:
+            with atomic_path(args.json) as tmp:
+                tmp.write_text(text + "\n")
+        except OSError as exc:
+            raise output_error(args.json, exc, "--json") from None
     print_table(diagram)
     return 0
 

@@ -158,3 +158,16 @@ def test_out_of_bounds_exit_2_before_any_work(capsys, argv, option):
     lines = [ln for ln in err.splitlines() if "error" in ln]
     assert len(lines) == 1 and option in lines[0], err
     assert "speeds" not in err.replace(lines[0], "")  # no progress of the diagram's speeds
+
+
+@pytest.mark.parametrize("option, target", [("-o", "/proc/campbell.rrd"), ("--json", "{tmp}/no/such/folder/c.json"),
+                                            ("--json", "{tmp}")])
+def test_unwritable_outputs_exit_2_before_any_work(capsys, tmp_path, turning_stage, option, target):
+    """An output that cannot be written is refused before the model is loaded: one line naming
+    the option and the path, exit 2, no progress of the diagram's speeds."""
+    target = target.format(tmp=tmp_path)
+    code, out, err = run_cli(capsys, "campbell", turning_stage, "--speed", "0:30000:2500 rpm", option, target)
+    assert code == 2
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert len(lines) == 1 and lines[0].startswith(f"error: {option} ") or f"{option} " in lines[0], err
+    assert "speeds" not in err and "Traceback" not in err

@@ -84,7 +84,10 @@ loads:
     body: hub
     rotor_radius: 40 m
     power_coefficient: 0.376
-    wind: {mean: 12 m/s, class: B, hub_height: 80 m, duration: 120 s, dt: 0.05 s, seed: 2015}
+    # The paper's AR wind (model: ar), realising 12 m/s over the run's analysed window (1 - 4 s: run.spectrum_skip
+    # .. t_end; docs/model.md section 11.1). A longer run: move window_end with --set.
+    wind: {mean: 12 m/s, class: B, hub_height: 80 m, duration: 120 s, dt: 0.05 s, seed: 2015, model: ar,
+           window_start: 1 s, window_end: 4 s}
   generator_torque: {type: Torque, body: generator, value: balance}   # Ren et al. (2015) eq. 19: T_out = T_in / i
 reference:
   source: Ren, Zhou & Wen (2015), J. Vibroengineering 17(4), sections 4.1-4.2 and Table 1

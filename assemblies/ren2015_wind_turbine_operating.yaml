@@ -82,7 +82,10 @@ loads:
     body: hub
     rotor_radius: 40 m
     power_coefficient: 0.47                  # C_p max, at the optimal tip-speed ratio (assumed)
-    wind: {mean: 12 m/s, class: B, hub_height: 80 m, duration: 120 s, dt: 0.05 s, seed: 2015}
+    # Kaimal spectral synthesis (the default), realising the mean wind over the run's analysed window (1 - 4 s:
+    # run.spectrum_skip .. t_end; docs/model.md section 11.1). A longer run: move window_end with --set.
+    wind: {mean: 12 m/s, class: B, hub_height: 80 m, duration: 120 s, dt: 0.05 s, seed: 2015,
+           window_start: 1 s, window_end: 4 s}
     operating_curve:
       cut_in: 3.5 m/s                        # assumed
       cut_out: 25 m/s                        # assumed

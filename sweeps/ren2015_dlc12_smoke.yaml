@@ -4,6 +4,9 @@
 name: ren2015_dlc12_smoke
 description: Ren et al. (2015) gearbox on its operating curve, 6, 12 and 20 m/s, two seeds, 1.5 s (the tests' run)
 base: ../assemblies/ren2015_wind_turbine_operating.yaml
+set:
+  loads.rotor_torque.wind.window_start: 0.5 s     # = analysis.skip: the analysed window realises the bin
+  loads.rotor_torque.wind.window_end: 1.5 s      # = run.t_end
 grid:
   loads.rotor_torque.wind.mean: [6 m/s, 12 m/s, 20 m/s]
   loads.rotor_torque.wind.seed: [1, 2]

@@ -11,6 +11,9 @@
 name: ren2015_operating_smoke
 description: Ren et al. (2015) gearbox on its operating curve, 2 s at 4, 8, 12 and 20 m/s
 base: ../assemblies/ren2015_wind_turbine_operating.yaml
+set:
+  loads.rotor_torque.wind.window_start: 0.5 s     # = analysis.skip: the analysed window realises the bin
+  loads.rotor_torque.wind.window_end: 2 s      # = run.t_end
 grid:
   loads.rotor_torque.wind.mean: [4 m/s, 8 m/s, 12 m/s, 20 m/s]
 run: {t_end: 2 s, dt: 1e-5 s, output_dt: 5e-4 s, method: rk4}

@@ -8,6 +8,8 @@ name: ren2015_smoke
 description: Ren et al. (2015) gearbox, 50 ms at 8 and 12 m/s with two seeds, and a case that diverges
 base: ../assemblies/ren2015_wind_turbine.yaml
 set:
+  loads.rotor_torque.wind.window_start: 0.01 s     # = analysis.skip: the analysed window realises the bin
+  loads.rotor_torque.wind.window_end: 0.05 s      # = run.t_end
   loads.rotor_torque.wind.class: A
 grid:
   loads.rotor_torque.wind.mean: [8 m/s, 12 m/s]

@@ -1,5 +1,5 @@
 """`gearnet wind --mean V --class A|B|C --hub-height H --duration T --dt DT --seed S -o CSV`:
-a turbulent wind speed series."""
+a turbulent wind speed series that realises its bin (gearnet.physics.wind_realisation)."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -17,39 +17,54 @@ def add_parser(sub, common):
     s.add_argument("--duration", required=True, metavar="T", help="length of the series ('600 s')")
     s.add_argument("--dt", required=True, metavar="DT", help="sample interval ('0.05 s')")
     s.add_argument("--seed", required=True, type=int, metavar="S", help="random seed")
-    s.add_argument("--order", type=int, default=None, metavar="P", help="filter order (default: the generator's)")
+    s.add_argument("--order", type=int, default=None, metavar="P", help="AR order of --model ar (default: automatic)")
+    s.add_argument("--model", choices=("kaimal", "ar"), default="kaimal",
+                   help="kaimal: spectral synthesis (IEC / TurbSim practice, default); ar: the AR process of Ren et al. (2015)")
+    s.add_argument("--window-start", default="0 s", metavar="T0",
+                   help="start of the analysed window, where the mean is exactly --mean (default 0 s)")
+    s.add_argument("--window-end", default=None, metavar="T1", help="end of the analysed window (default: --duration)")
     s.add_argument("-o", "--output", required=True, metavar="PATH", help="CSV to write")
     s.set_defaults(func=run)
 
 
+OPTION_OF_KEY = {"mean": "--mean", "class": "--class", "intensity": "--intensity", "hub_height": "--hub-height",
+                 "duration": "--duration", "dt": "--dt", "seed": "--seed", "order": "--order", "model": "--model",
+                 "window_start": "--window-start", "window_end": "--window-end"}
+
+
 def run(args):
     mean = positive(args.mean, "speed", "--mean")
-    intensity = None if args.intensity is None else si(args.intensity, "dimensionless", "--intensity")
-    if intensity is not None and not intensity >= 0:
-        raise UsageError(f"--intensity: must not be negative, got {args.intensity!r}")
+    intensity = None if args.intensity is None else positive(args.intensity, "dimensionless", "--intensity")
     hub = positive(args.hub_height, "length", "--hub-height")
     duration = positive(args.duration, "time", "--duration")
     dt = positive(args.dt, "time", "--dt")
     if dt > duration:
         raise UsageError(f"--dt ({dt:g} s) must not exceed --duration ({duration:g} s)")
+    w0 = si(args.window_start, "time", "--window-start")
+    w1 = duration if args.window_end is None else positive(args.window_end, "time", "--window-end")
     out = Path(args.output)
     if not out.parent.is_dir():
         raise UsageError(f"-o {out}: folder {out.parent} does not exist")
     try:
-        from ..physics import wind
+        from ..physics import wind_realisation as wind
     except ImportError as exc:
         raise UsageError(f"wind generation is not available in this build ({exc})") from None
     from .stages import console_of
     con = console_of(args)
-    with con.stage("generate wind", shown=False):
-        t, v = wind.generate_wind(mean, duration, dt, turbulence_class=args.turbulence_class, intensity=intensity,
-                                  hub_height=hub, order=args.order, seed=args.seed)
+    if args.order is not None and not 1 <= args.order <= 4096:
+        raise UsageError(f"--order: {args.order} is outside 1 .. 4096")
+    try:
+        with con.stage("generate wind", shown=False):
+            t, v = wind.realise_wind(mean, duration, dt, turbulence_class=args.turbulence_class, intensity=intensity,
+                                     hub_height=hub, order=args.order, seed=args.seed, model=args.model,
+                                     window=(w0, w1))
+    except wind.WindError as exc:
+        raise UsageError(f"{OPTION_OF_KEY.get(exc.key, exc.key)}: {exc.message}") from None
     from ..input.series import write_wind_csv
     write_wind_csv(out, t, v)
     if con.quiet:
         return 0
-    import numpy as np
-    v = np.asarray(v, dtype=float)
-    print(f"wrote {out}: {len(v)} samples over {duration:g} s (dt {dt:g} s), "
-          f"mean {v.mean():.4g} m/s, std {v.std():.4g} m/s, TI {v.std() / v.mean():.3g}")
+    mean_w = wind.time_average(t, v, w0, w1)
+    print(f"wrote {out}: {len(v)} samples over {duration:g} s (dt {dt:g} s, {args.model}), "
+          f"mean {mean_w:.6g} m/s over {w0:g} - {w1:g} s, std {v.std():.4g} m/s, TI {v.std() / mean_w:.3g}")
     return 0

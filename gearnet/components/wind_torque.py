@@ -20,7 +20,7 @@ from ..physics.operating_curve import CurveError, OperatingCurve, high_pass
 from .loads import LoadPart, _TorqueLoad, uniform
 
 WIND_PROCESS_PARAMS = {
-    "mean": Param("speed", check=within(0, realisation.MAX_MEAN, "m/s", lo_open=True,
+    "mean": Param("speed", check=within(realisation.MIN_MEAN, realisation.MAX_MEAN, "m/s",
                                         why=" (the IEC class I extreme gust)")),
     "class": Param(kind="choice", default="B", choices=("A", "B", "C")),
     "intensity": Param("dimensionless", None, check=within(0, realisation.MAX_INTENSITY, lo_open=True,

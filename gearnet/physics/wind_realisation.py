@@ -29,20 +29,25 @@ import numpy as np
 
 from . import wind
 
-__all__ = ["MODELS", "REFERENCE_PERIOD", "MAX_MEAN", "MAX_INTENSITY", "MAX_HUB_HEIGHT", "MAX_SAMPLES",
+__all__ = ["MODELS", "REFERENCE_PERIOD", "MIN_MEAN", "MAX_MEAN", "MAX_INTENSITY", "MAX_HUB_HEIGHT", "MAX_SAMPLES",
            "WindError", "synthesise_kaimal", "time_average", "realise_wind"]
 
 MODELS = ("kaimal", "ar")
 #: s: the period over which sigma_1 holds (IEC 61400-1: 10-min mean and standard deviation).
 REFERENCE_PERIOD = 600.0
+#: m/s: below, a calm (no turbine runs below its cut-in of about 3 m/s, and Taylor's frozen turbulence,
+#: behind the Kaimal spectrum in time, needs a mean wind well above the fluctuations).
+MIN_MEAN = 1.0
 #: m/s: the IEC class I extreme 3-s gust V_e50 = 1.4 V_ref = 70 m/s, the largest hub wind of any class.
 MAX_MEAN = 70.0
 #: sigma / V: beyond any IEC class (class A at 3 m/s: 0.42); a Gaussian wind with sigma > V goes negative.
 MAX_INTENSITY = 1.0
 #: m: above the tallest hub heights built (about 170 m); the Kaimal length saturates at 60 m anyway.
 MAX_HUB_HEIGHT = 300.0
-#: samples generated (the series, its 10-min realisation period): gearnet.physics.wind's limit.
-MAX_SAMPLES = wind.MAX_SAMPLES
+#: samples generated (the series, its 10-min realisation period): 27 h at 0.05 s, 5.5 h at 0.01 s.
+MAX_SAMPLES = 2_000_000
+#: samples x AR order of an AR series (its recursion's multiply-adds): a few seconds.
+MAX_AR_WORK = 2e9
 
 
 class WindError(ValueError):
@@ -81,22 +86,26 @@ def _std(t, x, t0, t1):
     return math.sqrt(max(time_average(t, (x - m) ** 2, t0, t1), 0.0))
 
 
-def _offset(x, dt, w0, w1, n_shift):
-    """The sample offset j < n_shift of the stretch x[j:] whose time average over [w0, w1] is
-    closest to 0 (the series' mean): a short window is placed where the realisation's local mean is
-    the bin's, so the constant that makes it exact is small and the rest of the series keeps the bin."""
+def _offset(x, dt, w0, w1, period, n_shift):
+    """The sample offset j < n_shift of the stretch x[j:] whose time average over the window
+    [w0, w1] is closest to its average over the realisation period [w0, w0 + period]: a short window
+    is placed where the realisation's local mean is its own, so that after the constant that makes
+    the window's mean exact the rest of the 10-min realisation keeps the bin too."""
     t = np.arange(x.size) * dt
     c = np.concatenate([[0.0], np.cumsum(0.5 * (x[1:] + x[:-1]) * dt)])
     shifts = np.arange(n_shift) * dt
-    ok = w1 + shifts <= t[-1]
-    local = (np.interp(w1 + shifts[ok], t, c) - np.interp(w0 + shifts[ok], t, c)) / (w1 - w0)
-    return int(np.argmin(np.abs(local)))
+    shifts = shifts[w0 + period + shifts <= t[-1] * (1 + 1e-12)]
+
+    def mean_over(a, b):
+        return (np.interp(b + shifts, t, c) - np.interp(a + shifts, t, c)) / (b - a)
+
+    return int(np.argmin(np.abs(mean_over(w0, w1) - mean_over(w0, w0 + period))))
 
 
 def _check(v_mean, intensity, hub_height, duration, dt, window, model, seed):
-    if not 0.0 < v_mean <= MAX_MEAN:
-        raise WindError("mean", f"{v_mean:g} m/s is outside 0 < V <= {MAX_MEAN:g} m/s (the IEC class I "
-                                "extreme gust, the largest hub wind of any class)")
+    if not MIN_MEAN <= v_mean <= MAX_MEAN:
+        raise WindError("mean", f"{v_mean:g} m/s is outside {MIN_MEAN:g} .. {MAX_MEAN:g} m/s (a calm .. the IEC "
+                                "class I extreme gust, the largest hub wind of any class)")
     if intensity is not None and not 0.0 < intensity <= MAX_INTENSITY:
         raise WindError("intensity", f"{intensity:g} is outside 0 < I <= {MAX_INTENSITY:g} (sigma <= V)")
     if not 0.0 < hub_height <= MAX_HUB_HEIGHT:
@@ -144,11 +153,19 @@ def realise_wind(mean_speed, duration, dt, turbulence_class="B", intensity=None,
         x = np.concatenate([x, x[:n_shift]])  # periodic over n samples
     else:
         try:
+            p = wind.fit_ar(dt, order, v_mean, sigma, wind.kaimal_length(hub_height))[0].size
+        except ValueError as exc:  # an AR order that cannot be fitted at this dt
+            raise WindError("dt" if order is None else "order", str(exc)) from None
+        if (n + n_shift) * p > MAX_AR_WORK:
+            raise WindError("duration", f"{duration:g} s at dt = {dt:g} s with AR order {p} is {(n + n_shift) * p:.3g} "
+                                        f"multiply-adds, over the limit of {MAX_AR_WORK:.0e}: use model kaimal or "
+                                        "a shorter series")
+        try:
             x = wind.generate_wind(v_mean, (n + n_shift - 1) * dt, dt, turbulence_class, intensity, hub_height, order,
                                    seed)[1][:n + n_shift] - v_mean
         except ValueError as exc:  # an AR order that cannot be fitted at this dt
             raise WindError("dt" if order is None else "order", str(exc)) from None
-    j = _offset(x, dt, w0, w1, n_shift) if short else 0
+    j = _offset(x, dt, w0, w1, period, n_shift) if short else 0
     x = x[j:j + n]
     x *= sigma / _std(t, x, w0, min(w0 + period, t[-1]))
     v = x + (v_mean - time_average(t, x, w0, w1))

@@ -164,7 +164,7 @@ def test_uneven_torque_series_is_bounded(capsys, tmp_path):
 
 
 @pytest.mark.parametrize("wind, key, fragment", [
-    ("duration: 1e6 s", "loads.rotor_torque.wind.duration", "over the limit of 1e+07 samples"),
+    ("duration: 1e6 s", "loads.rotor_torque.wind.duration", "over the limit of 2e+06 samples"),
     ("duration: 1e8 s", "loads.rotor_torque.wind.duration", "a time is at most 1e+07 s"),
     ("dt: 1e-4 s", "loads.rotor_torque.wind.dt", "below the minimum of 0.01 s"),
 ])

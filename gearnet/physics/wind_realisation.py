@@ -29,7 +29,7 @@ import numpy as np
 
 from . import wind
 
-__all__ = ["MODELS", "REFERENCE_PERIOD", "MIN_MEAN", "MAX_MEAN", "MAX_INTENSITY", "MAX_HUB_HEIGHT", "MAX_SAMPLES",
+__all__ = ["MODELS", "REFERENCE_PERIOD", "MIN_MEAN", "MAX_MEAN", "MIN_INTENSITY", "MAX_INTENSITY", "MIN_HUB_HEIGHT", "MAX_HUB_HEIGHT", "MAX_SAMPLES",
            "WindError", "synthesise_kaimal", "time_average", "realise_wind"]
 
 MODELS = ("kaimal", "ar")
@@ -40,10 +40,12 @@ REFERENCE_PERIOD = 600.0
 MIN_MEAN = 1.0
 #: m/s: the IEC class I extreme 3-s gust V_e50 = 1.4 V_ref = 70 m/s, the largest hub wind of any class.
 MAX_MEAN = 70.0
-#: sigma / V: beyond any IEC class (class A at 3 m/s: 0.42); a Gaussian wind with sigma > V goes negative.
-MAX_INTENSITY = 1.0
-#: m: above the tallest hub heights built (about 170 m); the Kaimal length saturates at 60 m anyway.
-MAX_HUB_HEIGHT = 300.0
+#: sigma / V: from a steady wind (1e-6) to beyond any IEC class (class A at 3 m/s: 0.42); a Gaussian
+#: wind with sigma > V goes negative.
+MIN_INTENSITY, MAX_INTENSITY = 1e-6, 1.0
+#: m: a hub below 1 m is no wind turbine's; 300 m is above the tallest built (about 170 m). The
+#: Kaimal length saturates at 60 m anyway.
+MIN_HUB_HEIGHT, MAX_HUB_HEIGHT = 1.0, 300.0
 #: samples generated (the series, its 10-min realisation period): 27 h at 0.05 s, 5.5 h at 0.01 s.
 MAX_SAMPLES = 2_000_000
 #: samples x AR order of an AR series (its recursion's multiply-adds): a few seconds.
@@ -106,10 +108,11 @@ def _check(v_mean, intensity, hub_height, duration, dt, window, model, seed):
     if not MIN_MEAN <= v_mean <= MAX_MEAN:
         raise WindError("mean", f"{v_mean:g} m/s is outside {MIN_MEAN:g} .. {MAX_MEAN:g} m/s (a calm .. the IEC "
                                 "class I extreme gust, the largest hub wind of any class)")
-    if intensity is not None and not 0.0 < intensity <= MAX_INTENSITY:
-        raise WindError("intensity", f"{intensity:g} is outside 0 < I <= {MAX_INTENSITY:g} (sigma <= V)")
-    if not 0.0 < hub_height <= MAX_HUB_HEIGHT:
-        raise WindError("hub_height", f"{hub_height:g} m is outside 0 < z <= {MAX_HUB_HEIGHT:g} m")
+    if intensity is not None and not MIN_INTENSITY <= intensity <= MAX_INTENSITY:
+        raise WindError("intensity", f"{intensity:g} is outside {MIN_INTENSITY:g} .. {MAX_INTENSITY:g} (a steady "
+                                     "wind .. sigma = V)")
+    if not MIN_HUB_HEIGHT <= hub_height <= MAX_HUB_HEIGHT:
+        raise WindError("hub_height", f"{hub_height:g} m is outside {MIN_HUB_HEIGHT:g} .. {MAX_HUB_HEIGHT:g} m")
     if not wind.MIN_DT <= dt <= 10.0:
         raise WindError("dt", f"{dt:g} s is outside {wind.MIN_DT:g} .. 10 s")
     if not dt <= duration <= 1e7:
@@ -127,7 +130,8 @@ def _check(v_mean, intensity, hub_height, duration, dt, window, model, seed):
 
 def realise_wind(mean_speed, duration, dt, turbulence_class="B", intensity=None, hub_height=90.0, order=None,
                  seed=0, model="kaimal", window=None):
-    """(t, v): the hub wind on t = 0, dt, .. <= duration, realising its bin (module docstring).
+    """(t, v): the hub wind on t = 0, dt, .. up to the first sample at or after duration, realising
+    its bin (module docstring).
 
     `window` (t0, t1) s is the analysed window (default: the whole series); the time average of v
     over it is mean_speed, and sigma_1 (kaimal_sigma) is the standard deviation over
@@ -140,7 +144,7 @@ def realise_wind(mean_speed, duration, dt, turbulence_class="B", intensity=None,
     sigma = wind.kaimal_sigma(v_mean, turbulence_class, intensity)
     period = max(w1 - w0, REFERENCE_PERIOD)
     t_gen = max(duration, w0 + period)
-    n = int(math.floor(t_gen / dt * (1.0 + 1e-12))) + 1
+    n = int(math.ceil(t_gen / dt * (1.0 - 1e-12))) + 1
     short = w1 - w0 < period * (1 - 1e-12)
     n_shift = int(round(period / dt)) if short else 1
     if n + n_shift > MAX_SAMPLES:
@@ -169,8 +173,8 @@ def realise_wind(mean_speed, duration, dt, turbulence_class="B", intensity=None,
     x = x[j:j + n]
     x *= sigma / _std(t, x, w0, min(w0 + period, t[-1]))
     v = x + (v_mean - time_average(t, x, w0, w1))
-    keep = t <= duration * (1 + 1e-12)
-    t, v = t[keep], v[keep]
+    n_keep = int(math.ceil(duration / dt * (1.0 - 1e-12))) + 1  # through duration: the window's end is covered
+    t, v = t[:n_keep], v[:n_keep]
     lowest = int(np.argmin(v))
     if v[lowest] < 0.0:
         key = "intensity" if intensity is not None else "class"

@@ -16,9 +16,10 @@ constant V - mean_W(x) is added, mean_W the time average over the analysed windo
 (the piecewise-linear series the load interpolates, integrated exactly). So mean_W(v) = V to
 rounding, std_R(v) = sigma_1, and when the window is 600 s or longer R = W and both hold over the
 analysed window. A shorter window (a few seconds of a gearbox run) is the start of a 10-min
-realisation: its mean is the bin's, its standard deviation the share of the Kaimal variance a
-window that short holds (scaling it to sigma_1 would amplify the high-frequency turbulence several
-times). A series that would go below 0 m/s is refused (WindError), not clipped.
+realisation, placed where the realisation's local mean is its own (`_offset`), so that the whole
+realisation keeps the bin: its mean is the bin's, its standard deviation the share of the Kaimal
+variance a window that short holds (scaling it to sigma_1 would amplify the high-frequency
+turbulence several times). A series that would go below 0 m/s is refused (WindError), not clipped.
 """
 from __future__ import annotations
 
@@ -104,6 +105,22 @@ def _offset(x, dt, w0, w1, period, n_shift):
     return int(np.argmin(np.abs(mean_over(w0, w1) - mean_over(w0, w0 + period))))
 
 
+def _ar_series(v_mean, sigma, dt, n, turbulence_class, intensity, hub_height, order, seed):
+    """n samples of the AR process's fluctuation (gearnet.physics.wind.generate_wind), its work bounded."""
+    try:
+        p = wind.fit_ar(dt, order, v_mean, sigma, wind.kaimal_length(hub_height))[0].size
+        if n * p > MAX_AR_WORK:
+            raise WindError("duration", f"{n:.3g} samples at dt = {dt:g} s with AR order {p} are {n * p:.3g} "
+                                        f"multiply-adds, over the limit of {MAX_AR_WORK:.0e}: use model kaimal or "
+                                        "a shorter series")
+        v = wind.generate_wind(v_mean, (n - 1) * dt, dt, turbulence_class, intensity, hub_height, order, seed)[1]
+    except WindError:
+        raise
+    except ValueError as exc:  # an AR order that cannot be fitted at this dt
+        raise WindError("dt" if order is None else "order", str(exc)) from None
+    return v[:n] - v_mean
+
+
 def _check(v_mean, intensity, hub_height, duration, dt, window, model, seed):
     if not MIN_MEAN <= v_mean <= MAX_MEAN:
         raise WindError("mean", f"{v_mean:g} m/s is outside {MIN_MEAN:g} .. {MAX_MEAN:g} m/s (a calm .. the IEC "
@@ -156,19 +173,7 @@ def realise_wind(mean_speed, duration, dt, turbulence_class="B", intensity=None,
         x = synthesise_kaimal(n, dt, v_mean, sigma, wind.kaimal_length(hub_height), np.random.default_rng(seed))
         x = np.concatenate([x, x[:n_shift]])  # periodic over n samples
     else:
-        try:
-            p = wind.fit_ar(dt, order, v_mean, sigma, wind.kaimal_length(hub_height))[0].size
-        except ValueError as exc:  # an AR order that cannot be fitted at this dt
-            raise WindError("dt" if order is None else "order", str(exc)) from None
-        if (n + n_shift) * p > MAX_AR_WORK:
-            raise WindError("duration", f"{duration:g} s at dt = {dt:g} s with AR order {p} is {(n + n_shift) * p:.3g} "
-                                        f"multiply-adds, over the limit of {MAX_AR_WORK:.0e}: use model kaimal or "
-                                        "a shorter series")
-        try:
-            x = wind.generate_wind(v_mean, (n + n_shift - 1) * dt, dt, turbulence_class, intensity, hub_height, order,
-                                   seed)[1][:n + n_shift] - v_mean
-        except ValueError as exc:  # an AR order that cannot be fitted at this dt
-            raise WindError("dt" if order is None else "order", str(exc)) from None
+        x = _ar_series(v_mean, sigma, dt, n + n_shift, turbulence_class, intensity, hub_height, order, seed)
     j = _offset(x, dt, w0, w1, period, n_shift) if short else 0
     x = x[j:j + n]
     x *= sigma / _std(t, x, w0, min(w0 + period, t[-1]))

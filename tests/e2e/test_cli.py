@@ -270,7 +270,9 @@ def test_help_and_usage(capsys):
 # --- wind ----------------------------------------------------------------------------------------
 
 def test_wind_csv(capsys, tmp_path):
-    from gearnet.physics import wind
+    # The realised series (docs/model.md section 11.1: Kaimal synthesis by default), its mean over
+    # the whole series (the default window) exactly --mean.
+    from gearnet.physics import wind_realisation
     target = tmp_path / "wind.csv"
     code, out, err = run_cli(capsys, "wind", "--mean", "11 m/s", "--class", "B", "--hub-height", "90 m",
                              "--duration", "10 s", "--dt", "50 ms", "--seed", 3, "-o", target)
@@ -278,13 +280,13 @@ def test_wind_csv(capsys, tmp_path):
     with open(target, newline="") as f:
         rows = list(csv.reader(f))
     assert rows[0] == ["time", "speed"]
-    t, v = wind.generate_wind(11.0, 10.0, 0.05, turbulence_class="B", hub_height=90.0, seed=3)
+    t, v = wind_realisation.realise_wind(11.0, 10.0, 0.05, turbulence_class="B", hub_height=90.0, seed=3)
     n = round(10.0 / 0.05)
     assert len(rows) - 1 == len(t)
     assert len(t) in (n, n + 1)
     data = np.array(rows[1:], dtype=float)
     assert data[:, 1] == pytest.approx(np.asarray(v), rel=1e-6)
-    assert data[:, 1].mean() == pytest.approx(11.0, rel=0.3)
+    assert wind_realisation.time_average(data[:, 0], data[:, 1], 0.0, 10.0) == pytest.approx(11.0, rel=1e-9)
 
 
 def test_wind_bad_unit(capsys, tmp_path):

@@ -34,7 +34,8 @@ WIND_PROCESS_PARAMS = {
                           doc="start of the analysed window (the run's start-up skip), where the mean is exact"),
     "window_end": Param("time", None, check=positive, doc="end of the analysed window (default: duration)"),
     "dt": Param("time", 0.05, check=within(wind_model.MIN_DT, 10, "s")),
-    "order": Param(kind="int", default=None, check=int_within(1, wind_model.MAX_ORDER, "(the AR order)")),
+    "order": Param(kind="int", default=None, check=int_within(1, wind_model.MAX_ORDER, "(the AR order)"),
+                   doc="the AR order of model ar (default: chosen for the spectrum)"),
     "seed": Param(kind="int", default=0, check=int_within(0, 2**63 - 1)),
 }
 

@@ -121,7 +121,7 @@ def _ar_series(v_mean, sigma, dt, n, turbulence_class, intensity, hub_height, or
     return v[:n] - v_mean
 
 
-def _check(v_mean, intensity, hub_height, duration, dt, window, model, seed):
+def _check(v_mean, intensity, hub_height, duration, dt, window, model, order, seed):
     if not MIN_MEAN <= v_mean <= MAX_MEAN:
         raise WindError("mean", f"{v_mean:g} m/s is outside {MIN_MEAN:g} .. {MAX_MEAN:g} m/s (a calm .. the IEC "
                                 "class I extreme gust, the largest hub wind of any class)")
@@ -141,6 +141,8 @@ def _check(v_mean, intensity, hub_height, duration, dt, window, model, seed):
                         f"({duration:g} s)")
     if model not in MODELS:
         raise WindError("model", f"{model!r} is not one of {', '.join(MODELS)}")
+    if order is not None and model != "ar":
+        raise WindError("order", f"an AR order applies to model ar only (the model is {model})")
     if seed is not None and (isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or seed < 0):
         raise WindError("seed", f"must be a non-negative integer, got {seed!r}")
 
@@ -157,7 +159,7 @@ def realise_wind(mean_speed, duration, dt, turbulence_class="B", intensity=None,
     v_mean, duration, dt, hub_height = (float(x) for x in (mean_speed, duration, dt, hub_height))
     intensity = None if intensity is None else float(intensity)
     w0, w1 = (0.0, duration) if window is None else (float(window[0]), float(window[1]))
-    _check(v_mean, intensity, hub_height, duration, dt, (w0, w1), model, seed)
+    _check(v_mean, intensity, hub_height, duration, dt, (w0, w1), model, order, seed)
     sigma = wind.kaimal_sigma(v_mean, turbulence_class, intensity)
     period = max(w1 - w0, REFERENCE_PERIOD)
     t_gen = max(duration, w0 + period)

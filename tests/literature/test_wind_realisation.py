@@ -110,6 +110,7 @@ def test_a_wind_that_would_go_negative_is_refused():
     (dict(hub_height=1e300), "hub_height"), (dict(hub_height=5e-324), "hub_height"), (dict(dt=1e-3), "dt"), (dict(duration=1e300), "duration"),
     (dict(duration=1e6), "duration"), (dict(window=(50.0, 40.0)), "window_start"),
     (dict(window=(0.0, 700.0)), "window_end"), (dict(model="turbsim"), "model"), (dict(seed=-1), "seed"),
+    (dict(order=32), "order"),
 ])
 def test_inputs_outside_their_range_name_their_key(kwargs, key):
     args = dict(mean_speed=V, duration=600.0, dt=DT) | kwargs

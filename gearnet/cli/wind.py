@@ -51,8 +51,6 @@ def run(args):
         raise UsageError(f"wind generation is not available in this build ({exc})") from None
     from .stages import console_of
     con = console_of(args)
-    if args.order is not None and not 1 <= args.order <= 4096:
-        raise UsageError(f"--order: {args.order} is outside 1 .. 4096")
     try:
         with con.stage("generate wind", shown=False):
             t, v = wind.realise_wind(mean, duration, dt, turbulence_class=args.turbulence_class, intensity=intensity,

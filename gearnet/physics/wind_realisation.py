@@ -19,7 +19,8 @@ analysed window. A shorter window (a few seconds of a gearbox run) is the start 
 realisation, placed where the realisation's local mean is its own (`_offset`), so that the whole
 realisation keeps the bin: its mean is the bin's, its standard deviation the share of the Kaimal
 variance a window that short holds (scaling it to sigma_1 would amplify the high-frequency
-turbulence several times). A series that would go below 0 m/s is refused (WindError), not clipped.
+turbulence several times). A series that would go below 0 m/s is clipped at 0 and scaled by V / mean_W (`_clipped`:
+the mean stays exact); WindError if that leaves its standard deviation more than 2 % below sigma_1.
 """
 from __future__ import annotations
 
@@ -49,6 +50,8 @@ MIN_INTENSITY, MAX_INTENSITY = 1e-6, 1.0
 MIN_HUB_HEIGHT, MAX_HUB_HEIGHT = 1.0, 300.0
 #: samples generated (the series, its 10-min realisation period): 27 h at 0.05 s, 5.5 h at 0.01 s.
 MAX_SAMPLES = 2_000_000
+#: relative shortfall of the standard deviation that clipping at 0 m/s may leave (the tests' tolerance).
+STD_TOLERANCE = 0.02
 #: samples x AR order of an AR series (its recursion's multiply-adds): a few seconds.
 MAX_AR_WORK = 2e9
 
@@ -105,6 +108,22 @@ def _offset(x, dt, w0, w1, period, n_shift):
     return int(np.argmin(np.abs(mean_over(w0, w1) - mean_over(w0, w0 + period))))
 
 
+def _clipped(t, v, v_mean, sigma, w0, w1, r1, key, seed):
+    """v clipped at 0 m/s (a calm instant: no reversed flow) and scaled by V / mean_W, which keeps
+    it non-negative and the window's mean exact; WindError when that leaves the standard deviation
+    over the realisation period more than STD_TOLERANCE below sigma_1 (no longer the class's)."""
+    below = float(np.mean(v < 0.0))
+    v = np.maximum(v, 0.0)
+    v *= v_mean / time_average(t, v, w0, w1)
+    std = _std(t, v, w0, r1)
+    if std < (1.0 - STD_TOLERANCE) * sigma:
+        raise WindError(key, f"the wind would go below 0 m/s for {100 * below:.2g} % of the time (seed {seed}); "
+                             f"clipped at 0 its standard deviation is {std:.3g} m/s, more than "
+                             f"{100 * STD_TOLERANCE:g} % below sigma {sigma:.3g} m/s: the turbulence is too large for "
+                             f"a mean of {v_mean:g} m/s; lower it or raise the mean")
+    return v
+
+
 def _ar_series(v_mean, sigma, dt, n, turbulence_class, intensity, hub_height, order, seed):
     """n samples of the AR process's fluctuation (gearnet.physics.wind.generate_wind), its work bounded."""
     try:
@@ -155,7 +174,7 @@ def realise_wind(mean_speed, duration, dt, turbulence_class="B", intensity=None,
     `window` (t0, t1) s is the analysed window (default: the whole series); the time average of v
     over it is mean_speed, and sigma_1 (kaimal_sigma) is the standard deviation over
     [t0, t0 + max(t1 - t0, 600 s)]. One seed gives the same series bit for bit. WindError (a
-    ValueError with the key) for an input outside its range or a series that would go below 0."""
+    ValueError with the key) for an input outside its range or a turbulence too large for the mean."""
     v_mean, duration, dt, hub_height = (float(x) for x in (mean_speed, duration, dt, hub_height))
     intensity = None if intensity is None else float(intensity)
     w0, w1 = (0.0, duration) if window is None else (float(window[0]), float(window[1]))
@@ -180,12 +199,9 @@ def realise_wind(mean_speed, duration, dt, turbulence_class="B", intensity=None,
     x = x[j:j + n]
     x *= sigma / _std(t, x, w0, min(w0 + period, t[-1]))
     v = x + (v_mean - time_average(t, x, w0, w1))
+    if v.min() < 0.0:
+        v = _clipped(t, v, v_mean, sigma, w0, w1, min(w0 + period, t[-1]), "intensity" if intensity is not None
+                     else "class", seed)
     n_keep = int(math.ceil(duration / dt * (1.0 - 1e-12))) + 1  # through duration: the window's end is covered
     t, v = t[:n_keep], v[:n_keep]
-    lowest = int(np.argmin(v))
-    if v[lowest] < 0.0:
-        key = "intensity" if intensity is not None else "class"
-        raise WindError(key, f"the wind would go below 0 m/s ({v[lowest]:.3g} m/s at t = {t[lowest]:g} s, seed "
-                             f"{seed}): sigma {sigma:.3g} m/s is too large for a mean of {v_mean:g} m/s; "
-                             "lower the turbulence or raise the mean")
     return t, v

@@ -95,9 +95,20 @@ def test_same_seed_same_series_bit_for_bit(model):
     assert not np.allclose(a[1], c[1])
 
 
-def test_a_wind_that_would_go_negative_is_refused():
+def test_a_dip_below_zero_is_clipped_keeping_the_mean_and_sigma():
+    # Class A at 4 m/s (TI 0.34), seed 0: the Gaussian realisation dips below 0 m/s (28 samples).
+    # Clipped at 0 and scaled by V / mean_W: never negative, the mean still exact (1e-12), the
+    # standard deviation within 2 % of sigma_1 (the rule's own bound).
+    t, v = realise_wind(4.0, 630.0, DT, turbulence_class="A", hub_height=Z, seed=0, window=(30.0, 630.0))
+    assert v.min() == 0.0 and np.count_nonzero(v == 0.0) == 28
+    assert time_average(t, v, 30.0, 630.0) == pytest.approx(4.0, rel=1e-12)
+    assert v[t >= 30.0].std() == pytest.approx(wind.kaimal_sigma(4.0, "A"), rel=0.02)
+
+
+def test_a_turbulence_too_large_for_the_mean_is_refused():
+    # Clipping would leave the standard deviation more than 2 % below sigma_1: refused, named.
     with pytest.raises(WindError, match="below 0 m/s") as info:
-        realise_wind(3.0, 600.0, DT, intensity=0.6, seed=1)
+        realise_wind(3.0, 600.0, DT, intensity=0.9, seed=1)
     assert info.value.key == "intensity"
     with pytest.raises(WindError, match="below 0 m/s") as info:
         realise_wind(1.0, 600.0, DT, turbulence_class="C", seed=1)

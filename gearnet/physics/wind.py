@@ -273,7 +273,8 @@ def generate_wind(mean_speed, duration, dt, turbulence_class="B", intensity=None
     (see ``fit_ar``).  The process starts from its stationary distribution, and
     ``numpy.random.default_rng(seed)`` drives it, so one seed always gives the same series bit for
     bit (seed None: fresh entropy).  The series is Gaussian and is not clipped: with a low mean
-    speed and high turbulence it can go negative.
+    speed and high turbulence it can go negative (gearnet.physics.wind_realisation rescales it to
+    its bin and clips it).
     """
     v_mean = _positive("mean_speed", mean_speed)
     dt = _positive("dt", dt)

@@ -10,7 +10,9 @@ unit. One naming for every output and every selection: the table sinks (.csv, .p
     <mesh>.force              mesh12.force                 N
     <mesh>.dte                mesh12.dte                   m (dynamic transmission error)
     <connector>.Fx, .Fy, .Fz  gear1_bearing.Fx             N, force on the connector's first body
-    <connector>.T             main_shaft.T                 N m (its theta column: a shaft's torque)
+    <connector>.T             main_shaft.T                 N m (its theta column: a shaft's or coupling's
+                                                           torque, positive in the direction of power
+                                                           flow; a support's torque on its first body)
     <other channel>           loads.rotor_torque           N m; wind.speed m/s; <coupling>.twist rad;
                                                            <bearing>.loaded_elements 1 (a count)
 
@@ -22,7 +24,9 @@ channels it matches, or with a leading "!" removing them, so that later patterns
 earlier ones: ["*", "!*.velocity"] is everything but the velocities, ["*.force", "!mesh12.*"]
 every mesh force but mesh12's. A list that starts with an exclusion starts from every channel
 (["!*.velocity"] is the same as ["*", "!*.velocity"]). A pattern that matches no channel is a
-KeyError naming it, with the closest name.
+KeyError naming it, with the closest name (gearnet.errors.UnknownChannel). Surrounding whitespace
+is no part of a pattern ("time " is "time", as on the command line); a pattern that is not a
+string, or empty, is gearnet.errors.PatternError.
 """
 from __future__ import annotations
 
@@ -32,6 +36,7 @@ from functools import cached_property
 
 import numpy as np
 
+from .errors import PatternError, UnknownChannel, quoted
 from .model_info import DOF_UNITS
 from .results import Results
 
@@ -74,15 +79,13 @@ def support_channel_name(connector: str, dof: str) -> str:
 def select(names, patterns, *, strict: bool = True) -> list:
     """The `names` the `patterns` select (see the module's doc), in the order of `names`; with
     `strict`, KeyError naming the first pattern that matches no name, with the closest name."""
-    if isinstance(patterns, str):
-        patterns = [patterns]
-    names, patterns = list(names), list(patterns)
+    names, patterns = list(names), clean_patterns(patterns)
     if strict:
         missing = unmatched(names, patterns)
         if missing:
             from .input.suggest import did_you_mean
             p = missing[0]
-            raise KeyError(f"no channel {p!r}{did_you_mean(p.removeprefix(EXCLUDE), names)}")
+            raise UnknownChannel(f"no channel {quoted(p)}{did_you_mean(p.removeprefix(EXCLUDE), names)}")
     chosen = set(names) if patterns and patterns[0].startswith(EXCLUDE) else set()
     for p in patterns:
         if p.startswith(EXCLUDE):
@@ -92,9 +95,34 @@ def select(names, patterns, *, strict: bool = True) -> list:
     return [n for n in names if n in chosen]
 
 
+def clean_patterns(patterns) -> list:
+    """The patterns as a list of strings, surrounding whitespace (also after "!") stripped;
+    PatternError for one that is not a string, or empty."""
+    if isinstance(patterns, str):
+        patterns = [patterns]
+    if isinstance(patterns, (bytes, bytearray)):
+        raise PatternError(f"channel patterns: a list of strings, not {type(patterns).__name__}")
+    try:
+        patterns = list(patterns)
+    except TypeError:
+        raise PatternError(f"channel patterns: a list of strings, not {type(patterns).__name__}") from None
+    out = []
+    for p in patterns:
+        if not isinstance(p, str):
+            raise PatternError(f"channel pattern {quoted(p)}: a string (a name or a glob), "
+                               f"not {type(p).__name__}")
+        p = p.strip()
+        if p.startswith(EXCLUDE):
+            p = EXCLUDE + p[len(EXCLUDE):].strip()
+        if p in ("", EXCLUDE):
+            raise PatternError("channel pattern: empty")
+        out.append(p)
+    return out
+
+
 def unmatched(names, patterns) -> list:
-    """The patterns (exclusions among them) that match none of `names`."""
-    names = list(names)
+    """The patterns (exclusions among them; as clean_patterns gives them) that match none of `names`."""
+    names, patterns = list(names), clean_patterns(patterns)
     return [p for p in patterns if not any(fnmatch.fnmatchcase(n, p.removeprefix(EXCLUDE)) for n in names)]
 
 
@@ -242,10 +270,12 @@ def long_name(channel: Channel, info=None) -> str:
     if c.field == "support_force":
         con = info.connector(c.key) if info is not None else None
         on = f" on {con.ports[0]}" if con is not None and con.ports else ""
+        if c.name.endswith(".T") and con is not None and con.transmits_torque:
+            return f"{c.key} torque transmitted (positive in the direction of power flow)"
         what = "torque" if c.name.endswith(".T") else f"force {c.name.rsplit('.F', 1)[-1]}"
         return f"{c.key} {what}{on}"
     if c.name.startswith("loads."):
-        return f"{c.name[len('loads.'):]} load torque"
+        return f"{c.name[len('loads.'):]} load torque on its body (positive along +theta)"
     if c.name == "wind.speed":
         return "wind speed"
     if c.name.endswith(".loaded_elements"):

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
+from . import power_flow
 from ..kernel.rhs import forces
 
 RIGID_TOL = 1e-12  # of the largest eigenvalue of M^-1/2 K M^-1/2 (omega^2)
@@ -24,7 +25,8 @@ class StaticResult:
     q: np.ndarray
     dof_names: list
     mesh_force: dict  # mesh name -> N (compression along the line of action)
-    support_force: dict  # bearing/shaft name -> force on its first body, per DOF of the connector
+    support_force: dict  # bearing/shaft name -> force on its first body, per DOF of the connector; a
+    # shaft's (coupling's) torque in the direction of power flow instead (gearnet.analysis.power_flow)
     rigid_acceleration: np.ndarray  # modal accelerations of the rigid-body modes (0 when balanced)
     load_imbalance: float  # |net rigid-body load| / sum of its parts: ~1e-6 is balanced, 1 is a free spin-up
     iterations: int
@@ -36,13 +38,28 @@ class StaticResult:
 
 
 def mean_kernel(cm):
-    """The kernel data at mean conditions (each connector type's `mean_arrays`). Evaluated at
-    t = 0: loads, gravity in turning frames and the cage angles as at the start of a run, so that
-    a run from this state starts without a transient."""
+    """The kernel data at mean conditions (each connector type's `mean_arrays`, each load at its
+    static torque: loads_at_rest). Evaluated at t = 0: loads, gravity in turning frames and the cage
+    angles as at the start of a run, so that a run from this state starts without a transient."""
     d = cm.kernel
     for group in cm.groups.values():
         d = d._replace(**group.cls.mean_arrays(d))
-    return d
+    return d._replace(**loads_at_rest(cm, d))
+
+
+def loads_at_rest(cm, d) -> dict:
+    """Kernel arrays that hold every load at its static torque (LoweredLoads.static_torque, t = 0,
+    theta' = 0) in f_const, its series and speed laws left out: the static solve's loads are the
+    ones the Campbell diagram holds (gearnet.analysis.campbell)."""
+    f = d.f_const.copy()
+    index = {name: i for i, name in enumerate(cm.dof_names)}
+    for body, torque in cm.loads.constant.items():
+        f[index[f"{body}.theta"]] -= torque
+    for body, torque in cm.loads.static_torque.values():
+        f[index[f"{body}.theta"]] += torque
+    none_i, none_f = np.zeros(0, np.int64), np.zeros(0)
+    return dict(f_const=f, ts_dof=none_i, ts_t0=none_f, ts_dt=none_f, ts_len=none_i, ts_val=np.zeros((0, 1)),
+                sp_dof=none_i, sp_k=none_f, sp_w=none_f, pw_dof=none_i, pw_p=none_f, pw_w=none_f)
 
 
 def static_forces(cm, q, d=None) -> np.ndarray:
@@ -155,8 +172,10 @@ def _solve_static(cm, max_iter, tol) -> StaticResult:
         if np.linalg.norm(step * dq) <= tol * max(np.linalg.norm(q), 1e-30) or np.linalg.norm(r) <= 1e-12 * r0:
             break
     loads = static_loads(cm, q)
+    signs = power_flow.remember(cm, loads["support_force"])  # decided here, once per compiled model
     return StaticResult(q=q, dof_names=cm.dof_names, mesh_force=loads["mesh_force"],
-                        support_force=loads["support_force"], rigid_acceleration=rigid_acc,
+                        support_force=power_flow.present(cm, loads["support_force"], signs),
+                        rigid_acceleration=rigid_acc,
                         load_imbalance=imbalance, iterations=it)
 
 

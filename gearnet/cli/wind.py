@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from ..files import check_target, output_error
 from .common import UsageError, positive, si
 
 
@@ -43,8 +44,7 @@ def run(args):
     w0 = si(args.window_start, "time", "--window-start")
     w1 = duration if args.window_end is None else positive(args.window_end, "time", "--window-end")
     out = Path(args.output)
-    if not out.parent.is_dir():
-        raise UsageError(f"-o {out}: folder {out.parent} does not exist")
+    check_target(out, "-o")  # the folder takes a file (OutputError, exit 2), before any work
     try:
         from ..physics import wind_realisation as wind
     except ImportError as exc:
@@ -59,7 +59,10 @@ def run(args):
     except wind.WindError as exc:
         raise UsageError(f"{OPTION_OF_KEY.get(exc.key, exc.key)}: {exc.message}") from None
     from ..input.series import write_wind_csv
-    write_wind_csv(out, t, v)
+    try:
+        write_wind_csv(out, t, v)
+    except OSError as exc:  # a full disk: one line naming the option and path
+        raise output_error(out, exc, "-o") from exc
     if con.quiet:
         return 0
     mean_w = wind.time_average(t, v, w0, w1)

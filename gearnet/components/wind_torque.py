@@ -17,7 +17,8 @@ from ..input.params import Param, int_within, nonnegative, positive, within
 from ..physics import wind as wind_model
 from ..physics import wind_realisation as realisation
 from ..physics.operating_curve import CurveError, OperatingCurve, high_pass
-from .loads import LoadPart, _TorqueLoad, uniform
+from .load_part import LoadPart, uniform
+from .loads import _TorqueLoad
 
 WIND_PROCESS_PARAMS = {
     "mean": Param("speed", check=within(realisation.MIN_MEAN, realisation.MAX_MEAN, "m/s",

@@ -298,6 +298,15 @@ OPTIONS = [[], ["--class", "I"], ["--annual-mean", "8.5 m/s"], ["--annual-mean",
            ["--wind-key", "label"], ["--wind-key", "loads.rotor_torque.wind.seed"], ["--wind-key", "nothing"]]
 
 
+def _json_object(cell) -> dict:
+    """The cell's JSON object, or {} where an earlier mutation left text that is not one."""
+    try:
+        value = json.loads(cell) if isinstance(cell, str) else None
+    except ValueError:
+        return {}
+    return value if isinstance(value, dict) else {}
+
+
 def mutate_rows(rows, op, pick):
     """One mutation of the table's rows in place; the columns keep one type each (Parquet's rule)."""
     i = pick(len(rows))
@@ -311,7 +320,7 @@ def mutate_rows(rows, op, pick):
     elif op == "status":
         rows[i]["status"] = STATUS_EXTREMES[pick(len(STATUS_EXTREMES))]
     elif op == "ldd":
-        ldd = json.loads(rows[i]["main_shaft.LDD"]) if isinstance(rows[i]["main_shaft.LDD"], str) else {}
+        ldd = _json_object(rows[i]["main_shaft.LDD"])  # an earlier mutation may have left it damaged
         key = ("bin_width", "edges", "time", "revolutions")[pick(4)]
         ldd[key] = copy.deepcopy(LDD_EXTREMES[pick(len(LDD_EXTREMES))])
         rows[i]["main_shaft.LDD"] = json.dumps(ldd) if pick(8) else ("not json", "[1, 2]", "")[pick(3)]

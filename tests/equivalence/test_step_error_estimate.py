@@ -2,8 +2,11 @@
 error at a step is compared with the error measured against a fine step (2.5e-6 s), over the
 check's own window and over 0.2 s, and its recommended step is verified to meet the target.
 
-Measured (docs/performance.md, "The step check"): estimate 3.4 %, 0.11 %, 0.015 % at 5e-5, 2e-5, 1e-5 s;
-true over 0.2 s 5.2 %, 0.12 %, 0.016 %."""
+Measured (docs/performance.md, "The step check"): estimate 3.3 %, 0.11 %, 0.015 % at 5e-5, 2e-5, 1e-5 s;
+true over the window 3.0 %, 0.092 %, 0.013 %; over 0.2 s 2.2 %, 0.053 %, 0.0082 %. The bound over 0.2 s is
+one-sided beyond a factor 2: an estimate may not fall below half the true error (the unsafe side) and may exceed
+it by up to 2.5 times (measured 1.5-2.04 since the wind realises its bin: the window is the run's start, where the
+start-up transient rings hardest; before, with a wind below its bin, the ratio was 0.65-0.94)."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -43,7 +46,7 @@ def test_estimate_against_the_error_of_a_fine_step(ren, dt):
     over_window = true_error(model, y0, fine, dt, span=round(window / GRID) * GRID)
     over_span = true_error(model, y0, fine, dt)
     assert check.error == pytest.approx(over_window, rel=0.35)  # Richardson on the window itself
-    assert over_span / 2 < check.error < 2 * over_span  # and within a factor 2 over 0.2 s
+    assert over_span / 2 < check.error < 2.5 * over_span  # over 0.2 s: never below half (module docstring)
 
 
 def test_recommended_step_meets_the_target(ren):

@@ -173,7 +173,7 @@ def test_the_bundled_sweeps_resolve():
     assert len(cases) == 18 and len({c.hash for c in cases}) == 18
     assert {c.values["loads.rotor_torque.wind.mean"] for c in cases} == {"8 m/s", "10 m/s", "12 m/s"}
     assert {c.values["loads.rotor_torque.wind.seed"] for c in cases} == {1, 2, 3, 4, 5, 6}
-    assert all(c.run["t_end"] == 600 and c.skip == 30 for c in cases)
+    assert all(c.run["t_end"] == 630 and c.skip == 30 for c in cases)  # a 600 s analysed window (IEC)
     smoke = resolve_cases(load_sweep(resolve_sweep("ren2015_smoke")))
     assert len(smoke) == 5 and smoke[-1].run["dt"] == pytest.approx(2e-4)
 

@@ -19,6 +19,12 @@ unit. One naming for every output and every selection: the table sinks (.csv, .p
 In this order (the catalogue order): time, every DOF, every velocity, every mesh force, every
 mesh DTE, the connectors' columns connector by connector, the other channels.
 
+The channels after the DOFs and their units are what the components declare (ChannelSpec,
+gearnet.components.channel_spec; docs/components.md lists them per type): `Layout.declared` builds
+the catalogue of a model's runs from the declarations (ModelInfo.channels), with no run, and
+`Layout.of(results)` takes the units from `results.info`. Results of an older file, with no
+declarations, get their units from the names (`channel_unit`, `support_unit`).
+
 Selection (`select`, `Layout.select`): fnmatch patterns applied in order, each adding the
 channels it matches, or with a leading "!" removing them, so that later patterns override
 earlier ones: ["*", "!*.velocity"] is everything but the velocities, ["*.force", "!mesh12.*"]
@@ -59,7 +65,8 @@ def velocity_unit(dof_unit: str) -> str:
 
 
 def channel_unit(name: str) -> str:
-    """The SI unit of one of `Results.channels` by its name ("" when gearnet does not know it)."""
+    """The SI unit of one of `Results.channels` by its name ("" when gearnet does not know it): only
+    for results of an older file, which carry no declarations (ModelInfo.channels)."""
     if name.startswith("loads."):
         return "N m"
     if name == "wind.speed":
@@ -69,6 +76,16 @@ def channel_unit(name: str) -> str:
     if name.endswith(".loaded_elements"):
         return "1"
     return ""
+
+
+def support_unit(dof: str) -> str:
+    """The SI unit of a support column by its DOF type, for results of an older file."""
+    return "N m" if dof == "theta" else "N"
+
+
+def declared_units(info) -> dict:
+    """{channel: SI unit} of the declared channels of `info` (a ModelInfo; empty for None)."""
+    return {c.name: c.unit for c in getattr(info, "channels", ())}
 
 
 def support_channel_name(connector: str, dof: str) -> str:
@@ -156,6 +173,7 @@ class Layout:
     support_dofs: dict = field(default_factory=dict)  # connector -> its DOF types, in column order
     channel_names: tuple = ()
     velocities: bool = True  # whether the Results carry v
+    units: dict = field(default_factory=dict)  # channel -> SI unit, as declared (else by name: an older file)
 
     @classmethod
     def of(cls, results: Results) -> "Layout":
@@ -165,19 +183,35 @@ class Layout:
             width = force.shape[1] if force.ndim == 2 else 1  # (n, k), or (n,) for one column
             supports[name] = tuple(results.support_dofs.get(name, [str(i) for i in range(width)]))
         return cls(tuple(results.dof_names), dof_units(results.dof_names, results.info), tuple(results.mesh_names),
-                   results.mesh_force is not None, supports, tuple(results.channels), results.v is not None)
+                   results.mesh_force is not None, supports, tuple(results.channels), results.v is not None,
+                   declared_units(results.info))
+
+    @classmethod
+    def declared(cls, info) -> "Layout":
+        """The catalogue of the runs of the model `info` (a ModelInfo) describes, from its DOFs and
+        its components' declared channels (info.channels, in Results order): no run needed."""
+        chans = info.channels
+        supports = {}
+        for c in chans:
+            if c.field == "support_force":
+                supports.setdefault(c.owner, []).append(c.dof)
+        return cls(tuple(info.dof_names), dof_units(info.dof_names, info),
+                   tuple(c.owner for c in chans if c.field == "mesh_force"), True,
+                   {k: tuple(v) for k, v in supports.items()},
+                   tuple(c.name for c in chans if c.field == "channels"), True, declared_units(info))
 
     def to_dict(self) -> dict:
         return {"dof_names": list(self.dof_names), "dof_units": list(self.dof_units),
                 "mesh_names": list(self.mesh_names), "mesh_arrays": self.mesh_arrays,
                 "support_dofs": {k: list(v) for k, v in self.support_dofs.items()},
-                "channel_names": list(self.channel_names), "velocities": self.velocities}
+                "channel_names": list(self.channel_names), "velocities": self.velocities,
+                "units": dict(self.units)}
 
     @classmethod
     def from_dict(cls, d: dict) -> "Layout":
         return cls(tuple(d["dof_names"]), tuple(d["dof_units"]), tuple(d.get("mesh_names", ())),
                    bool(d.get("mesh_arrays", True)), {k: tuple(v) for k, v in d.get("support_dofs", {}).items()},
-                   tuple(d.get("channel_names", ())), bool(d.get("velocities", True)))
+                   tuple(d.get("channel_names", ())), bool(d.get("velocities", True)), dict(d.get("units", {})))
 
     @cached_property
     def channels(self) -> tuple:
@@ -187,13 +221,14 @@ class Layout:
         if self.velocities:
             out += [Channel(f"{d}.{VELOCITY}", velocity_unit(u), "v", d, j)
                     for j, (d, u) in enumerate(zip(self.dof_names, self.dof_units))]
+        unit = self.units.get
         if self.mesh_arrays:
-            out += [Channel(f"{m}.force", "N", "mesh_force", m, j) for j, m in enumerate(self.mesh_names)]
-            out += [Channel(f"{m}.dte", "m", "mesh_dte", m, j) for j, m in enumerate(self.mesh_names)]
+            out += [Channel(f"{m}.force", unit(f"{m}.force", "N"), "mesh_force", m, j) for j, m in enumerate(self.mesh_names)]
+            out += [Channel(f"{m}.dte", unit(f"{m}.dte", "m"), "mesh_dte", m, j) for j, m in enumerate(self.mesh_names)]
         for name, dofs in self.support_dofs.items():
-            out += [Channel(support_channel_name(name, d), "N m" if d == "theta" else "N", "support_force", name, j)
-                    for j, d in enumerate(dofs)]
-        out += [Channel(c, channel_unit(c), "channels", c) for c in self.channel_names]
+            out += [Channel(n, unit(n, support_unit(d)), "support_force", name, j)
+                    for j, (d, n) in enumerate((d, support_channel_name(name, d)) for d in dofs)]
+        out += [Channel(c, unit(c) or channel_unit(c), "channels", c) for c in self.channel_names]
         seen = set()
         for c in out:
             if c.name in seen:
@@ -255,6 +290,9 @@ class Layout:
 def long_name(channel: Channel, info=None) -> str:
     """A plain-words description of a channel, for the store's `long_name` attribute."""
     c = channel
+    declared = info.channel(c.name) if info is not None and hasattr(info, "channel") else None
+    if declared is not None and declared.description:
+        return declared.description
     if c.field == "time":
         return "time"
     if c.field in ("q", "v"):

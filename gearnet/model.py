@@ -16,8 +16,7 @@ from .assembly.lower import CompiledModel, lower
 from .assembly.parse import Spec, load_spec
 from .model_info import ModelInfo
 from .results import Results
-from .analysis.simulate import (BLOCK_SAMPLES, MAX_OUTPUT_BYTES, AdaptiveBlock, DopriBlocks, RK4Blocks, check_steps,
-                                make_results)
+from .analysis.simulate import BLOCK_SAMPLES, MAX_OUTPUT_BYTES, AdaptiveBlock, DopriBlocks, RK4Blocks, check_steps
 from .analysis.stream import Collect, RunSummary, stream_run
 from .outputs import run_channels
 
@@ -175,11 +174,15 @@ class Model:
         return [TIME, *select(self.output_layout().names, patterns, strict=False)]
 
     def output_layout(self, info=None):
-        """The channels of this model's runs (gearnet.channels.Layout), from a run of no samples."""
+        """The channels of this model's runs (gearnet.channels.Layout), from its components'
+        declarations (gearnet.assembly.declared): no run."""
         from .channels import Layout
-        probe = make_results(self.compiled, np.empty(0), np.empty((0, 2 * self.n_dofs)), "ok", {})
-        probe.info = info or ModelInfo.from_model(self)
-        return Layout.of(probe)
+        from .model_info import DOF_UNITS, DofInfo, declared_channel_infos
+        if info is None:  # the DOFs and the declarations alone: ModelInfo.from_model solves the modes too
+            dofs = tuple(DofInfo(d, d.rsplit(".", 1)[0], d.rsplit(".", 1)[1], DOF_UNITS.get(d.rsplit(".", 1)[1], ""))
+                         for d in self.dof_names)
+            info = ModelInfo(self.name, "", dofs=dofs, channels=declared_channel_infos(self))
+        return Layout.declared(info)
 
     def output_selection(self, patterns, info=None):
         """The OutputSelection of channel patterns (gearnet.outputs; None: every channel, no cut);

@@ -6,8 +6,9 @@ round-trippable (`to_dict()` / `from_dict()`): `Results.save` stores it in the .
 
 Read from the model through duck-typed attributes only (`kind`, `type_name`, `ports`, `stage`,
 `frame`, `axis_angle`, `pitch_radius`, `base_radius`, `radius`, `internal`, `teeth`, a connector's
-`life_rating()`) and each
-type's `sink` hint (gearnet.components.base.SinkHint), never by component class. Lengths m, angles rad, speeds rad/s, frequencies Hz.
+`life_rating()`), each type's `sink` hint (gearnet.components.base.SinkHint) and the channels its
+components declare (ChannelInfo, from the compiled model's declarations: gearnet.assembly.declared),
+never by component class. Lengths m, angles rad, speeds rad/s, frequencies Hz.
 
 The natural frequencies are the model's modes linearised at the static operating point
 (`model.modes()`), computed once here so that a sink labels spectral peaks with them; the
@@ -77,6 +78,38 @@ class ConnectorInfo:
 
 
 @dataclass(frozen=True)
+class ChannelInfo:
+    """A declared channel of the run (gearnet.components.channel_spec.ChannelSpec, named)."""
+
+    name: str  # "main_shaft.T", "coupling.twist", "loads.rotor_torque"
+    unit: str  # SI
+    kind: str  # force, torque, deflection, rotation, speed, count
+    owner: str  # the component that declares it
+    field: str  # the Results field: mesh_force, mesh_dte, support_force, channels
+    dof: str = ""  # support_force: its column's DOF type
+    description: str = ""
+    display: str = ""  # the unit a recording shows it in (the kind's, or its type's SinkHint.display)
+    color: tuple | None = None  # its type's SinkHint.color
+    fatigue: str = ""  # the class of loads its DEL is listed under; "": not counted
+    load_duration: bool = False
+    radial: bool = False  # an x or y force of a bearing (fatigue's "<owner>.Fr")
+
+
+def declared_channel_infos(model) -> tuple:
+    """ChannelInfo of the compiled model's declared channels, in Results order."""
+    from .components.channel_spec import KINDS
+    items = {**model.spec.connectors, **model.spec.loads}
+    out = []
+    for d in model.compiled.declared:
+        hint, s = items[d.owner].sink, d.spec
+        color = None if hint.color is None else tuple(int(c) for c in hint.color)
+        out.append(ChannelInfo(d.name, s.unit, s.kind, d.owner, s.field, s.dof, d.description,
+                               hint.display.get(s.kind, KINDS[s.kind][1]), color, s.fatigue, s.load_duration,
+                               s.radial))
+    return tuple(out)
+
+
+@dataclass(frozen=True)
 class ModelInfo:
     name: str
     file: str
@@ -91,6 +124,7 @@ class ModelInfo:
     rigid_body_modes: int = 0  # modes at 0 Hz before them: natural_frequencies[i] is mode rigid_body_modes + i + 1
     natural_frequencies_note: str = ""  # why there are none, when model.modes() failed
     reference_frequencies: tuple = ()  # names the model's reference section compares (preferred as labels)
+    channels: tuple = ()  # ChannelInfo of the declared channels, in Results order (none from an older file)
 
     # --- lookups ----------------------------------------------------------------------------
     @cached_property
@@ -106,6 +140,14 @@ class ModelInfo:
 
     def connector(self, name: str) -> ConnectorInfo | None:
         return self._connectors.get(name)
+
+    @cached_property
+    def _channels(self) -> dict:
+        return {c.name: c for c in self.channels}
+
+    def channel(self, name: str) -> ChannelInfo | None:
+        """The declaration of a channel by name (None: not declared, or an older file)."""
+        return self._channels.get(name)
 
     @property
     def dof_names(self) -> list:
@@ -155,7 +197,8 @@ class ModelInfo:
                    connectors=tuple(connectors),
                    characteristic_frequencies={k: float(v) for k, v in model.characteristic_frequencies().items()},
                    run=run, graph_nodes=nodes, graph_edges=edges, natural_frequencies=natural,
-                   rigid_body_modes=rigid, natural_frequencies_note=note, reference_frequencies=reference)
+                   rigid_body_modes=rigid, natural_frequencies_note=note, reference_frequencies=reference,
+                   channels=declared_channel_infos(model))
 
     # --- JSON -------------------------------------------------------------------------------
     def to_dict(self) -> dict:
@@ -170,6 +213,7 @@ class ModelInfo:
         out["graph_edges"] = [list(e) for e in self.graph_edges]
         out["natural_frequencies"] = list(self.natural_frequencies)
         out["reference_frequencies"] = list(self.reference_frequencies)
+        out["channels"] = [_plain(asdict(c)) for c in self.channels]
         return out
 
     @classmethod
@@ -185,6 +229,11 @@ class ModelInfo:
             d["ports"] = tuple(d["ports"])
             return ConnectorInfo(**d)
 
+        def channel(d):
+            d = dict(d)
+            d["color"] = None if d.get("color") is None else tuple(d["color"])
+            return ChannelInfo(**d)
+
         return cls(name=data["name"], file=data.get("file", ""),
                    bodies=tuple(body(b) for b in data.get("bodies", ())),
                    dofs=tuple(DofInfo(**d) for d in data.get("dofs", ())),
@@ -197,7 +246,8 @@ class ModelInfo:
                    natural_frequencies=tuple(float(f) for f in data.get("natural_frequencies", ())),
                    rigid_body_modes=int(data.get("rigid_body_modes", 0)),
                    natural_frequencies_note=str(data.get("natural_frequencies_note", "")),
-                   reference_frequencies=tuple(str(n) for n in data.get("reference_frequencies", ())))
+                   reference_frequencies=tuple(str(n) for n in data.get("reference_frequencies", ())),
+                   channels=tuple(channel(c) for c in data.get("channels", ())))
 
 
 def _natural_frequencies(model) -> tuple:
@@ -225,4 +275,4 @@ def _connector_place(name, hint, ports, stage_of) -> tuple:
     return hint.group or BEARING_GROUP, name
 
 
-__all__ = ["BodyInfo", "ConnectorInfo", "DofInfo", "ModelInfo"]
+__all__ = ["BodyInfo", "ChannelInfo", "ConnectorInfo", "DofInfo", "ModelInfo"]

@@ -131,7 +131,7 @@ def _results(path, z, patterns) -> Results:
 
 def _layout(path, z, info):
     """The channel layout of an .npz from its names alone (no samples read)."""
-    from .channels import Layout, dof_units
+    from .channels import Layout, declared_units, dof_units
     dof_names = tuple(check.names(path, "dof_names", z["dof_names"]))
     supports = {k.split("/", 1)[1]: tuple(check.names(path, k, z[k])) for k in z.files if k.startswith("support_dofs/")}
     forces = {k.split("/", 1)[1] for k in z.files if k.startswith("support_force/")}
@@ -144,7 +144,7 @@ def _layout(path, z, info):
                     mesh_names=tuple(check.names(path, "mesh_names", z["mesh_names"])) if "mesh_names" in z.files else (),
                     mesh_arrays="mesh_force" in z.files, support_dofs=supports,
                     channel_names=tuple(k.split("/", 1)[1] for k in z.files if k.startswith("channel/")),
-                    velocities="v" in z.files)
+                    velocities="v" in z.files, units=declared_units(info))
     try:
         layout.channels  # noqa: B018 - ValueError when two channels would share a name
     except ValueError as exc:

@@ -11,6 +11,8 @@ from scipy.integrate import solve_ivp
 from ..kernel.rhs import state_derivative
 from ..kernel import dopri
 from ..kernel.rk4 import NOT_FINITE, OK, rk4_chunk
+from ..assembly.declared import check_made
+from ..components.base import Connector
 from ..results import Results
 from . import power_flow
 
@@ -259,8 +261,16 @@ def make_results(cm, times, Y, status, meta) -> Results:
     for name, (B, Kb, Cb) in cm.supports.items():
         support[name] = -(q @ B.T) @ Kb.T - (v @ B.T) @ Cb.T
         support_dofs[name] = list(cm.support_dofs[name])
+        con = cm.linear.get(name)
+        if con is not None and (type(con).derived_channels is not Connector.derived_channels
+                                or any(s.field == "channels" for s in con.channel_specs())):
+            own = con.derived_channels(q @ B.T, v @ B.T)
+            check_made(con.type_name, [con], supports={name: support_dofs[name]}, channels=own)
+            channels.update(own)
     for group in cm.groups.values():
         part = group.cls.post_pass(cm, group, times, Y)
+        check_made(group.cls.type_name, group.items, part.meshes[0] if part.meshes else (),
+                   {k: v for k, (_, v) in (part.supports or {}).items()}, part.channels or {})
         if part.meshes is not None:
             mesh_names, force, dte = part.meshes
         for name, (values, dofs) in (part.supports or {}).items():

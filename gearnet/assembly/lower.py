@@ -8,13 +8,14 @@ law (`LoadLaw.lower_block`, gearnet.assembly.lower_loads); the kernel reads noth
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
 
 from ..kernel.schema import KernelData, kernel_data
 from ..physics.frames import rot
+from .declared import check_made, declared_channels, support_columns
 from .layout import GROUND, Layout
 from .lower_loads import LoweredLoads, lower_loads
 
@@ -46,6 +47,8 @@ class CompiledModel:
     loads: LoweredLoads  # the loads' parts and laws: the static solve's loads, the post-pass channels
     kernel: KernelData
     transmitting: tuple = ()  # connectors whose theta column is their torque in the direction of power flow
+    linear: dict = field(default_factory=dict)  # name -> linear connector (its derived_channels)
+    declared: tuple = ()  # gearnet.assembly.declared.Declared of every channel, in Results order
 
     @cached_property
     def meshes(self) -> MeshArrays:
@@ -75,7 +78,7 @@ def lower(spec, layout: Layout, choices: dict) -> CompiledModel:
     n = layout.n
     M, K, G, f, arrays = _bodies(layout, spec.gravity)
     C = np.zeros((n, n))
-    supports, support_dofs, groups = {}, {}, {}
+    supports, support_dofs, groups, linear = {}, {}, {}, {}
     by_type = {}
     for name, con in spec.connectors.items():
         for i, j, value in con.frame_stiffness(layout):
@@ -84,7 +87,10 @@ def lower(spec, layout: Layout, choices: dict) -> CompiledModel:
             B, Kb, Cb = con.matrices(layout)
             K += B.T @ Kb @ B
             C += B.T @ Cb @ B
-            supports[name], support_dofs[name] = (B, Kb, Cb), list(con.support_dofs)
+            supports[name], support_dofs[name], linear[name] = (B, Kb, Cb), list(con.support_dofs), con
+            if support_columns(con) != list(con.support_dofs):
+                check_made(con.type_name, [con], supports={name: con.support_dofs},
+                           channels=[s.named(name) for s in con.channel_specs() if s.field == "channels"])
         else:
             by_type.setdefault(type(con), []).append(con)
     for cls, items in by_type.items():
@@ -105,7 +111,8 @@ def lower(spec, layout: Layout, choices: dict) -> CompiledModel:
     kernel = kernel_data(n, arrays)
     return CompiledModel(list(layout.dof_names), _lock(M), _lock(K), _lock(C), _lock(G), kernel.f_const,
                          supports, support_dofs, dict(loads.mean_torque), groups, loads, kernel,
-                         tuple(name for name, con in spec.connectors.items() if con.transmits_torque))
+                         tuple(name for name, con in spec.connectors.items() if con.transmits_torque), linear,
+                         declared_channels(linear, groups, spec.loads, loads))
 
 
 def _bodies(layout, g):

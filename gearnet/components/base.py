@@ -8,15 +8,20 @@ A concrete type declares, on its class:
   problem appended to `errors` (None if it cannot be built);
 - what the assembly asks of it (see Body, Connector and Load below): ports and the DOFs it needs,
   speed constraints, characteristic frequencies, how it lowers to kernel arrays, its post-pass
-  channels, its tangent for the static solve and modal analysis, and what a sink needs to show it.
+  channels, its tangent for the static solve and modal analysis, and what a sink needs to show it;
+- `channels` (or `channel_specs(self)`): the channels it adds to a run, each a ChannelSpec (name,
+  SI unit, kind, where the post-pass puts it, what fatigue does with it; gearnet.components.
+  channel_spec). The catalogue, the outputs' units, fatigue and the recording read them alone.
 
 Types register themselves by name when their class is defined; the contract is checked then, so a
-broken component fails at import. `registry(role)` lists them: parse, graph, lowering, the static
+broken component fails at import (a connector with a post-pass that declares no channels, a
+declaration of an unknown kind or the wrong unit). A post-pass channel that no item declares is an
+error naming its type when a run computes it (gearnet.analysis.simulate.make_results). `registry(role)` lists them: parse, graph, lowering, the static
 solve, the post-pass, docs/components.md and `gearnet schema` all read the registry.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import ClassVar
 
 import numpy as np
@@ -25,6 +30,7 @@ from ..assembly.layout import GROUND
 from ..errors import SpecErrors
 from ..input.params import read_params
 from ..input.yamlio import LocatedMap, located_from_python
+from .channel_spec import ChannelSpec
 
 ROLES = ("body", "connector", "load")
 _REGISTRY: dict = {role: {} for role in ROLES}
@@ -35,12 +41,16 @@ class SinkHint:
     """How a sink shows a component: its display group (`staged`: in its planetary stage's group
     when it has one), the unit of its post-pass channels, and how the schematic draws it: a body as
     "gear", "ring", "carrier" or "disc"; a connector as "mesh" (it places its gears), "link"
-    (a line between its ports, a torque channel) or "none"."""
+    (a line between its ports, a torque channel) or "none". `display`: {kind: unit} the recording
+    shows its channels of that kind in, where not the kind's default (channel_spec.KINDS);
+    `color`: (r, g, b) of its channels' series in the recording (None: the palette's)."""
 
     group: str = ""
     unit: str = ""
     schematic: str = "none"
     staged: bool = True
+    display: dict = field(default_factory=dict)
+    color: tuple | None = None
 
 
 def registry(role: str) -> dict:
@@ -57,6 +67,7 @@ class Component:
     schema: ClassVar[dict] = {}
     nested: ClassVar[dict] = {}  # {key: schema} of keys whose value is a mapping of its own (docs, JSON Schema)
     sink: ClassVar[SinkHint] = SinkHint()
+    channels: ClassVar[tuple] = ()  # ChannelSpec of every item (channel_specs where they depend on the item)
     name: str
 
     _REQUIRED: ClassVar[tuple] = ("from_spec",)
@@ -73,9 +84,25 @@ class Component:
         elif type_name in _REGISTRY[cls.role] and _REGISTRY[cls.role][type_name] is not cls:
             problems.append(f"{cls.role} type {type_name!r} is registered already "
                             f"({_REGISTRY[cls.role][type_name].__module__})")
+        problems += cls._channel_problems()
         if problems:
             raise TypeError(f"component {cls.__module__}.{cls.__qualname__}: " + "; ".join(problems))
         _REGISTRY[cls.role][type_name] = cls
+
+    @classmethod
+    def _channel_problems(cls) -> list:
+        out = [p for c in cls.channels for p in
+               (c.problems() if isinstance(c, ChannelSpec) else [f"channel {c!r} is not a ChannelSpec"])]
+        makes = getattr(cls, "kernel_block", None) is not None or "derived_channels" in _own(cls, Connector)
+        declares = bool(cls.channels) or "channel_specs" in _own(cls, Component)
+        if makes and not declares:
+            out.append("has a post-pass but declares no channels (`channels` or `channel_specs`)")
+        return out
+
+    def channel_specs(self) -> tuple:
+        """The ChannelSpec of this item's channels (the class's `channels`; override where they
+        depend on the item)."""
+        return tuple(self.channels)
 
     @classmethod
     def read(cls, spec: LocatedMap, errors: list, ignore=("type", "part")) -> dict | None:
@@ -181,6 +208,11 @@ class Connector(Component):
         """[(i, j, value)] added to K: terms of a damper seen from a rotating frame."""
         return []
 
+    def derived_channels(self, d, d_rate) -> dict:
+        """{channel name: (samples,)} of a linear connector's own channels (declared in `channels`)
+        from its relative displacements d = q B^T and their rates (samples, rows of B)."""
+        return {}
+
     def radial_stiffness(self) -> float | None:
         """The stiffness with which a bearing holds its body (a planet) on a turning carrier
         against the centrifugal load (inf: a contact law); None for connectors that hold nothing."""
@@ -250,6 +282,11 @@ class Load(Component):
     balance: ClassVar[bool] = False  # resolved by power from the other loads
     follows_curve: ClassVar[bool] = False  # a generator law taken from a wind torque's operating curve
     _REQUIRED = ("from_spec", "lowered")
+
+
+def _own(cls, base) -> set:
+    """Names defined by cls or a class between it and `base` (not by base itself)."""
+    return {k for c in cls.__mro__ if c is not base and issubclass(c, base) for k in vars(c)}
 
 
 def between_ports(spec, errors):

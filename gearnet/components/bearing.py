@@ -14,6 +14,7 @@ from ..assembly.layout import GROUND, Layout, combine
 from ..physics.frames import rot
 from ..input.params import Param
 from .base import Connector, SinkHint
+from .channel_spec import support_specs
 
 BEARING_PARAMS = {
     "body": Param(kind="str", default=None),
@@ -66,6 +67,10 @@ class Bearing(Connector):
     @property
     def support_dofs(self):
         return self.dofs
+
+    def channel_specs(self):
+        """Fx, Fy, Fz, T of its DOFs, the force on `body`; x and y together: a radial load (fatigue)."""
+        return support_specs(self.dofs, radial=True)
 
     def check(self, bodies) -> list:
         inner = bodies[self.body]

@@ -19,6 +19,7 @@ from ..input.params import Param, within
 from ..kernel.coupling import CP_NPAR, CP_PLAY, coupling_channels_series
 from ..kernel.laws import dead_band, in_contact
 from .base import Group, PostPass, SinkHint
+from .channel_spec import ChannelSpec
 from .shaft import SHAFT_PARAMS, Shaft
 
 COUPLING_PARAMS = {
@@ -39,6 +40,7 @@ class TorsionalCoupling(Shaft):
     schema = COUPLING_PARAMS
     kernel_block = "coupling"
     sink = SinkHint(group="shafts", unit="N m", schematic="link", staged=False)
+    channels = Shaft.channels + (ChannelSpec("{name}.twist", "rad", "rotation", "{name} twist"),)
 
     def matrices(self, layout):
         return None  # nonlinear: its kernel block, not K and C

@@ -25,6 +25,7 @@ from ..input.params import Param, quantity, within
 from ..input.series import read_series_csv
 from ..input.units import UnitError, convert_to, shown, to_si
 from .base import Load, SinkHint
+from .channel_spec import ChannelSpec
 from .load_laws import ConstantLaw, ConstantPowerLaw, SeriesLaw, SpeedSquaredLaw
 from .load_part import MAX_SERIES_SAMPLES, LoadPart, grid_samples, uniform
 
@@ -51,6 +52,7 @@ class _TorqueLoad(Load):
     """Shared parts of the load types: a body, and a balancing variant for some."""
 
     sink = SinkHint(group="loads", unit="N m")
+    channels = (ChannelSpec("loads.{name}", "N m", "torque", "{name} load torque on its body (positive along +theta)"),)
 
     def balanced(self, mean: float, speed: float, series) -> LoadPart:
         """The part of a `balance` load of mean torque `mean`; `series` (t0, dt, values) is the

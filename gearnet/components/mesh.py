@@ -22,6 +22,7 @@ from ..kernel.mesh import TABLE_POINTS, mesh_channels_series
 from ..physics import gear_geometry as geo
 from ..physics.frames import rot
 from .base import Connector, Group, PostPass, SinkHint, between_ports, pack_rows
+from .channel_spec import ChannelSpec
 
 MESH_PARAMS = {
     "between": Param(kind="any", default=None),
@@ -82,6 +83,8 @@ class Mesh(Connector):
     kernel_block = "mesh"
     port_dofs = ("x", "y", "z", "theta")
     sink = SinkHint(group="parallel", unit="N", schematic="mesh")
+    channels = (ChannelSpec("{name}.force", "N", "force", "{name} mesh force", "mesh_force", fatigue="mesh force"),
+                ChannelSpec("{name}.dte", "m", "deflection", "{name} dynamic transmission error", "mesh_dte"))
 
     @classmethod
     def from_spec(cls, name, spec, errors, gears=None):

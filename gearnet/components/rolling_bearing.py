@@ -23,6 +23,7 @@ from ..physics import bearing_rating
 from ..physics import rolling_contact as rolling
 from ..physics.frames import J
 from .base import Connector, Group, PostPass, SinkHint, pack_rows
+from .channel_spec import ChannelSpec, support_specs
 
 
 @described("must exceed 0.5 and be <= 1", exclusiveMinimum=0.5, maximum=1.0)
@@ -94,7 +95,9 @@ class RollingBearing(Connector):
     port_keys = ("body", "other")
     grounded = (False, True)
     kernel_block = "rolling"
-    sink = SinkHint(group="bearings", unit="N", schematic="none")
+    sink = SinkHint(group="bearings", unit="N", schematic="none", display={"count": "elements"})
+    channels = support_specs(("x", "y", "z"), radial=True) + (
+        ChannelSpec("{name}.loaded_elements", "1", "count", "{name} loaded rolling elements"),)
 
     @property
     def ports(self):

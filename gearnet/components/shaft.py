@@ -10,6 +10,7 @@ import numpy as np
 from ..assembly.layout import Layout
 from ..input.params import Param, nonnegative, positive
 from .base import Connector, SinkHint, between_ports
+from .channel_spec import ChannelSpec
 
 SHAFT_PARAMS = {
     "between": Param(kind="any", doc="[body_a, body_b], both with a theta DOF"),
@@ -40,6 +41,8 @@ class Shaft(Connector):
     port_dofs = ("theta",)
     transmits_torque = True  # its .T: the torque transmitted, positive in the direction of power flow
     sink = SinkHint(group="shafts", unit="N m", schematic="link", staged=False)
+    channels = (ChannelSpec("{name}.T", "N m", "torque", "{name} torque transmitted (positive in the direction of power "
+                            "flow)", "support_force", "theta", fatigue="shaft torque", load_duration=True),)
 
     @classmethod
     def from_spec(cls, name, spec, errors):

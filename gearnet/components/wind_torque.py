@@ -17,6 +17,7 @@ from ..input.params import Param, int_within, nonnegative, positive, within
 from ..physics import wind as wind_model
 from ..physics import wind_realisation as realisation
 from ..physics.operating_curve import CurveError, OperatingCurve, high_pass
+from .channel_spec import ChannelSpec
 from .load_laws import ConstantPowerLaw, SeriesLaw
 from .load_part import LoadPart, uniform
 from .loads import _TorqueLoad
@@ -92,6 +93,7 @@ class WindTorque(_TorqueLoad):
                                      + ", ".join(OPERATING_CURVE_PARAMS)),
     }
     nested = {"wind": WIND_PROCESS_PARAMS, "operating_curve": OPERATING_CURVE_PARAMS}  # (docs, JSON Schema)
+    channels = _TorqueLoad.channels + (ChannelSpec("wind.speed", "m/s", "speed", "wind speed"),)
 
     @classmethod
     def from_spec(cls, name, spec, errors):

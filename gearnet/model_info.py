@@ -149,6 +149,18 @@ class ModelInfo:
         """The declaration of a channel by name (None: not declared, or an older file)."""
         return self._channels.get(name)
 
+    def declared_or_registered(self) -> tuple:
+        """`channels`; for the info of an older file, which has none, the channels its connectors'
+        registered types declare on their class (every column they may have: the reader keeps
+        those the results hold)."""
+        if self.channels:
+            return self.channels
+        from .components import registry
+        types = registry("connector")
+        return tuple(ChannelInfo(s.named(c.name), s.unit, s.kind, c.name, s.field, s.dof, s.described(c.name, c.ports),
+                                 fatigue=s.fatigue, load_duration=s.load_duration, radial=s.radial)
+                     for c in self.connectors for s in getattr(types.get(c.type), "channels", ()))
+
     @property
     def dof_names(self) -> list:
         return [d.name for d in self.dofs]

@@ -4,12 +4,14 @@ distribution (LDD) of the shaft torques, over the analysed window, chunk by chun
 Analysis only (numpy, numba, the `rainflow` library): no Rerun, no command line. The report, the
 recording and `gearnet life` read the plain result objects below.
 
-Which loads (`load_channels`, named as in the catalogue, gearnet.channels):
+Which loads (`load_channels`, gearnet.analysis.fatigue_loads, named as in the catalogue,
+gearnet.channels): those the components declare for fatigue (ChannelSpec.fatigue, .radial):
 
     <mesh>.force        N     every mesh force                          kind "mesh force"
     <connector>.T       N m   every Shaft and TorsionalCoupling torque  kind "shaft torque"
     <connector>.Fr      N     every Bearing and RollingBearing with x   kind "bearing radial load"
                               and y columns: sqrt(Fx^2 + Fy^2), derived
+    <any>               its   a channel a new type declares for fatigue its declared kind
 
 Public API (loads in their SI unit, time in s, speeds in rad/s):
 
@@ -34,7 +36,8 @@ Public API (loads in their SI unit, time in s, speeds in rad/s):
         status, channels {name: ChannelFatigue}, .to_dict()
     ChannelFatigue: name, kind, unit, damage_equivalent_loads {m: DEL at n_ref}, n_ref, cycles
         (the count, half cycles 0.5), turning_points, max_range, load_duration (LoadDuration-
-        Distribution for shaft torques, else None), rainflow (Cycles when keep_cycles, else None),
+        Distribution for torques declared load_duration: the shaft torques; else None),
+        rainflow (Cycles when keep_cycles, else None),
         .damage_equivalent_load(m, n_ref=None)
 
 Conventions:
@@ -93,6 +96,7 @@ import numpy as np
 
 from ..channels import select
 from ..sinks.base import Sink
+from .fatigue_loads import BEARING_RADIAL, MESH_FORCE, SHAFT_TORQUE, LoadChannel, load_channels  # noqa: F401
 
 DEFAULT_EXPONENTS = (3.0, 5.0, 8.0, 10.0)
 WOEHLER_RANGE = (1.0, 30.0)  # S-N slopes: welded steel 3 to 5, gears (ISO 6336) and composites to ~15
@@ -101,9 +105,6 @@ DEFAULT_GATE = 1e-4  # of the running range
 DEFAULT_LDD_BINS = 128
 FINEST_BIN = 2.0 ** -40  # of the largest |level|: the LDD width of a constant torque
 
-MESH_FORCE, SHAFT_TORQUE, BEARING_RADIAL = "mesh force", "shaft torque", "bearing radial load"
-SHAFT_TYPES = ("Shaft", "TorsionalCoupling")
-BEARING_TYPES = ("Bearing", "RollingBearing")
 
 
 # --- rainflow counting -----------------------------------------------------------------------
@@ -442,60 +443,6 @@ def load_duration(time, torque, speed, max_bins: int = DEFAULT_LDD_BINS) -> Load
     return acc.result()
 
 
-# --- a run's loads ---------------------------------------------------------------------------
-
-@dataclass(frozen=True)
-class LoadChannel:
-    """One load of a run that fatigue is counted on."""
-
-    name: str  # "mesh12.force", "main_shaft.T", "gear1_bearing.Fr"
-    kind: str  # MESH_FORCE, SHAFT_TORQUE, BEARING_RADIAL
-    unit: str  # "N" or "N m"
-    connector: str
-    body: str | None = None  # a shaft's body whose speed turns it
-    nominal_speed: float = 0.0  # rad/s, that body's
-
-    def samples(self, results) -> np.ndarray:
-        if self.kind == MESH_FORCE:
-            return np.asarray(results.mesh_force)[:, list(results.mesh_names).index(self.connector)]
-        force = np.asarray(results.support_force[self.connector]).reshape(len(results.time), -1)
-        dofs = list(results.support_dofs[self.connector])
-        if self.kind == SHAFT_TORQUE:
-            return force[:, dofs.index("theta")]
-        return np.hypot(force[:, dofs.index("x")], force[:, dofs.index("y")])
-
-    def speed(self, results) -> np.ndarray | float:
-        """The shaft's speed (rad/s): nominal plus its body's theta velocity when recorded."""
-        dof = f"{self.body}.theta"
-        if results.v is not None and dof in results.dof_names:
-            return self.nominal_speed + np.asarray(results.v)[:, list(results.dof_names).index(dof)]
-        return self.nominal_speed
-
-
-def load_channels(results, info=None) -> list:
-    """The mesh forces, shaft torques and bearing radial loads of `results` (module doc), meshes
-    first, then connectors in the results' order. The connector types come from the model's
-    info (`info`, else `results.info`); ValueError without one."""
-    info = info if info is not None else results.info
-    if info is None:
-        raise ValueError("fatigue: these results carry no model info (an older .npz): the connector types are unknown")
-    out = []
-    if results.mesh_force is not None:
-        out += [LoadChannel(f"{m}.force", MESH_FORCE, "N", m) for m in results.mesh_names]
-    for name in results.support_force:
-        con, dofs = info.connector(name), list(results.support_dofs.get(name, ()))
-        if con is None:
-            continue
-        if con.type in SHAFT_TYPES and "theta" in dofs:
-            bodies = [b for b in con.ports if info.body(b) is not None]
-            body = next((b for b in bodies if f"{b}.theta" in info.dof_names), bodies[0] if bodies else None)
-            speed = info.body(body).speed if body is not None else 0.0
-            out.append(LoadChannel(f"{name}.T", SHAFT_TORQUE, "N m", name, body, float(speed)))
-        elif con.type in BEARING_TYPES and "x" in dofs and "y" in dofs:
-            out.append(LoadChannel(f"{name}.Fr", BEARING_RADIAL, "N", name))
-    return out
-
-
 # --- the sink and its result -----------------------------------------------------------------
 
 @dataclass(frozen=True)
@@ -586,7 +533,7 @@ class FatigueSink(Sink):
             self.loads = [c for c in loads if chosen is None or c.name in chosen]
             self.points = {c.name: TurningPoints(self.gate, keep=self.keep_cycles) for c in self.loads}
             self.counters = {} if self.keep_cycles else {c.name: StreamingRainflow(self.exponents) for c in self.loads}
-            self.durations = {c.name: LoadDuration(self.ldd_bins) for c in self.loads if c.kind == SHAFT_TORQUE}
+            self.durations = {c.name: LoadDuration(self.ldd_bins) for c in self.loads if c.load_duration}
         time = np.asarray(chunk.time, dtype=float)
         keep = time >= self.t_from - 1e-12
         if not keep.any():

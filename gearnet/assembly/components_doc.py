@@ -72,6 +72,17 @@ def params_table(params: dict) -> list:
     return _table(["Key", "Unit", "Default", "Check", "Notes"], rows)
 
 
+def channels_table(cls) -> list:
+    """The channels a type declares (ChannelSpec): name, SI unit, kind, what fatigue does with it."""
+    rows = []
+    for s in cls.channels:
+        uses = [f"fatigue: {s.fatigue}" if s.fatigue else "", "load duration" if s.load_duration else "",
+                "with x and y: radial load `<name>.Fr` (fatigue)" if s.radial else ""]
+        notes = "; ".join(x for x in [s.described("`<name>`", ("`<a>`", "`<b>`"))] + uses if x)
+        rows.append([f"`{s.named('<name>')}`", s.unit, s.kind, notes or "-"])
+    return _table(["Channel", "Unit", "Kind", "Notes"], rows)
+
+
 def _type_section(cls) -> list:
     out = [f"### {cls.type_name}", "", f"*{cls.summary}*", ""]
     desc = type_description(cls)
@@ -81,6 +92,11 @@ def _type_section(cls) -> list:
     for key, sub in getattr(cls, "nested", {}).items():
         out += ["", f"`{key}` is a mapping of its own:", ""]
         out += params_table(sub)
+    if cls.channels:
+        per_item = cls.channel_specs
+        note = "" if per_item.__qualname__.startswith("Component.") else f" {_first_paragraph(per_item.__doc__)}"
+        out += ["", f"Its channels in a run's outputs (`<name>` its name, `<a>` its first port).{note}", ""]
+        out += channels_table(cls)
     return out + [""]
 
 

@@ -38,6 +38,7 @@ class Bearing(Connector):
     port_keys = ("body", "other")
     grounded = (False, True)
     sink = SinkHint(group="bearings", unit="N", schematic="none")
+    channels = support_specs(("x", "y", "z", "theta"), radial=True)  # Fx, Fy, Fz, T on `body`, of the DOFs it has
 
     @classmethod
     def from_spec(cls, name, spec, errors, body=None, other=None):
@@ -69,8 +70,8 @@ class Bearing(Connector):
         return self.dofs
 
     def channel_specs(self):
-        """Fx, Fy, Fz, T of its DOFs, the force on `body`; x and y together: a radial load (fatigue)."""
-        return support_specs(self.dofs, radial=True)
+        """A bearing has the columns of the DOFs it acts on."""
+        return tuple(s for s in self.channels if s.dof in self.dofs)
 
     def check(self, bodies) -> list:
         inner = bodies[self.body]

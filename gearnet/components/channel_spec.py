@@ -43,7 +43,7 @@ class ChannelSpec:
     dof: str = ""  # support_force: the DOF type of its column (x, y, z, theta)
     fatigue: str = ""  # the class of loads whose DEL it is listed under ("mesh force", "shaft torque"); "": none
     load_duration: bool = False  # a torque whose load duration distribution is binned (at its first body's speed)
-    radial: bool = False  # an x or y force of a bearing: fatigue counts hypot(Fx, Fy) as "<name>.Fr"
+    radial: bool = False  # an x or y force of a bearing: with both, fatigue counts hypot(Fx, Fy) as "<name>.Fr"
 
     def problems(self) -> list:
         """What is wrong with the declaration (empty when nothing)."""
@@ -73,9 +73,8 @@ class ChannelSpec:
 
 def support_specs(dofs, theta_fatigue: str = "", radial: bool = False, load_duration: bool = False) -> tuple:
     """The support_force columns of a connector acting on `dofs`: `<name>.Fx`, `.Fy`, `.Fz` (N) and
-    `.T` (N m), each the load on its first body; `radial` marks x and y (fatigue's Fr) when both are there."""
+    `.T` (N m), each the load on its first body; `radial` marks x and y (fatigue's Fr)."""
     suffix = {"x": "Fx", "y": "Fy", "z": "Fz", "theta": "T"}
-    both = radial and "x" in dofs and "y" in dofs
     out = []
     for d in dofs:
         if d == "theta":
@@ -83,5 +82,5 @@ def support_specs(dofs, theta_fatigue: str = "", radial: bool = False, load_dura
                                    fatigue=theta_fatigue, load_duration=load_duration))
         else:
             out.append(ChannelSpec("{name}." + suffix[d], "N", "force", f"{{name}} force {d} on {{a}}",
-                                   "support_force", d, radial=both and d in ("x", "y")))
+                                   "support_force", d, radial=radial and d in ("x", "y")))
     return tuple(out)

@@ -22,13 +22,18 @@ import rerun.blueprint as rrb
 from ...files import temporary_path
 from .style import APPLICATION_ID, PALETTE, UNIT_FACTORS, entity, markdown
 
+# a life's loads (a sweep table's DEL columns, which carry no declarations) by their names' suffix
 KINDS = {".force": ("mesh forces", "kN"), ".T": ("shaft torques", "kN m"), ".Fr": ("bearing radial loads", "kN")}
+DISPLAY = {"N": "kN", "N m": "kN m"}  # SI -> display unit of a DEL
 
 
-def kind_of(load: str) -> tuple:
-    """(kind, display unit) of a load by its name's suffix."""
+def kind_of(row: dict) -> tuple:
+    """(kind, display unit) of a DEL row: a run's by its load's declared class and unit (the
+    FatigueResult's), a life's by the load's name."""
+    if row.get("kind"):
+        return f"{row['kind']}s", DISPLAY.get(row.get("unit", ""), row.get("unit", ""))
     for suffix, (kind, unit) in KINDS.items():
-        if load.endswith(suffix):
+        if row["load"].endswith(suffix):
             return kind, unit
     return "other loads", ""
 
@@ -36,7 +41,7 @@ def kind_of(load: str) -> tuple:
 def run_tables(fatigue, lives) -> tuple:
     """(loads, bearings, ldd) of a run: its FatigueResult and {bearing: BearingLife}, as the rows
     a life gives (gearnet.design.lifetime)."""
-    loads = [{"load": name, **{f"DEL_m{m:g}": v for m, v in c.damage_equivalent_loads.items()}}
+    loads = [{"load": name, "kind": c.kind, "unit": c.unit, **{f"DEL_m{m:g}": v for m, v in c.damage_equivalent_loads.items()}}
              for name, c in fatigue.channels.items()]
     bearings = [{"bearing": n, "C": b.dynamic_load_rating, "P_eq": b.equivalent_load, "speed": b.mean_speed,
                  "L10h": b.L10h} for n, b in (lives or {}).items()]
@@ -51,7 +56,7 @@ def log_design_loads(rec, loads, bearings, ldd, n_ref_text: str, time_unit: str 
     exponents = [k for k in (loads[0] if loads else {}) if k.startswith("DEL_m")]
     by_kind = {}
     for row in loads:
-        by_kind.setdefault(kind_of(row["load"]), []).append(row)
+        by_kind.setdefault(kind_of(row), []).append(row)
     lines = [f"# Damage-equivalent loads ({n_ref_text})", "",
              "| bar | load | unit | " + " | ".join(f"m = {k[5:]}" for k in exponents) + " |",
              "|---:|:---|:---|" + "---:|" * len(exponents)]

@@ -5,8 +5,8 @@ timeline (the DOFs need the whole run for their mean motion: gearnet.sinks.rrd.d
     meshes/dte/<stage|parallel>/<mesh>       dynamic transmission error [um]
     supports/<stage|shafts|bearings>/<c>/force    support forces Fx, Fy, Fz [kN]
     supports/<stage|shafts|bearings>/<c>/torque   support or shaft torque [kN m] (a shaft's: + along the power flow)
-    channels/<name>                          results.channels in their display unit
-                                             (load torques kN m, wind m/s, ...: style.channel_unit)
+    channels/<name>                          results.channels in their declared display unit and
+                                             colour (load torques kN m, wind m/s, ...: style.channel_unit)
 
 Forces and torques of one connector are two entities, so that they never share an axis. The
 first chunk fixes the entities, the series names and their units; every chunk then adds its
@@ -31,7 +31,8 @@ import rerun as rr
 from ...analysis.envelope import BinEnvelope
 from ...model_info import BEARING_GROUP
 from .context import body_columns, place
-from .style import DOF_COLORS, PALETTE, UNIT_FACTORS, channel_unit, entity, ns_times, shade, time_index
+from .style import (DOF_COLORS, PALETTE, UNIT_FACTORS, channel_color, channel_unit, entity, ns_times, shade,
+                    time_index)
 
 SEND_BINS = 4096  # envelope bins held per entity before they are sent (bounded memory, few large chunks)
 ENVELOPE = ("min", "mean", "max")
@@ -148,18 +149,20 @@ class SeriesWriter:
             parts = []
             cols = [j for j, d in enumerate(dofs) if d != "theta"]
             if cols:
+                unit = channel_unit(f"{name}.F{dofs[cols[0]]}", self.info) or "kN"
                 path = self._add(entity("supports", group, short, "force"),
-                                 lambda c, name=name, cols=cols: _columns(c, name, cols) * UNIT_FACTORS["kN"],
-                                 [f"{name}.F{dofs[j]} [kN]" for j in cols],
+                                 lambda c, name=name, cols=cols, f=UNIT_FACTORS.get(unit, 1.0): _columns(c, name, cols) * f,
+                                 [f"{name}.F{dofs[j]} [{unit}]" for j in cols],
                                  [DOF_COLORS.get(dofs[j], shade(PALETTE[0], i)) for i, j in enumerate(cols)])
                 parts.append((path, "force"))
             if "theta" in dofs:
                 j = dofs.index("theta")
-                label = f"{name} torque [kN m]" if dofs == ["theta"] else f"{name}.T [kN m]"
+                unit = channel_unit(f"{name}.T", self.info) or "kN m"
+                label = f"{name} torque [{unit}]" if dofs == ["theta"] else f"{name}.T [{unit}]"
+                color = DOF_COLORS["theta"] if len(dofs) > 1 else PALETTE[len(groups.get(group, [])) % len(PALETTE)]
                 path = self._add(entity("supports", group, short, "torque"),
-                                 lambda c, name=name, j=j: _columns(c, name, [j])[:, 0] * UNIT_FACTORS["kN m"],
-                                 [label], [DOF_COLORS["theta"] if len(dofs) > 1 else
-                                           PALETTE[len(groups.get(group, [])) % len(PALETTE)]])
+                                 lambda c, name=name, j=j, f=UNIT_FACTORS.get(unit, 1.0): _columns(c, name, [j])[:, 0] * f,
+                                 [label], [channel_color(f"{name}.T", self.info, color)])
                 parts.append((path, "torque"))
             groups.setdefault(group, []).append((name, parts))
         return groups
@@ -168,11 +171,11 @@ class SeriesWriter:
         """[(entity, name, unit)]"""
         out = []
         for k, name in enumerate(chunk.channels):
-            unit = channel_unit(name)
+            unit = channel_unit(name, self.info)
             factor = UNIT_FACTORS.get(unit, 1.0)
             path = self._add(entity("channels", name), lambda c, name=name, f=factor: np.asarray(
                 c.channels[name], dtype=float).reshape(len(c.time)) * f,
-                [f"{name} [{unit}]" if unit else name], [PALETTE[k % len(PALETTE)]])
+                [f"{name} [{unit}]" if unit else name], [channel_color(name, self.info, PALETTE[k % len(PALETTE)])])
             out.append((path, name, unit))
         return out
 

@@ -38,15 +38,25 @@ def unit_factor(name: str) -> float:
     return UNIT_FACTORS.get(unit, 1.0)
 
 
-DISPLAY_UNITS = {"N m": "kN m", "m/s": "m/s", "rad": "mrad", "1": "elements"}  # SI -> display, results.channels
+DISPLAY_UNITS = {"N m": "kN m", "m/s": "m/s", "rad": "mrad", "1": "elements"}  # SI -> display, an older file's
 
 
-def channel_unit(name: str) -> str:
-    """Display unit of a results channel (results.channels) by its SI unit (gearnet.channels):
-    load torques ("loads.<load>") kN m, the wind speed m/s, a coupling's twist mrad or urad (see
-    theta_unit), a rolling bearing's loaded elements a count; else "" (SI, shown as it is)."""
+def channel_unit(name: str, info=None) -> str:
+    """Display unit of a channel: the one its component declares (ModelInfo.channels: its kind's,
+    gearnet.components.channel_spec.KINDS, or its type's SinkHint.display): load torques kN m, the
+    wind speed m/s, a coupling's twist mrad, a rolling bearing's loaded elements "elements"; ""
+    shows the SI value as it is. An older file's channels, with no declarations, by their SI unit."""
+    declared = info.channel(name) if info is not None and hasattr(info, "channel") else None
+    if declared is not None:
+        return declared.display
     from ...channels import channel_unit as si_unit
     return DISPLAY_UNITS.get(si_unit(name), "")
+
+
+def channel_color(name: str, info, default) -> tuple:
+    """The colour of a channel's series: its type's SinkHint.color where it names one, else `default`."""
+    declared = info.channel(name) if info is not None and hasattr(info, "channel") else None
+    return tuple(declared.color) if declared is not None and declared.color is not None else default
 
 
 def legend_axis(lo, hi, series: int, share=None):

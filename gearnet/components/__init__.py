@@ -6,9 +6,10 @@ Importing this package imports every module in it, and so registers every type d
 import importlib
 import pkgutil
 
-from .base import Component, Connector, Group, Load, PostPass, SinkHint, registry
+from .base import Component, Connector, Group, Load, PostPass, SinkHint, registry, unregister
+from .channel_spec import ChannelSpec
 
 for _module in pkgutil.iter_modules(__path__):
     importlib.import_module(f"{__name__}.{_module.name}")
 
-__all__ = ["Component", "Connector", "Group", "Load", "PostPass", "SinkHint", "registry"]
+__all__ = ["ChannelSpec", "Component", "Connector", "Group", "Load", "PostPass", "SinkHint", "registry", "unregister"]

@@ -58,6 +58,11 @@ def registry(role: str) -> dict:
     return dict(_REGISTRY[role])
 
 
+def unregister(role: str, type_name: str) -> type:
+    """Take a registered type out of the registry (a test's own type, once the test is done)."""
+    return _REGISTRY[role].pop(type_name)
+
+
 class Component:
     """Base of every component type (abstract: no `type_name`)."""
 

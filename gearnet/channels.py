@@ -223,7 +223,8 @@ class Layout:
                     for j, (d, u) in enumerate(zip(self.dof_names, self.dof_units))]
         unit = self.units.get
         if self.mesh_arrays:
-            out += [Channel(f"{m}.force", unit(f"{m}.force", "N"), "mesh_force", m, j) for j, m in enumerate(self.mesh_names)]
+            out += [Channel(f"{m}.force", unit(f"{m}.force", "N"), "mesh_force", m, j)
+                    for j, m in enumerate(self.mesh_names)]
             out += [Channel(f"{m}.dte", unit(f"{m}.dte", "m"), "mesh_dte", m, j) for j, m in enumerate(self.mesh_names)]
         for name, dofs in self.support_dofs.items():
             out += [Channel(n, unit(n, support_unit(d)), "support_force", name, j)

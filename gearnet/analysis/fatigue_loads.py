@@ -65,7 +65,8 @@ def load_channels(results, info=None) -> list:
     model's info (`info`, else `results.info`); ValueError without one."""
     info = info if info is not None else results.info
     if info is None:
-        raise ValueError("fatigue: these results carry no model info (an older .npz): the connectors' channels are unknown")
+        raise ValueError("fatigue: these results carry no model info (an older .npz): "
+                         "the connectors' channels are unknown")
     declared = info.declared_or_registered()
     out = []
 

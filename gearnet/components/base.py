@@ -16,8 +16,9 @@ A concrete type declares, on its class:
 Types register themselves by name when their class is defined; the contract is checked then, so a
 broken component fails at import (a connector with a post-pass that declares no channels, a
 declaration of an unknown kind or the wrong unit). A post-pass channel that no item declares is an
-error naming its type when a run computes it (gearnet.analysis.simulate.make_results). `registry(role)` lists them: parse, graph, lowering, the static
-solve, the post-pass, docs/components.md and `gearnet schema` all read the registry.
+error naming its type when a run computes it (gearnet.analysis.simulate.make_results).
+`registry(role)` lists them: parse, graph, lowering, the static solve, the post-pass,
+docs/components.md and `gearnet schema` all read the registry.
 """
 from __future__ import annotations
 

@@ -41,7 +41,8 @@ def kind_of(row: dict) -> tuple:
 def run_tables(fatigue, lives) -> tuple:
     """(loads, bearings, ldd) of a run: its FatigueResult and {bearing: BearingLife}, as the rows
     a life gives (gearnet.design.lifetime)."""
-    loads = [{"load": name, "kind": c.kind, "unit": c.unit, **{f"DEL_m{m:g}": v for m, v in c.damage_equivalent_loads.items()}}
+    loads = [{"load": name, "kind": c.kind, "unit": c.unit,
+              **{f"DEL_m{m:g}": v for m, v in c.damage_equivalent_loads.items()}}
              for name, c in fatigue.channels.items()]
     bearings = [{"bearing": n, "C": b.dynamic_load_rating, "P_eq": b.equivalent_load, "speed": b.mean_speed,
                  "L10h": b.L10h} for n, b in (lives or {}).items()]

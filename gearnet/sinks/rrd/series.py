@@ -150,8 +150,9 @@ class SeriesWriter:
             cols = [j for j, d in enumerate(dofs) if d != "theta"]
             if cols:
                 unit = channel_unit(f"{name}.F{dofs[cols[0]]}", self.info) or "kN"
+                f = UNIT_FACTORS.get(unit, 1.0)
                 path = self._add(entity("supports", group, short, "force"),
-                                 lambda c, name=name, cols=cols, f=UNIT_FACTORS.get(unit, 1.0): _columns(c, name, cols) * f,
+                                 lambda c, name=name, cols=cols, f=f: _columns(c, name, cols) * f,
                                  [f"{name}.F{dofs[j]} [{unit}]" for j in cols],
                                  [DOF_COLORS.get(dofs[j], shade(PALETTE[0], i)) for i, j in enumerate(cols)])
                 parts.append((path, "force"))
@@ -160,8 +161,9 @@ class SeriesWriter:
                 unit = channel_unit(f"{name}.T", self.info) or "kN m"
                 label = f"{name} torque [{unit}]" if dofs == ["theta"] else f"{name}.T [{unit}]"
                 color = DOF_COLORS["theta"] if len(dofs) > 1 else PALETTE[len(groups.get(group, [])) % len(PALETTE)]
+                f = UNIT_FACTORS.get(unit, 1.0)
                 path = self._add(entity("supports", group, short, "torque"),
-                                 lambda c, name=name, j=j, f=UNIT_FACTORS.get(unit, 1.0): _columns(c, name, [j])[:, 0] * f,
+                                 lambda c, name=name, j=j, f=f: _columns(c, name, [j])[:, 0] * f,
                                  [label], [channel_color(f"{name}.T", self.info, color)])
                 parts.append((path, "torque"))
             groups.setdefault(group, []).append((name, parts))

@@ -21,8 +21,8 @@ from ..kernel.laws import dead_band, in_contact
 from ..kernel.mesh import TABLE_POINTS, mesh_channels_series
 from ..physics import gear_geometry as geo
 from ..physics.frames import rot
-from .base import Connector, Group, PostPass, SinkHint, between_ports, pack_rows
-from .channel_spec import ChannelSpec
+from .base import ChannelSpec, Connector, Group, PostPass, SinkHint, between_ports, pack_rows
+from .mesh_fourier import fourier_pairs as _fourier
 
 MESH_PARAMS = {
     "between": Param(kind="any", default=None),
@@ -49,7 +49,6 @@ TE_PARAMS = {
     "amplitude": Param("length", 0.0, check=within(0, 1e-3, "m")),
     "phase": Param("angle", 0.0, check=angle_between(-360, 360)),
 }
-MAX_HARMONICS = 100  # Fourier terms of a stiffness wave (the kernel's table has 2048 points)
 FLANK_TOL = 1e-9  # N: a mesh force below minus this is carried by the other flank
 
 
@@ -394,29 +393,3 @@ class Mesh(Connector):
             rel = layout.speed(gear) - (layout.speed(self.carrier) if self.carrier else 0.0)
             lag += float(geo.planet_mesh_lag(layout.bodies[gear].teeth, psi, -1.0 if rel < 0 else 1.0))
         return lag - math.floor(lag)
-
-
-def _fourier(raw, spec, errors):
-    """[(a_l, b_l), ...] of a Fourier stiffness wave (finite numbers, a positive stiffness), or None
-    with the problem in errors."""
-    bad = "expected a list of [a_l, b_l] pairs of numbers"
-    if not isinstance(raw, list) or not raw:
-        errors.append(spec.error("fourier", bad))
-        return None
-    if len(raw) > MAX_HARMONICS:
-        errors.append(spec.error("fourier", f"{len(raw)} harmonics, over the limit of {MAX_HARMONICS}"))
-        return None
-    pairs = []
-    for pair in raw:
-        if not (isinstance(pair, list) and len(pair) == 2 and all(
-                isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) and abs(x) <= 1e3
-                for x in pair)):
-            errors.append(spec.error("fourier", bad + " (each within +/-1000)"))
-            return None
-        pairs.append((float(pair[0]), float(pair[1])))
-    try:
-        geo.stiffness_table("fourier", TABLE_POINTS, fourier=pairs)
-    except ValueError as exc:
-        errors.append(spec.error("fourier", str(exc)))
-        return None
-    return pairs

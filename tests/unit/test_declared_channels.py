@@ -193,3 +193,20 @@ def test_a_channel_computed_but_not_declared_names_the_type(spring_type, monkeyp
     monkeypatch.setattr(spring_type, "derived_channels", lambda self, d, dr: {f"{self.name}.stretch": d[:, 0]})
     with pytest.raises(TypeError, match=f"{TYPE}.*'spring.stretch'.* does not declare"):
         model.simulate(1e-3, dt=1e-5, initial="rest")
+
+
+def test_a_support_column_not_declared_fails_at_model_build(spring_type):
+    class Forgetful(spring_type):
+        type_name = "TestForgetfulSpring"
+        channels = spring_type.channels[1:]  # its wind-up, not its torque column
+
+    try:
+        with pytest.raises(TypeError, match="'TestForgetfulSpring'.*support columns"):
+            gearnet.load({
+                "options": {"gravity": False},
+                "bodies": {"a": {"type": "Inertia", "inertia": JA}, "b": {"type": "Inertia", "inertia": JB}},
+                "connectors": {"spring": {"type": "TestForgetfulSpring", "between": ["a", "b"], "stiffness": K}},
+                "speed": {"body": "a", "value": "600 rpm"},
+            })
+    finally:
+        unregister("connector", "TestForgetfulSpring")

@@ -187,18 +187,17 @@ class Layout:
                    declared_units(results.info))
 
     @classmethod
-    def declared(cls, info) -> "Layout":
-        """The catalogue of the runs of the model `info` (a ModelInfo) describes, from its DOFs and
-        its components' declared channels (info.channels, in Results order): no run needed."""
-        chans = info.channels
+    def declared(cls, dof_names, chans, info=None) -> "Layout":
+        """The catalogue of a model's runs from its DOFs and its components' declared channels
+        (ChannelInfo, in Results order: ModelInfo.channels): no run needed."""
         supports = {}
         for c in chans:
             if c.field == "support_force":
                 supports.setdefault(c.owner, []).append(c.dof)
-        return cls(tuple(info.dof_names), dof_units(info.dof_names, info),
+        return cls(tuple(dof_names), dof_units(dof_names, info),
                    tuple(c.owner for c in chans if c.field == "mesh_force"), True,
                    {k: tuple(v) for k, v in supports.items()},
-                   tuple(c.name for c in chans if c.field == "channels"), True, declared_units(info))
+                   tuple(c.name for c in chans if c.field == "channels"), True, {c.name: c.unit for c in chans})
 
     def to_dict(self) -> dict:
         return {"dof_names": list(self.dof_names), "dof_units": list(self.dof_units),

@@ -177,12 +177,8 @@ class Model:
         """The channels of this model's runs (gearnet.channels.Layout), from its components'
         declarations (gearnet.assembly.declared): no run."""
         from .channels import Layout
-        from .model_info import DOF_UNITS, DofInfo, declared_channel_infos
-        if info is None:  # the DOFs and the declarations alone: ModelInfo.from_model solves the modes too
-            dofs = tuple(DofInfo(d, d.rsplit(".", 1)[0], d.rsplit(".", 1)[1], DOF_UNITS.get(d.rsplit(".", 1)[1], ""))
-                         for d in self.dof_names)
-            info = ModelInfo(self.name, "", dofs=dofs, channels=declared_channel_infos(self))
-        return Layout.declared(info)
+        from .model_info import declared_channel_infos
+        return Layout.declared(self.dof_names, declared_channel_infos(self) if info is None else info.channels, info)
 
     def output_selection(self, patterns, info=None):
         """The OutputSelection of channel patterns (gearnet.outputs; None: every channel, no cut);

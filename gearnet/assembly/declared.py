@@ -4,8 +4,9 @@ linear connectors, then each nonlinear connector type's items, then the loads (e
 in the file's order, then the loads' other channels: the wind speed). The catalogue (gearnet.channels.Layout)
 and ModelInfo.channels are built from them, with no run.
 
-The post-pass is held to them: a channel computed but not declared, or declared but not computed,
-is a TypeError naming the connector type (`check_made`), at the first block of a run.
+The post-pass is held to them: a linear connector's support columns at model build
+(`check_columns`); a channel computed but not declared, or declared but not computed, at every
+block of a run (`check_made`): a TypeError naming the connector type.
 """
 from __future__ import annotations
 
@@ -50,6 +51,15 @@ def declared_channels(linear: dict, groups: dict, loads: dict, lowered_loads) ->
 def support_columns(item) -> list:
     """The DOF types of an item's declared support_force columns, in order."""
     return [s.dof for s in item.channel_specs() if s.field == "support_force"]
+
+
+def check_columns(con) -> None:
+    """TypeError naming the type unless a linear connector's declared support columns are the
+    rows of its B (`support_dofs`), at model build."""
+    declared, rows = support_columns(con), list(con.support_dofs)
+    if declared != rows:
+        raise TypeError(f"connector type {con.type_name!r}: its support columns {rows} are not the ones it "
+                        f"declares {declared} (its `channels` or `channel_specs`: gearnet.components.channel_spec)")
 
 
 def check_made(type_name: str, items, meshes=(), supports=None, channels=()) -> None:

@@ -15,7 +15,7 @@ import numpy as np
 
 from ..kernel.schema import KernelData, kernel_data
 from ..physics.frames import rot
-from .declared import check_made, declared_channels, support_columns
+from .declared import check_columns, declared_channels
 from .layout import GROUND, Layout
 from .lower_loads import LoweredLoads, lower_loads
 
@@ -88,9 +88,7 @@ def lower(spec, layout: Layout, choices: dict) -> CompiledModel:
             K += B.T @ Kb @ B
             C += B.T @ Cb @ B
             supports[name], support_dofs[name], linear[name] = (B, Kb, Cb), list(con.support_dofs), con
-            if support_columns(con) != list(con.support_dofs):
-                check_made(con.type_name, [con], supports={name: con.support_dofs},
-                           channels=[s.named(name) for s in con.channel_specs() if s.field == "channels"])
+            check_columns(con)
         else:
             by_type.setdefault(type(con), []).append(con)
     for cls, items in by_type.items():

@@ -14,6 +14,7 @@ from ..assembly.layout import GROUND, Layout, combine
 from ..physics.frames import rot
 from ..input.params import Param
 from .base import Connector, SinkHint
+from .channel_spec import support_specs
 
 BEARING_PARAMS = {
     "body": Param(kind="str", default=None),
@@ -37,6 +38,7 @@ class Bearing(Connector):
     port_keys = ("body", "other")
     grounded = (False, True)
     sink = SinkHint(group="bearings", unit="N", schematic="none")
+    channels = support_specs(("x", "y", "z", "theta"), radial=True)  # Fx, Fy, Fz, T on `body`, of the DOFs it has
 
     @classmethod
     def from_spec(cls, name, spec, errors, body=None, other=None):
@@ -66,6 +68,10 @@ class Bearing(Connector):
     @property
     def support_dofs(self):
         return self.dofs
+
+    def channel_specs(self):
+        """A bearing has the columns of the DOFs it acts on."""
+        return tuple(s for s in self.channels if s.dof in self.dofs)
 
     def check(self, bodies) -> list:
         inner = bodies[self.body]

@@ -153,7 +153,9 @@ def _check_target(path: Path, option, store: bool) -> Path:
             raise OutputError(f"{where}: is a folder; name a file")
         if any(path.iterdir()) and not (path / "zarr.json").is_file():
             raise OutputError(f"{where}: is a folder but not a Zarr store; not replacing it")
-    probe = temporary_path(path)
+    # Named unlike a writer's temporary, so that nothing watching for one (or cleaning up stale
+    # ones) takes the probe for it.
+    probe = path.with_name(f".{path.name}.{os.getpid()}.{uuid.uuid4().hex[:12]}.probe")
     try:
         with open(probe, "xb") as f:
             f.write(b"\0")

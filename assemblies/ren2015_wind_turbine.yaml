@@ -31,6 +31,7 @@ options:
 speed: {body: hub, value: 17 rpm}          # the paper's rated carrier speed
 run:
   t_end: 4 s                               # 3 s analysed: 0.33 Hz bins, the VC lines resolved
+  method: rk4                              # the report's figures are calibrated with rk4 at this step
   dt: 1e-5 s                               # 143 steps per high-speed mesh period
   output_dt: 5e-5 s                        # instantaneous samples, 10 kHz Nyquist: the high-speed mesh's
                                            # rectangular-wave harmonics up to the 14th do not alias

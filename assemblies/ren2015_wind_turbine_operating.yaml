@@ -29,6 +29,7 @@ options:
 speed: {body: hub, value: operating_curve}   # the curve's rotor speed at the mean wind (17 rpm at and above 9.49 m/s)
 run:
   t_end: 4 s                               # 3 s analysed: 0.33 Hz bins, the VC lines resolved
+  method: rk4                              # the report's figures are calibrated with rk4 at this step
   dt: 1e-5 s                               # 143 steps per high-speed mesh period
   output_dt: 5e-5 s                        # instantaneous samples, 10 kHz Nyquist: the high-speed mesh's
                                            # rectangular-wave harmonics up to the 14th do not alias

@@ -16,14 +16,10 @@ from .assembly.lower import CompiledModel, lower
 from .assembly.parse import Spec, load_spec
 from .model_info import ModelInfo
 from .results import Results
-from .analysis.simulate import (BLOCK_SAMPLES, MAX_OUTPUT_BYTES, AdaptiveBlock, DopriBlocks, RK4Blocks, check_steps,
-                                make_results)
+from .analysis.simulate import BLOCK_SAMPLES, MAX_OUTPUT_BYTES, check_steps, make_results
 from .analysis.stream import Collect, RunSummary, stream_run
 from .outputs import run_channels
 
-
-COMPILED_ADAPTIVE = ("dopri5", "tsit5")  # gearnet.kernel.dopri's pairs
-DOPRI_RTOL = 1e-5  # dopri5's and tsit5's default: about 0.04 % worst relative RMS error over 0.2 s of the gearbox
 
 
 class Model:
@@ -113,55 +109,57 @@ class Model:
             raise ValueError("initial is 'static' or 'rest'")
         return y0
 
-    def simulate(self, t_end, dt=1e-5, output_dt=None, method="rk4", initial="static", y0=None,
-                 progress=None, rtol=None, atol=None, channels=None) -> Results:
+    def run_settings(self, t_end=None, dt=None, output_dt=None, method=None, rtol=None, atol=None, labels=None):
+        """The settings of a run (gearnet.run_settings): these arguments, else the assembly's `run:`
+        section, else the defaults (dopri5 at rtol 1e-5). RunSettingsError (a ValueError) naming a
+        bad argument (as `labels` names them: {"dt": "--dt"}, else "dt="); SpecError locating a
+        bad value of the file."""
+        from .run_settings import resolve_run_settings
+        given = {"t_end": t_end, "dt": dt, "output_dt": output_dt, "method": method, "rtol": rtol, "atol": atol}
+        return resolve_run_settings(self.spec.run, given, file_where=self.spec.run_where, labels=labels)
+
+    def simulate(self, t_end=None, dt=None, output_dt=None, method=None, initial="static", y0=None,
+                 progress=None, rtol=None, atol=None, channels=None, settings=None) -> Results:
         """Integrate from the static equilibrium (default) to t_end; the whole output in memory.
 
-        method 'rk4': compiled fixed step dt, output every output_dt (a multiple of dt).
-        method 'dopri5': compiled error-controlled Dormand-Prince 5(4) (rtol, default 1e-5; atol, m
-        and rad, default rtol * 1e-5, velocities scaled by the highest mesh frequency: simulate's
-        absolute_tolerances), steps ending on the switches of sharp rectangular mesh waves; dt unused.
-        method 'tsit5': the same loop with the Tsitouras 5(4) pair.
-        Otherwise a scipy solve_ivp method ('DOP853', 'RK45', 'Radau', 'LSODA'; rtol default 1e-8),
-        output every output_dt.
+        The run settings (t_end, dt, output_dt, method, rtol, atol) are resolved by `run_settings`:
+        these arguments, else the assembly's run section, else the defaults; `settings` (a
+        gearnet.run_settings.RunSettings) gives them resolved. The methods (gearnet.run_settings.METHODS):
+        'dopri5' (the default): compiled error-controlled Dormand-Prince 5(4) (rtol, default 1e-5;
+        atol, m and rad, default rtol * 1e-5, velocities scaled by the highest mesh frequency:
+        simulate's absolute_tolerances), steps ending on the switches of sharp rectangular mesh
+        waves; it takes no dt (refused). 'tsit5': the same loop with the Tsitouras 5(4) pair.
+        'rk4': compiled fixed step dt, output every output_dt (a multiple of dt).
+        A scipy solve_ivp method ('DOP853', 'RK45', 'Radau', 'LSODA'; rtol default 1e-8).
         channels: output channel patterns (gearnet.channels; None: all). `stream` writes a run of
         any length to sinks instead.
         """
         summary = self.stream(t_end, [Collect()], dt=dt, output_dt=output_dt, method=method, initial=initial,
-                              y0=y0, progress=progress, rtol=rtol, atol=atol, channels=channels, in_memory=True)
+                              y0=y0, progress=progress, rtol=rtol, atol=atol, channels=channels, in_memory=True,
+                              settings=settings)
         results = summary.closed[0]
         results.meta = summary.meta
         return results
 
-    def stream(self, t_end, sinks, dt=1e-5, output_dt=None, method="rk4", initial="static", y0=None,
+    def stream(self, t_end, sinks, dt=None, output_dt=None, method=None, initial="static", y0=None,
                progress=None, rtol=None, atol=None, channels="outputs", in_memory=False,
-               block_samples=BLOCK_SAMPLES) -> RunSummary:
+               block_samples=BLOCK_SAMPLES, settings=None) -> RunSummary:
         """Integrate as `simulate` does, writing the output to `sinks` (gearnet.sinks.base.Sink) block
         by block as it is computed: memory does not grow with t_end (rk4, dopri5, tsit5; a scipy
         method's output is held whole). channels: patterns, None for all, or "outputs": the assembly's outputs section
         and the defaults by run length (gearnet.outputs.run_channels). Returns the RunSummary
         (status, samples, what each sink's close returned)."""
+        s = settings or self.run_settings(t_end, dt, output_dt, method, rtol, atol)
         if isinstance(channels, str) and channels == "outputs":
-            channels = run_channels(None, self.spec.outputs, t_end)
+            channels = run_channels(None, self.spec.outputs, s.t_end)
         y0 = self.initial_state(initial) if y0 is None else np.asarray(y0, dtype=float)
-        output_dt = output_dt or dt
-        if method == "rk4":
-            if in_memory:
-                check_steps(t_end, dt, output_dt, len(y0))
-            blocks = RK4Blocks(self.compiled, y0, t_end, dt, output_dt, progress=progress,
-                               block_samples=int(MAX_OUTPUT_BYTES) if in_memory else block_samples)
-        elif method in COMPILED_ADAPTIVE:
-            if in_memory:
-                check_steps(t_end, output_dt, output_dt, len(y0))
-            blocks = DopriBlocks(self.compiled, y0, t_end, output_dt, rtol=DOPRI_RTOL if rtol is None else rtol,
-                                 atol=atol, progress=progress, method=method,
-                                 block_samples=int(MAX_OUTPUT_BYTES) if in_memory else block_samples)
-        else:
-            blocks = AdaptiveBlock(self.compiled, y0, t_end, output_dt, method=method,
-                                   rtol=1e-8 if rtol is None else rtol, atol=atol)
-        meta = {"model": self.name, "file": self.spec.file, "method": method, "dt": dt, "output_dt": output_dt,
-                **({"rtol": blocks.rtol, "atol": atol} if method in COMPILED_ADAPTIVE else {}),
-                "t0": 0.0, "t_end": float(t_end), "characteristic_frequencies": self.characteristic_frequencies()}
+        if in_memory:
+            check_steps(s.t_end, s.dt or s.output_dt, s.output_dt, len(y0))
+        blocks = s.entry.blocks(self.compiled, y0, s, progress if s.entry.streams else None,
+                                int(MAX_OUTPUT_BYTES) if in_memory else block_samples)
+        meta = {"model": self.name, "file": self.spec.file, "method": s.method, "dt": s.dt, "output_dt": s.output_dt,
+                **({"rtol": s.rtol, "atol": s.atol} if s.entry.adaptive else {}),
+                "t0": 0.0, "t_end": s.t_end, "characteristic_frequencies": self.characteristic_frequencies()}
         info = ModelInfo.from_model(self)
         select = self.output_selection(channels, info)
         if select is not None:

@@ -147,7 +147,7 @@ class ModelInfo:
         nodes = tuple((str(n), str(d.get("kind", "Body"))) for n, d in g.nodes(data=True))
         edges = tuple((str(a), str(b), str(k), str(d.get("kind", "Connector")))
                       for a, b, k, d in g.edges(keys=True, data=True))
-        run = {k: _float_or_none(v) for k, v in dict(spec.run).items()}
+        run = {k: v if isinstance(v, str) else _float_or_none(v) for k, v in dict(spec.run).items()}  # method: text
         natural, rigid, note = _natural_frequencies(model)
         reference = tuple(str(n) for n in ((getattr(spec, "reference", None) or {}).get("frequencies") or {}))
         return cls(name=model.name, file=str(spec.file or ""), bodies=tuple(bodies), dofs=tuple(dofs),

@@ -17,7 +17,7 @@ cases:
     loads.rotor_torque.wind.mean: 12 m/s
     loads.rotor_torque.wind.seed: 1
     run: {dt: 2e-4 s, output_dt: 2e-4 s}
-run: {t_end: 0.05 s, dt: 1e-5 s, output_dt: 5e-5 s}
+run: {t_end: 0.05 s, dt: 1e-5 s, output_dt: 5e-5 s, method: rk4}
 outputs:
   store: true
 analysis:

@@ -12,6 +12,7 @@ from ..kernel.rhs import state_derivative
 from ..kernel import dopri
 from ..kernel.rk4 import NOT_FINITE, OK, rk4_chunk
 from ..results import Results
+from ..run_settings import DEFAULT_RTOL, MAX_STEPS
 
 TRANSLATION_LIMIT = 1.0  # m: a gearbox body one metre off its seat has diverged
 ROTATION_LIMIT = 1e4  # rad of deviation from the nominal rotation
@@ -22,7 +23,6 @@ def divergence_limits(dof_names) -> np.ndarray:
     return np.array(lim + [np.inf] * len(lim))
 
 
-MAX_STEPS = 1e12  # steps of one run
 MAX_OUTPUT_BYTES = 8e9  # the array of output samples of a run held in memory
 BLOCK_SAMPLES = 8192  # output samples per block of a streamed run: a few MB, a fraction of a second
 
@@ -87,7 +87,6 @@ class RK4Blocks:
                 f"{'' if bad < len(names) else ' velocity'} {what}")
 
 
-DEFAULT_RTOL = 1e-6
 TABLEAUS = {"dopri5": dopri.dormand_prince, "tsit5": dopri.tsitouras5}  # the compiled error-controlled methods
 ATOL_SCALE = 1e-5  # m and rad: the default atol is rtol times this (the dynamic motion's scale)
 

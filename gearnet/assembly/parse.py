@@ -15,23 +15,25 @@ from ..input.params import Param, nonnegative, quantity, read_params, within
 from ..input.overrides import apply_overrides
 from ..input.units import UnitError, shown
 from ..input.yamlio import TOP, LocatedMap, deep_merge, load_yaml, located_from_python
+from ..run_settings import DEFAULT_METHOD, DEFAULT_RTOL, METHODS, RANGES, resolve_run_settings
 from .bundled import LIBRARY_DIR, resolve_assembly
 from .layout import GROUND
 from .planetary import drop_free_axial, expand_planetary
 
 TOP_KEYS = {"name", "description", "library", "options", "speed", "bodies", "stages", "connectors", "loads", "run",
             "outputs", "reference"}
-RUN_PARAMS = {
-    "t_end": Param("time", 1.0, check=within(0, 1e5, "s", lo_open=True)),
-    "dt": Param("time", 1e-5, check=within(1e-9, 0.1, "s")),
-    "output_dt": Param("time", 1e-4, check=within(1e-9, 100, "s")),
+RUN_PARAMS = {  # defaults, ranges and the methods: gearnet.run_settings, which resolves them
+    "t_end": Param("time", None, check=within(0, RANGES["t_end"][1], "s", lo_open=True), doc="end time (default 1 s)"),
+    "dt": Param("time", None, check=within(*RANGES["dt"]), doc="rk4 step (default 1e-5 s; rk4 only)"),
+    "output_dt": Param("time", None, check=within(*RANGES["output_dt"]), doc="output interval (default 1e-4 s)"),
     "spectrum_skip": Param("time", None, check=nonnegative, doc="start-up time left out of spectra"),
-    "method": Param(kind="choice", default=None, choices=("dopri5", "tsit5", "rk4", "DOP853", "Radau", "RK45", "LSODA"),
-                    doc="integrator of `gearnet run` (default: dopri5)"),
-    "rtol": Param("dimensionless", None, check=within(1e-14, 0.1), doc="dopri5/tsit5 relative tolerance (default 1e-5)"),
-    "atol": Param("length", None, check=within(0, 1, "m", lo_open=True),
-                  doc="dopri5/tsit5 absolute tolerance on displacements (m) and rotations (rad); velocities: times "
-                      "2 pi f_max of the meshes (default rtol * 1e-5)"),
+    "method": Param(kind="choice", default=None, choices=tuple(METHODS),
+                    doc=f"integrator (default: {DEFAULT_METHOD}; dt is rk4's, rtol and atol the others')"),
+    "rtol": Param("dimensionless", None, check=within(*RANGES["rtol"][:2]),
+                  doc=f"relative tolerance of an error-controlled method (default {DEFAULT_RTOL:g}; scipy's 1e-8)"),
+    "atol": Param("length", None, check=within(*RANGES["atol"]),
+                  doc="absolute tolerance on displacements (m) and rotations (rad) of an error-controlled method; "
+                      "velocities: times 2 pi f_max of the meshes (default rtol * 1e-5)"),
 }
 OUTPUT_PARAMS = {
     "channels": Param(kind="patterns", default=None,
@@ -40,7 +42,6 @@ OUTPUT_PARAMS = {
     "interval": Param("time", None, check=within(1e-9, 100, "s"),
                       doc="sample interval of the outputs (the same setting as run.output_dt)"),
 }
-MAX_RUN_STEPS = 1e11  # steps of dt in t_end
 OPTION_PARAMS = {
     "gravity": Param(kind="bool", default=True),
     "dofs": Param(kind="dofs", default=("x", "y", "z", "theta")),
@@ -68,7 +69,8 @@ class Spec:
     failed: set = field(default_factory=set)  # names written but not built (their errors are reported)
     failed_ports: set = field(default_factory=set)  # bodies named by connectors that were not built
     description: str = ""
-    run: dict = field(default_factory=dict)  # default run settings (t_end, dt, output_dt, spectrum_skip), SI
+    run: dict = field(default_factory=dict)  # the run section as given (t_end, dt, output_dt, method, ...), SI
+    run_where: dict = field(default_factory=dict)  # run key -> (file, line, key) where it is written
     outputs: dict = field(default_factory=dict)  # channels (patterns or None), where (file, line, key of channels)
     reference: dict = field(default_factory=dict)  # published values to compare with (see gearnet.report)
 
@@ -242,9 +244,15 @@ def load_spec(source, file: str | None = None, errors: list | None = None, overr
         where = doc.where("bodies") if "bodies" in doc else (file, 1, "bodies")
         errors.append(SpecError("an assembly needs bodies (or a planetary stage): there are none", *where))
     run_map = _map(doc, "run", errors)
-    spec.run = read_params(run_map, RUN_PARAMS, errors)
+    n_errors = len(errors)
+    spec.run = {k: v for k, v in read_params(run_map, RUN_PARAMS, errors).items() if v is not None}
+    spec.run_where = {k: run_map.where(k) for k in spec.run}
     _read_outputs(spec, _map(doc, "outputs", errors), run_map, errors)
-    _check_run(spec.run, run_map, errors)
+    if len(errors) == n_errors:  # the section's settings together (dt with the method, the step count)
+        try:
+            resolve_run_settings(spec.run, file_where=spec.run_where)
+        except SpecError as exc:
+            errors.append(exc)
     spec.reference = _plain(_map(doc, "reference", errors))
     if errors and not collect:
         raise SpecErrors(errors)
@@ -290,17 +298,7 @@ def _read_outputs(spec, outputs, run_map, errors):
         if "output_dt" in run_map:
             errors.append(outputs.error("interval", "the sample interval is given twice: here and as run.output_dt"))
         spec.run["output_dt"] = values["interval"]
-
-
-def _check_run(run, where, errors):
-    """The run's step count stays within what a run can take (the output streams: its length is
-    bounded by the disk, not memory)."""
-    if not {"t_end", "dt"} <= set(run):
-        return
-    t_end, dt = run["t_end"], run["dt"]
-    key = "dt" if "dt" in where else "t_end"
-    if t_end / dt > MAX_RUN_STEPS:
-        errors.append(where.error(key, f"t_end / dt = {t_end / dt:.3g} steps, over the limit of {MAX_RUN_STEPS:.0e}"))
+        spec.run_where["output_dt"] = outputs.where("interval")
 
 
 def _plain(obj):

@@ -17,7 +17,7 @@ def add_parser(sub, common):
     add_set_option(s)
     s.add_argument("--results", default=None, metavar="NPZ",
                    help="use saved results (.npz of this model) instead of simulating")
-    s.add_argument("--t-end", default=None, metavar="T", help="simulated time (default: the assembly's run.t_end)")
+    s.add_argument("--t-end", default=None, metavar="T", help="simulated time (default: the assembly's run.t_end, else 1 s)")
     s.set_defaults(func=run)
 
 
@@ -53,15 +53,14 @@ def run(args):
         except ResultsMismatch as exc:
             raise UsageError(f"--results {exc}") from None
     else:
-        run_defaults = dict(getattr(m.spec, "run", None) or {})
-        t_end = t_end or run_defaults.get("t_end")
-        if not t_end:
-            raise UsageError(f"{args.file}: no t_end (give --t-end, or set run.t_end in the model)")
-        dt = run_defaults.get("dt") or 1e-5
-        output_dt = run_defaults.get("output_dt") or dt
+        from ..run_settings import RunSettingsError
+        try:  # the assembly's run section (its method too: where the report's figures were calibrated)
+            settings = m.run_settings(t_end=t_end, labels={"t_end": "--t-end"})
+        except RunSettingsError as exc:
+            raise UsageError(str(exc)) from None
         stages.static_solve(con, m)
-        stages.compile_kernels(con, m, dt)
-        results, _ = stages.simulate(con, m, t_end, dt, output_dt)
+        stages.compile_kernels(con, m)
+        results, _ = stages.simulate(con, m, settings)
     with con.stage("report analysis"):
         text = build_report(m, results).to_text()
     print(text)

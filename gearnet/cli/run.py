@@ -18,9 +18,10 @@ from .common import UsageError, add_set_option, positive  # --set KEY=VALUE (gea
 from . import stages
 from .console import seconds
 from ..outputs import run_channels
+from ..run_settings import DEFAULT_METHOD, DEFAULT_RTOL, METHODS
 
-METHODS = ("dopri5", "tsit5", "rk4", "DOP853", "Radau", "RK45", "LSODA")
-DEFAULT_METHOD = "dopri5"  # cheaper than rk4 at 0.1 % (benchmarks/bench_accuracy.py, README Performance)
+OPTIONS = {"t_end": "--t-end", "dt": "--dt", "output_dt": "--output-dt", "method": "--method", "rtol": "--rtol",
+           "atol": "--atol"}
 DEFAULT_SUFFIX = ".rrd"
 TABLE_SUFFIXES = (".csv", ".parquet")
 
@@ -31,19 +32,21 @@ def add_parser(sub, common):
     s.add_argument("file", help="drivetrain YAML")
     s.add_argument("--t-end", default=None, metavar="T",
                    help="end time (default: the assembly's run.t_end, else 1 s; units allowed: '50 ms')")
-    s.add_argument("--dt", default=None, metavar="DT", help="rk4 step (default: run.dt, else 1e-5 s)")
+    s.add_argument("--dt", default=None, metavar="DT",
+                   help="rk4 step (default: run.dt, else 1e-5 s); refused with an error-controlled method, which "
+                        "takes --rtol and --atol")
     s.add_argument("--output-dt", default=None, metavar="DT",
                    help="output interval (default: run.output_dt, else 1e-4 s; a multiple of --dt for rk4)")
     add_set_option(s)
-    s.add_argument("--method", choices=METHODS, default=None,
-                   help="dopri5 (compiled, error-controlled Dormand-Prince 5(4), the default: run.method, else "
-                        "dopri5), tsit5 (the same loop, Tsitouras 5(4)), rk4 (compiled fixed step --dt) or a scipy solve_ivp "
-                        "method")
+    s.add_argument("--method", choices=list(METHODS), default=None,
+                   help=f"integrator (default: run.method, else {DEFAULT_METHOD}): " +
+                        "; ".join(f"{m.name}: {m.summary}" for m in METHODS.values()).replace("%", "%%"))
     s.add_argument("--rtol", default=None, metavar="R",
-                   help="dopri5/tsit5 (and scipy) relative tolerance (default: run.rtol, else 1e-5 for dopri5 and tsit5)")
+                   help=f"relative tolerance of an error-controlled method, 1e-12 to 1e-2 (default: run.rtol, else "
+                        f"{DEFAULT_RTOL:g}; scipy's 1e-8)")
     s.add_argument("--atol", default=None, metavar="A",
                    help="dopri5/tsit5 absolute tolerance on displacements (m) and rotations (rad), velocities scaled "
-                        "by 2 pi times the highest mesh frequency (default: run.atol, else rtol * 1e-5)")
+                        "by 2 pi times the highest mesh frequency, 1e-15 to 1e-7 m (default: run.atol, else rtol * 1e-5 m)")
     s.add_argument("-o", "--output", default=None, metavar="PATH",
                    help=f"results file, its format by suffix: {', '.join(SUFFIXES)} (.rrd: Rerun recording, "
                         f"the default <yaml stem>{DEFAULT_SUFFIX} in the current folder; .npz: arrays; "
@@ -83,22 +86,17 @@ def _output_sink(args):
     return sink
 
 
-def _settings(args, defaults):
-    """(t_end, dt, output_dt) in s from the options, else the assembly's `run:` section."""
-    t_end = positive(args.t_end, "time", "--t-end") if args.t_end else defaults["t_end"]
-    dt = positive(args.dt, "time", "--dt") if args.dt else defaults["dt"]
-    output_dt = positive(args.output_dt, "time", "--output-dt") if args.output_dt else defaults["output_dt"]
-    if args.method == "rk4":
-        if output_dt < dt * (1 - 1e-9):
-            raise UsageError(f"--output-dt ({output_dt:g} s) must not be smaller than --dt ({dt:g} s)")
-        ratio = output_dt / dt
-        if abs(ratio - round(ratio)) > 1e-6 * ratio:
-            raise UsageError(f"--output-dt ({output_dt:g} s) must be a multiple of --dt ({dt:g} s) for rk4")
-        if t_end < dt:
-            raise UsageError(f"--t-end ({t_end:g} s) must be at least one step --dt ({dt:g} s)")
-    elif t_end < output_dt:
-        raise UsageError(f"--t-end ({t_end:g} s) must be at least one --output-dt ({output_dt:g} s)")
-    return t_end, dt, output_dt
+def _settings(args, m):
+    """The run's settings (gearnet.run_settings): the options, else the assembly's `run:` section,
+    else the defaults; UsageError naming a bad option."""
+    from ..run_settings import RunSettingsError
+    quantities = {"t_end": "time", "dt": "time", "output_dt": "time", "rtol": "dimensionless", "atol": "length"}
+    given = {k: positive(getattr(args, k), q, OPTIONS[k]) if getattr(args, k) else None for k, q in quantities.items()}
+    given["method"] = args.method
+    try:
+        return m.run_settings(**given, labels=OPTIONS)
+    except RunSettingsError as exc:
+        raise UsageError(str(exc)) from None
 
 
 def step_check(con, m, t_end, dt, output_dt, explicit):
@@ -137,12 +135,12 @@ def run(args):
     m = stages.load(con, args.file, overrides=args.set)
     if args.method is None and args.check_step:
         args.method = "rk4"  # the step check is rk4's
-    args.method = args.method or m.spec.run.get("method") or DEFAULT_METHOD
-    rtol = positive(args.rtol, "dimensionless", "--rtol") if args.rtol else m.spec.run.get("rtol")
-    atol = positive(args.atol, "length", "--atol") if args.atol else m.spec.run.get("atol")
-    t_end, dt, output_dt = _settings(args, m.spec.run)
     if args.check_step and args.method != "rk4":
         raise UsageError(f"--check-step: checks the rk4 step, not --method {args.method}")
+    settings = _settings(args, m)
+    args.method, t_end, dt, output_dt = settings.method, settings.t_end, settings.dt, settings.output_dt
+    for note in settings.notes:
+        con.warn(note)
     asked = [p.strip() for arg in args.channels or [] for p in arg.split(",") if p.strip()]
     channels = run_channels(asked, m.spec.outputs, t_end)
     try:
@@ -150,7 +148,7 @@ def run(args):
     except KeyError as exc:
         raise UsageError(f"--channels: {exc.args[0]}") from None
     stages.static_solve(con, m)
-    compile_time = stages.compile_kernels(con, m, dt)
+    compile_time = stages.compile_kernels(con, m)
     if args.method == "rk4" and not args.no_check_step:
         check = step_check(con, m, t_end, dt, output_dt, args.check_step)
         if args.check_step:
@@ -158,14 +156,15 @@ def run(args):
             return 0
         if check is not None and not check.ok:
             con.warn(f"the step is too coarse for this model: {check.summary()}")
-    run, wall = stages.stream(con, m, t_end, dt, output_dt, args.method, [sink], channels, rtol=rtol, atol=atol)
+    run, wall = stages.stream(con, m, settings, [sink], channels)
     out = run.closed[0]
     simulated = run.simulated
     rtf = simulated / wall if wall > 0 else float("inf")
     if not con.quiet:
         print(f"model:            {m.name} ({m.n_dofs} DOFs)")
         print(f"method:           {args.method}" + (f", dt {dt:g} s" if args.method == "rk4" else "") +
-              (f", rtol {run.meta.get('rtol'):g}" if args.method in ("dopri5", "tsit5") else ""))
+              (f", rtol {settings.rtol:g}" if settings.rtol is not None else "") +
+              (f", atol {settings.atol:g} m" if settings.atol is not None else ""))
         steps = run.meta.get("integrator")
         if steps:
             print(f"steps:            {steps['steps']} ({steps['rejected']} rejected, "

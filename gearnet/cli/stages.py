@@ -79,8 +79,10 @@ def announce_compiles(con: Console):
         event.unregister("numba:compile", listener)
 
 
-def compile_kernels(con: Console, model, dt: float) -> float:
-    """Warm the compiled kernels up (compile, or load numba's cache) with a 10-step run; seconds."""
+def compile_kernels(con: Console, model) -> float:
+    """Warm the compiled kernels up (compile, or load numba's cache) with a 10-sample run of each
+    compiled loop, whatever the run's own settings (its length or step); seconds."""
+    from ..run_settings import WARM_UP, resolve_run_settings
     start = time.perf_counter()
     timer = None
     if not getattr(con, "compile_events", False):  # no numba event API: announce a slow warm-up
@@ -90,8 +92,8 @@ def compile_kernels(con: Console, model, dt: float) -> float:
         if timer is not None:
             timer.start()
         try:
-            model.simulate(10 * dt, dt=dt, output_dt=dt, method="rk4")
-            model.simulate(10 * dt, output_dt=dt, method="dopri5")
+            for method, given in WARM_UP.items():
+                model.simulate(settings=resolve_run_settings(None, {**given, "method": method}))
         finally:
             if timer is not None:
                 timer.cancel()
@@ -127,11 +129,10 @@ def _simulated(simulated, status) -> str:
     return f"{simulated:.6g} s simulated" + ("" if status == "ok" else ", stopped early")
 
 
-def simulate(con: Console, model, t_end, dt, output_dt, method="rk4"):
+def simulate(con: Console, model, settings):
     """model.simulate in two stages: integrate (with its fraction), then the post-pass channels."""
     def call(progress):
-        return model.simulate(t_end, dt=dt, output_dt=output_dt, method=method,
-                              progress=progress if method == "rk4" else None)
+        return model.simulate(settings=settings, progress=progress)
 
     def note(r):
         return _simulated(float(r.time[-1] - r.time[0]) if len(r.time) else 0.0, r.status)
@@ -139,15 +140,14 @@ def simulate(con: Console, model, t_end, dt, output_dt, method="rk4"):
     return _two_stages(con, "integrate", "post-pass", call, note)
 
 
-def stream(con: Console, model, t_end, dt, output_dt, method, sinks, channels, rtol=None, atol=None):
+def stream(con: Console, model, settings, sinks, channels):
     """model.stream into the sinks in two stages: "integrate" (integration, post-pass and writing,
     block by block, with its fraction), then "write ..." (the sinks' close: a recording's spectra
     and blueprint, a file's move into place)."""
     suffix = sinks[0].path.suffix.lower() if sinks and sinks[0].path is not None else ""
 
     def call(progress):
-        return model.stream(t_end, sinks, dt=dt, output_dt=output_dt, method=method, channels=channels,
-                            rtol=rtol, atol=atol, progress=progress if method in ("rk4", "dopri5", "tsit5") else None)
+        return model.stream(settings.t_end, sinks, channels=channels, progress=progress, settings=settings)
 
     def note(summary):
         text = _simulated(summary.simulated, summary.status)

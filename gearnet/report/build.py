@@ -160,7 +160,7 @@ def design_loads(results, t_from) -> dict:
 
 def main_report(path, results_path=None, t_end=None, overrides=None) -> str:
     """The report's text for a model file: from saved results (.npz), or from a run with the
-    model's run defaults (spec.run: t_end, dt, output_dt; t_end overridable, s or '2 s')."""
+    model's run settings (gearnet.run_settings: spec.run, else the defaults; t_end overridable, s or '2 s')."""
     from .. import load
     from ..results import Results
     model = load(path, overrides=overrides)
@@ -168,14 +168,10 @@ def main_report(path, results_path=None, t_end=None, overrides=None) -> str:
         results = Results.load(results_path)
         results.check_model(model.name, model.dof_names, results_path)  # ResultsMismatch: another model's
     else:
-        run = dict(getattr(model.spec, "run", None) or {})
         if t_end is not None:
             from ..input.units import to_si
-            run["t_end"] = to_si(t_end, "time")
-        if not run.get("t_end"):
-            raise ValueError(f"report: {path}: no t_end (give one, or set run.t_end in the model)")
-        dt = run.get("dt") or 1e-5
-        results = model.simulate(run["t_end"], dt=dt, output_dt=run.get("output_dt") or dt)
+            t_end = to_si(t_end, "time")
+        results = model.simulate(t_end)  # the rest of the settings from the model's run section
     return build_report(model, results).to_text()
 
 

@@ -25,7 +25,6 @@ from ..input.overrides import plain
 from ..input.yamlio import parse_yaml
 from .spec import SweepSpec
 
-DEFAULT_RUN = {"t_end": 1.0, "dt": 1e-5, "output_dt": 1e-4, "method": "rk4"}  # as gearnet run
 DEFAULT_CHANNELS = ("*",)
 
 
@@ -36,7 +35,7 @@ class Case:
     hash: str
     overrides: list  # [(key, value, file, line, prefix)], plain values
     values: dict  # {varied key: value as written}
-    run: dict  # t_end, dt, output_dt (s), method
+    run: dict  # t_end, dt, output_dt (s), method (and rtol, atol): gearnet.run_settings.RunSettings.as_dict
     skip: float | None  # start-up time left out of the statistics (None: the assembly's spectrum_skip rule)
     channels: list  # name patterns of the table's channels
     store: bool
@@ -59,8 +58,10 @@ def resolve_cases(sweep: SweepSpec) -> list:
     for c in sweep.cases:
         n_err = len(errors)
         spec = load_spec(base_doc, file=sweep.base, errors=errors, overrides=c.overrides)
-        run = _run_settings(c, spec.run, errors)
         if len(errors) > n_err:
+            continue
+        run = _run_settings(c, spec, errors)
+        if run is None:
             continue
         skip = c.analysis.get("skip")
         skip = spec.run.get("spectrum_skip") if skip is None else skip
@@ -82,23 +83,17 @@ def resolve_cases(sweep: SweepSpec) -> list:
     return cases
 
 
-def _run_settings(c, assembly_run: dict, errors) -> dict:
-    """t_end, dt, output_dt and method of a case, checked as `gearnet run` checks its options."""
-    run = {k: c.run.get(k) if c.run.get(k) is not None else assembly_run.get(k) for k in ("t_end", "dt", "output_dt")}
-    run["method"] = c.run.get("method")
-    run = {k: v if v is not None else DEFAULT_RUN[k] for k, v in run.items()}
+def _run_settings(c, spec, errors) -> dict | None:
+    """The case's run settings (gearnet.run_settings, as `gearnet run` resolves them): its `run:`,
+    else the assembly's, else the defaults; None with the problem in errors."""
+    from ..run_settings import resolve_run_settings
     file, line, _ = c.where
-    where = (file, line, f"case {c.index} ({c.label}): run")
-    t_end, dt, output_dt = run["t_end"], run["dt"], run["output_dt"]
-    if run["method"] == "rk4":
-        ratio = output_dt / dt
-        if output_dt < dt * (1 - 1e-9) or abs(ratio - round(ratio)) > 1e-6 * ratio:
-            errors.append(SpecError(f"output_dt ({output_dt:g} s) must be a multiple of dt ({dt:g} s)", *where))
-        if t_end < dt:
-            errors.append(SpecError(f"t_end ({t_end:g} s) must be at least one step dt ({dt:g} s)", *where))
-    elif t_end < output_dt:
-        errors.append(SpecError(f"t_end ({t_end:g} s) must be at least one output_dt ({output_dt:g} s)", *where))
-    return run
+    where = {k: (file, line, f"case {c.index} ({c.label}): run.{k}") for k in c.run}
+    try:
+        return resolve_run_settings(spec.run, c.run, file_where=spec.run_where, override_where=where).as_dict()
+    except SpecError as exc:
+        errors.append(exc)
+        return None
 
 
 def library_digest(base_file: str, doc) -> str:

@@ -257,7 +257,7 @@ def _warm_here(spec, case) -> None:
     compiled once here, not by every worker at the same time."""
     from .task import _warm, load_case_model
     try:
-        _warm(load_case_model(case.payload(spec, None)), case.run["dt"])
+        _warm(load_case_model(case.payload(spec, None)))
     except Exception:  # noqa: BLE001 - the case fails on its worker too, and its row says why
         pass
 

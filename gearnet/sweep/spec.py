@@ -34,13 +34,15 @@ from ..input.params import Param, positive, read_params
 from ..input.suggest import did_you_mean
 from ..input.yamlio import LocatedList, LocatedMap, load_yaml
 
-METHODS = ("rk4", "DOP853", "Radau", "RK45", "LSODA")
+from ..run_settings import METHODS
 TOP = ("name", "description", "base", "set", "grid", "cases", "run", "outputs", "analysis")
 RUN = {
     "t_end": Param("time", None, check=positive),
     "dt": Param("time", None, check=positive, doc="rk4 step"),
     "output_dt": Param("time", None, check=positive, doc="sample interval of the results"),
-    "method": Param(kind="choice", default=None, choices=METHODS),
+    "method": Param(kind="choice", default=None, choices=tuple(METHODS)),
+    "rtol": Param("dimensionless", None, check=positive, doc="relative tolerance of an error-controlled method"),
+    "atol": Param("length", None, check=positive, doc="absolute tolerance of an error-controlled method, m and rad"),
 }
 OUTPUTS = {
     "store": Param(kind="bool", default=None, doc="write each case's channels (outputs.channels) to its own .zarr store"),

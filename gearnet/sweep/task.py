@@ -41,12 +41,13 @@ def _simulate(p: dict, row: dict) -> None:
     from ..analysis.window import startup_skip
     from ..design.case_loads import design_load_sinks, row_columns
     from ..model_info import ModelInfo
+    from ..run_settings import WARM_UP, resolve_run_settings
     from .channels import WindowStats
     t = time.perf_counter()
     model = load_case_model(p)
     row["load_time"] = time.perf_counter() - t
     run = p["run"]
-    row["warmup_time"] = _warm(model, run["dt"])
+    row["warmup_time"] = _warm(model)
     skip, _ = startup_skip(p["skip"], 0.0, run["t_end"])
     row["skip"] = skip
     design = design_load_sinks(ModelInfo.from_model(model), skip, p.get("exponents"))  # fatigue, bearing life
@@ -55,8 +56,7 @@ def _simulate(p: dict, row: dict) -> None:
     if store is not None:
         sinks.append(store)
     t, cpu = time.perf_counter(), time.process_time()
-    summary = model.stream(run["t_end"], sinks, dt=run["dt"], output_dt=run["output_dt"], method=run["method"],
-                           channels=None)
+    summary = model.stream(run["t_end"], sinks, channels=None, settings=resolve_run_settings(None, run))
     wall, cpu = time.perf_counter() - t, time.process_time() - cpu
     row.update(wall_time=wall, cpu_time=cpu, simulated_time=summary.simulated,
                rtf=summary.simulated / wall if wall > 0 else float("nan"))
@@ -93,12 +93,14 @@ def load_case_model(p: dict):
     return model
 
 
-def _warm(model, dt) -> float:
+def _warm(model) -> float:
     """Load (or compile) the kernels once per process; the seconds it took (0 after the first)."""
+    from ..run_settings import WARM_UP, resolve_run_settings
     if _WARM["done"]:
         return 0.0
     t = time.perf_counter()
-    model.simulate(10 * dt, dt=dt, output_dt=dt, method="rk4")
+    for method, given in WARM_UP.items():
+        model.simulate(settings=resolve_run_settings(None, {**given, "method": method}))
     _WARM["done"] = True
     return time.perf_counter() - t
 

@@ -39,13 +39,13 @@ def main(argv=None):
     model = gearnet.load(args.model)
     dt = model.spec.run.get("dt", 1e-5)
     output_dt = model.spec.run.get("output_dt", 1e-4)
-    model.simulate(10 * dt, dt=dt, output_dt=dt)  # compile / load the kernels from the cache
+    model.simulate(10 * dt, dt=dt, method="rk4", output_dt=dt)  # compile / load the kernels from the cache
     rows = []
     y0 = model.initial_state()
     rows.append((f"compiled RK4, dt = {dt:g} s (integration)", args.t_end,
                  best_of(lambda: run_rk4(model.compiled, y0, args.t_end, dt, output_dt), args.repeats)))
     rows.append(("  + post-pass channels (simulate())", args.t_end,
-                 best_of(lambda: model.simulate(args.t_end, dt=dt, output_dt=output_dt), args.repeats)))
+                 best_of(lambda: model.simulate(args.t_end, dt=dt, method="rk4", output_dt=output_dt), args.repeats)))
     for method in ("DOP853", "Radau"):
         wall = best_of(lambda: model.simulate(args.ivp_t_end, output_dt=output_dt, method=method, rtol=1e-6,
                                               atol=1e-9), 1)

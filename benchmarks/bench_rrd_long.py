@@ -50,7 +50,7 @@ def main(argv=None) -> int:
 
     m = gearnet.load(ROOT / "assemblies" / "ren2015_wind_turbine.yaml")
     t0 = time.perf_counter()
-    r = m.simulate(a.base, dt=DT, output_dt=OUTPUT_DT)
+    r = m.simulate(a.base, dt=DT, method="rk4", output_dt=OUTPUT_DT)
     print(f"simulate {a.base:g} s: {time.perf_counter() - t0:.1f} s, {r.q.shape[1]} DOFs", flush=True)
     i0 = int(round(a.skip / OUTPUT_DT))
     steady = r.samples(i0, len(r.time) - 1)  # the last sample would repeat the next block's first

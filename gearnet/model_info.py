@@ -32,6 +32,11 @@ def _float_or_none(x):
     return None if x is None else float(x)
 
 
+def _run_values(run) -> dict:
+    """The run section's numbers as floats, its method as text."""
+    return {k: v if isinstance(v, str) else _float_or_none(v) for k, v in dict(run).items()}
+
+
 @dataclass(frozen=True)
 class BodyInfo:
     name: str
@@ -83,7 +88,7 @@ class ModelInfo:
     dofs: tuple = ()  # DofInfo, in results order
     connectors: tuple = ()  # ConnectorInfo, in spec order
     characteristic_frequencies: dict = field(default_factory=dict)  # "<body>.shaft", "<mesh>.mesh", ... -> Hz
-    run: dict = field(default_factory=dict)  # t_end, dt, output_dt, spectrum_skip (s or None)
+    run: dict = field(default_factory=dict)  # the assembly's run section: t_end, dt, ... (s or None), method (text)
     graph_nodes: tuple = ()  # (name, kind) of the component graph, ground included
     graph_edges: tuple = ()  # (body, body, connector, type)
     natural_frequencies: tuple = ()  # Hz, the non-zero ones of model.modes(), ascending
@@ -147,7 +152,7 @@ class ModelInfo:
         nodes = tuple((str(n), str(d.get("kind", "Body"))) for n, d in g.nodes(data=True))
         edges = tuple((str(a), str(b), str(k), str(d.get("kind", "Connector")))
                       for a, b, k, d in g.edges(keys=True, data=True))
-        run = {k: v if isinstance(v, str) else _float_or_none(v) for k, v in dict(spec.run).items()}  # method: text
+        run = _run_values(spec.run)
         natural, rigid, note = _natural_frequencies(model)
         reference = tuple(str(n) for n in ((getattr(spec, "reference", None) or {}).get("frequencies") or {}))
         return cls(name=model.name, file=str(spec.file or ""), bodies=tuple(bodies), dofs=tuple(dofs),
@@ -190,7 +195,7 @@ class ModelInfo:
                    connectors=tuple(connector(c) for c in data.get("connectors", ())),
                    characteristic_frequencies={k: float(v) for k, v in
                                                data.get("characteristic_frequencies", {}).items()},
-                   run={k: _float_or_none(v) for k, v in data.get("run", {}).items()},
+                   run=_run_values(data.get("run", {})),
                    graph_nodes=tuple(tuple(n) for n in data.get("graph_nodes", ())),
                    graph_edges=tuple(tuple(e) for e in data.get("graph_edges", ())),
                    natural_frequencies=tuple(float(f) for f in data.get("natural_frequencies", ())),

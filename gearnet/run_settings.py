@@ -13,13 +13,14 @@ Physical ranges (each with its reason):
 - dt in [1e-9, 0.1] s: below 1e-9 s t + dt rounds (t in s, 16 digits) over a long run; above
   0.1 s no gear mesh period is resolved;
 - output_dt in [1e-9, 100] s, and t_end / output_dt >= 1: a run writes its start and at least
-  one more sample;
+  one more sample (the default 1e-4 s, for rk4 the nearest whole number of steps dt, at least one);
 - rtol in [1e-12, 1e-2]: below 1e-12 the error estimate is rounding (a step's error near 1e-16
   per step, scipy refuses under 100 eps); above 1 % the results are not fit to compare (the rk4
   step check warns from 1 %);
-- atol in [1e-15, 1e-7] m (and rad): above rtol_max * ATOL_SCALE (1e-2 * 10 um) the absolute part
-  would loosen the control on the vibration's own scale (tens of um) past 1 %; below 1e-15 m it
-  is rounding on a metre-scale body and the error norm overflows at a zero state;
+- atol in [1e-20, 1e-7] m (and rad): above rtol_max * ATOL_SCALE (1e-2 * 10 um) the absolute part
+  would loosen the control on the vibration's own scale (tens of um) past 1 %; below 1e-20 m no
+  displacement means anything and the error norm's (error / atol)^2 nears overflow at a zero state
+  (atol 1e-320 divided by zero); a scipy reference run takes 1e-16;
 - t_end / dt (rk4) and t_end / output_dt at most MAX_STEPS, checked before any work.
 """
 from __future__ import annotations
@@ -35,7 +36,7 @@ SCIPY_RTOL, SCIPY_ATOL = 1e-8, 1e-12  # scipy's solve_ivp reference runs
 DEFAULTS = {"t_end": 1.0, "dt": 1e-5, "output_dt": 1e-4}  # s
 RANGES = {  # (lowest, highest, unit) of every number
     "t_end": (0.0, 1e5, "s"), "dt": (1e-9, 0.1, "s"), "output_dt": (1e-9, 100.0, "s"),
-    "rtol": (1e-12, 1e-2, ""), "atol": (1e-15, 1e-7, "m"),
+    "rtol": (1e-12, 1e-2, ""), "atol": (1e-20, 1e-7, "m"),
 }
 WARM_UP = {"rk4": dict(t_end=1e-4, dt=1e-5, output_dt=1e-5), "dopri5": dict(t_end=1e-4, output_dt=1e-5)}  # s: a
 # 10-sample run of each compiled loop, which compiles its kernels (or loads numba's cache)
@@ -181,6 +182,8 @@ def resolve_run_settings(file_run=None, overrides=None, *, file_where=None, labe
         dt = None
     else:
         rtol = atol = None
+        if chosen["output_dt"][1] is _DEFAULT:  # the default interval, as a whole number of steps
+            output_dt = dt * max(1, round(output_dt / dt))
 
     def blame(*keys):  # the value given with the highest precedence
         return min(((chosen[k][1] or _DEFAULT).rank, i, k) for i, k in enumerate(keys))[2]

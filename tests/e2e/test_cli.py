@@ -137,7 +137,7 @@ def test_modes_json(capsys):
 
 def test_run_writes_npz(capsys, tmp_path):
     path = tmp_path / "lin_parker_1999.npz"
-    code, out, err = run_cli(capsys, "run", LIN_PARKER, "--t-end", "2 ms", "--dt", 1e-5, "-o", path)
+    code, out, err = run_cli(capsys, "run", LIN_PARKER, "--t-end", "2 ms", "-o", path)  # dopri5: takes no --dt
     assert code == 0, err
     assert path.exists()
     with np.load(path) as z:

@@ -136,7 +136,7 @@ def test_report_refuses_results_of_another_model(capsys, tmp_path):
 
 def test_report_refuses_results_with_other_dofs(capsys, tmp_path):
     model = gearnet.load(REN)
-    res = model.simulate(1e-3, dt=1e-5, output_dt=1e-4)
+    res = model.simulate(1e-3, dt=1e-5, method="rk4", output_dt=1e-4)
     res.dof_names = list(reversed(res.dof_names))  # same model name, not its DOFs
     path = tmp_path / "shuffled.npz"
     res.save(path)

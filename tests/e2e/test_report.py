@@ -37,7 +37,7 @@ VC = {"gear1_bearing.vc": 17.17, "gear2_bearing.vc": 58.59}
 @pytest.fixture(scope="module")
 def ren():
     model = gearnet.load(REN)
-    results = model.simulate(T_END, dt=DT, output_dt=OUTPUT_DT)
+    results = model.simulate(T_END, dt=DT, method="rk4", output_dt=OUTPUT_DT)
     assert results.status == "ok"
     return model, results
 

@@ -33,7 +33,7 @@ T_END, DT, OUTPUT_DT = 0.2, 1e-5, 1e-4
 @pytest.fixture(scope="module")
 def run():
     m = gearnet.load(MODEL_YAML)
-    return m, m.simulate(T_END, dt=DT, output_dt=OUTPUT_DT)
+    return m, m.simulate(T_END, dt=DT, method="rk4", output_dt=OUTPUT_DT)
 
 
 @pytest.fixture(scope="module")
@@ -377,7 +377,7 @@ def long_recording(run, tmp_path_factory):
     m, _ = run
     path = tmp_path_factory.mktemp("rrd_long") / "three_stage_long.rrd"
     sink = rrd_recording.RrdSink(path, short_max_samples=500, max_bins=400, detail_seconds=0.05)
-    summary = m.stream(T_END, [sink], dt=DT, output_dt=OUTPUT_DT, channels=None, block_samples=300)
+    summary = m.stream(T_END, [sink], dt=DT, method="rk4", output_dt=OUTPUT_DT, channels=None, block_samples=300)
     assert summary.status == "ok" and summary.samples == 2001
     return path
 

@@ -17,7 +17,7 @@ def test_steady_wind_run_does_not_ring():
     doc["library"] = [str(LIBRARY_DIR)]
     doc["loads"]["rotor_torque"]["wind"]["intensity"] = 1e-6  # a steady wind
     model = gearnet.load(doc)
-    res = model.simulate(1.0, dt=1e-5, output_dt=1e-3)
+    res = model.simulate(1.0, dt=1e-5, method="rk4", output_dt=1e-3)
     torque = res.support_force["main_shaft"][:, 0]
     sos = scipy.signal.butter(4, [1.5, 4.0], "bandpass", fs=1e3, output="sos")
     band = np.abs(scipy.signal.sosfiltfilt(sos, torque)).max()

@@ -361,7 +361,7 @@ def test_energy_conserved_in_free_vibration(lin_parker, lin_parker_modes):
     y0[:n] = np.where(theta, 1e-4, 1e-6) * rng.standard_normal(n)
     dt = 5e-7
     assert dt < 0.01 / lin_parker_modes.frequency_hz.max()
-    run = lin_parker.simulate(1000 * dt, dt=dt, y0=y0)
+    run = lin_parker.simulate(1000 * dt, dt=dt, output_dt=dt, method="rk4", y0=y0)
     assert run.status == "ok" and len(run.time) == 1001
     K = tangent_stiffness(cm, np.zeros(n))
     energy = 0.5 * np.einsum("ti,ij,tj->t", run.v, cm.M, run.v) + 0.5 * np.einsum("ti,ij,tj->t", run.q, K, run.q)

@@ -23,7 +23,7 @@ DT, OUTPUT_DT = 1e-5, 5e-5
 @pytest.fixture(scope="module")
 def model():
     m = gearnet.load(BUNDLED)
-    m.simulate(10 * DT, dt=DT, output_dt=DT)  # kernels loaded once
+    m.simulate(10 * DT, dt=DT, method="rk4", output_dt=DT)  # kernels loaded once
     return m
 
 
@@ -40,10 +40,10 @@ def same_results(a, b):
 
 
 def test_a_streamed_run_equals_the_run_in_memory_sample_for_sample(model, tmp_path):
-    whole = model.simulate(0.2, dt=DT, output_dt=OUTPUT_DT)
+    whole = model.simulate(0.2, dt=DT, method="rk4", output_dt=OUTPUT_DT)
     store = tmp_path / "run.zarr"
     from gearnet.sinks import sink_for
-    summary = model.stream(0.2, [Collect(), sink_for(store)], dt=DT, output_dt=OUTPUT_DT, channels=None,
+    summary = model.stream(0.2, [Collect(), sink_for(store)], dt=DT, method="rk4", output_dt=OUTPUT_DT, channels=None,
                            block_samples=777)  # 4001 samples: five full blocks and a part
     assert summary.status == "ok" and summary.samples == len(whole.time) == 4001
     same_results(whole, summary.closed[0])
@@ -53,8 +53,8 @@ def test_a_streamed_run_equals_the_run_in_memory_sample_for_sample(model, tmp_pa
 
 def test_an_output_interval_that_does_not_divide_the_run(model):
     # 0.10004 s: 10004 steps, output every 5 steps; the last 4 steps give no sample, as before streaming
-    whole = model.simulate(0.10004, dt=DT, output_dt=OUTPUT_DT)
-    parts = model.stream(0.10004, [Collect()], dt=DT, output_dt=OUTPUT_DT, channels=None, block_samples=64)
+    whole = model.simulate(0.10004, dt=DT, method="rk4", output_dt=OUTPUT_DT)
+    parts = model.stream(0.10004, [Collect()], dt=DT, method="rk4", output_dt=OUTPUT_DT, channels=None, block_samples=64)
     assert len(whole.time) == 2001 and whole.time[-1] == pytest.approx(0.1, rel=1e-12)
     same_results(whole, parts.closed[0])
 
@@ -92,11 +92,11 @@ def test_the_memory_of_a_streamed_run_does_not_grow_with_its_length(model):
     # 1 MB: one block at a time. The run held in memory, measured the same way, grows with it: the
     # measurement sees growth when there is some.
     def streamed(t_end):
-        return traced_peak(lambda: model.stream(t_end, [Count()], dt=DT, output_dt=OUTPUT_DT, channels=None,
+        return traced_peak(lambda: model.stream(t_end, [Count()], dt=DT, method="rk4", output_dt=OUTPUT_DT, channels=None,
                                                 block_samples=200))
 
     def in_memory(t_end):
-        return traced_peak(lambda: model.simulate(t_end, dt=DT, output_dt=OUTPUT_DT))
+        return traced_peak(lambda: model.simulate(t_end, dt=DT, method="rk4", output_dt=OUTPUT_DT))
 
     short, long = streamed(0.05), streamed(0.2)
     assert long < 1.2 * short + 1e6, (short, long)

@@ -97,7 +97,7 @@ def test_poisson_ratio_in_its_physical_range(capsys, tmp_path, nu, fragment):
 @pytest.mark.parametrize("run, key, fragment", [
     ("{dt: 1e-300 s}", "run.dt", "below the minimum of 1e-09 s"),
     ("{t_end: 1e300 s}", "run.t_end", "out of range"),
-    ("{t_end: 1000 s, dt: 1e-9 s}", "run.dt", "over the limit of 1e+11"),
+    ("{t_end: 1e4 s, dt: 1e-9 s, method: rk4}", "run.dt", "over the limit of 1e+12"),  # one limit: run_settings.MAX_STEPS
 ])
 def test_run_settings_that_cannot_run(capsys, tmp_path, run, key, fragment):
     one_error(capsys, tmp_path, HELICAL + f"run: {run}\n", key, fragment)
@@ -114,9 +114,10 @@ def test_outputs_that_cannot_be_written(capsys, tmp_path, text, key, fragment):
 
 
 def test_run_guards_before_any_work(lin_parker):
-    for kwargs, fragment in ((dict(t_end=1.0, dt=1e-300), "steps, over the limit"),
-                             (dict(t_end=1e4, dt=1e-6, output_dt=1e-6), "GB, over the limit"),
-                             (dict(t_end=float("nan"), dt=1e-5), "positive finite")):
+    for kwargs, fragment in ((dict(t_end=1.0, dt=1e-300, method="rk4"), "dt=: 1e-300 s is out of range"),
+                             (dict(t_end=1e4, dt=1e-9, method="rk4"), "steps, over the limit"),
+                             (dict(t_end=1e4, dt=1e-6, output_dt=1e-6, method="rk4"), "GB, over the limit"),
+                             (dict(t_end=float("nan"), dt=1e-5, method="rk4"), "t_end=: nan s is out of range")):
         with pytest.raises(ValueError, match=fragment):
             lin_parker.simulate(**kwargs)
 

@@ -25,7 +25,7 @@ REN = ROOT / "assemblies" / "ren2015_wind_turbine.yaml"
 @pytest.fixture(scope="module")
 def run():
     """The wind turbine gearbox for 2 ms: DOFs, meshes, bearings, shafts, loads and the wind."""
-    return gearnet.load(REN).simulate(2e-3, dt=1e-5, output_dt=1e-4)
+    return gearnet.load(REN).simulate(2e-3, dt=1e-5, method="rk4", output_dt=1e-4)
 
 
 @pytest.fixture(scope="module")

@@ -104,7 +104,7 @@ def test_post_pass_channels():
     doc["loads"] = {"drive": {"type": "Torque", "body": "gearbox_out", "value": "3 kN*m"},
                     "brake": {"type": "Torque", "body": "generator", "value": "-2 kN*m"}}
     model = gearnet.load(doc)
-    res = model.simulate(0.05, dt=1e-5, output_dt=1e-3, initial="rest")
+    res = model.simulate(0.05, dt=1e-5, method="rk4", output_dt=1e-3, initial="rest")
     twist = res.q[:, 0] - res.q[:, 1]
     rate = res.v[:, 0] - res.v[:, 1]
     outside = np.abs(twist) > b

@@ -56,7 +56,7 @@ def test_unbalance_steady_response_matches_the_analytic_amplitude():
     m, k, c, rho, rpm = 50.0, 1e7, 2e3, 1e-4, 3000
     model = gearnet.load(disc_on_bearing(mass=m, k=k, c=c, rho=rho, rpm=rpm))
     w = rpm * 2 * math.pi / 60
-    r = model.simulate(1.0, dt=2e-5, output_dt=2e-4)
+    r = model.simulate(1.0, dt=2e-5, method="rk4", output_dt=2e-4)
     x = r.dof("disc.x")[r.time > 0.6]  # the start-up transient decays as exp(-c t / 2m): e^-12 by 0.6 s
     amplitude = (x.max() - x.min()) / 2
     assert amplitude == pytest.approx(m * rho * w ** 2 / abs(k - m * w ** 2 + 1j * c * w), rel=0.01)
@@ -66,9 +66,9 @@ def test_unbalance_couples_theta():
     # With a theta DOF, the centroid offset couples x'' into theta'' (Ren et al. (2015) eq. 14): a disc free to
     # turn gets a once-per-revolution torsional response. Checked against zero without unbalance.
     spec = disc_on_bearing(rho=1e-4, dofs=("x", "y", "theta"))
-    r = gearnet.load(spec).simulate(0.1, dt=2e-5, output_dt=2e-4)
+    r = gearnet.load(spec).simulate(0.1, dt=2e-5, method="rk4", output_dt=2e-4)
     spec0 = disc_on_bearing(rho=0.0, dofs=("x", "y", "theta"))
-    r0 = gearnet.load(spec0).simulate(0.1, dt=2e-5, output_dt=2e-4)
+    r0 = gearnet.load(spec0).simulate(0.1, dt=2e-5, method="rk4", output_dt=2e-4)
     assert np.abs(r.dof("disc.theta")).max() > 1e-9
     assert np.abs(r0.dof("disc.theta")).max() == 0.0
 
@@ -88,8 +88,8 @@ def helical_pair(torque, backlash, runout=0.0):
 def test_backlash_contact_loss_under_light_load_none_under_heavy():
     # The 5 um transmission error against a static deflection of ~0.03 um (100 N m) opens the
     # mesh; at 50 kN m (~50 um static deflection) it never does.
-    light = helical_pair(100.0, backlash=20.0).simulate(0.05, dt=1e-5, output_dt=1e-5)
-    heavy = helical_pair(50e3, backlash=20.0).simulate(0.05, dt=1e-5, output_dt=1e-5)
+    light = helical_pair(100.0, backlash=20.0).simulate(0.05, dt=1e-5, method="rk4", output_dt=1e-5)
+    heavy = helical_pair(50e3, backlash=20.0).simulate(0.05, dt=1e-5, method="rk4", output_dt=1e-5)
     assert light.meta["mesh_contact"]["mesh34"]["separated"] > 0.05
     assert heavy.meta["mesh_contact"]["mesh34"]["separated"] == 0.0
     assert heavy.meta["mesh_contact"]["mesh34"]["back_side"] == 0.0
@@ -100,7 +100,7 @@ def test_runout_is_a_once_per_revolution_transmission_error():
     # the line of action: the mesh force spectrum gets a line at the shaft speed 7.118 Hz (the
     # characteristic frequency of gear 3), within one bin.
     model = helical_pair(50e3, backlash=0.0, runout=20.0)
-    r = model.simulate(1.0, dt=1e-5, output_dt=1e-4)
+    r = model.simulate(1.0, dt=1e-5, method="rk4", output_dt=1e-4)
     f, a = amplitude_spectrum(r.mesh("mesh34"), 1e-4, skip=0.2)
     peak = find_peaks(f, a, max_peaks=1)[0]
     f_shaft = model.characteristic_frequencies()["gear3.shaft"]
@@ -128,7 +128,7 @@ def test_torque_series_from_file(tmp_path):
     spec = yaml.safe_load((ROOT / "assemblies/helical_pair.yaml").read_text())
     spec["loads"]["input"] = {"type": "TorqueSeries", "body": "gear3", "file": str(csv_path)}
     model = gearnet.load(spec)
-    r = model.simulate(0.02, dt=1e-5, output_dt=1e-4)
+    r = model.simulate(0.02, dt=1e-5, method="rk4", output_dt=1e-4)
     expected = np.interp(r.time, t, 1e4 + 1e3 * np.sin(300 * t))
     np.testing.assert_allclose(r.channels["loads.input"], expected, rtol=1e-12)
     # the balancing generator follows the power instantaneously (Ren et al. (2015) eq. 19)
@@ -144,12 +144,12 @@ def test_wind_torque_load_is_reproducible_and_follows_the_power_law():
                                                                    "hub_height": "30 m", "duration": "2 s",
                                                                    "dt": "0.05 s", "seed": 3}}
     model = gearnet.load(spec)
-    r = model.simulate(0.05, dt=1e-5, output_dt=1e-4)
+    r = model.simulate(0.05, dt=1e-5, method="rk4", output_dt=1e-4)
     v = r.channels["wind.speed"]
     w = model.speeds["gear3"]
     expected = 0.5 * 1.225 * math.pi * 25 * v ** 3 * 0.45 / w
     np.testing.assert_allclose(r.channels["loads.input"], expected, rtol=1e-2)  # torque interpolated, v interpolated
-    r2 = gearnet.load(spec).simulate(0.05, dt=1e-5, output_dt=1e-4)
+    r2 = gearnet.load(spec).simulate(0.05, dt=1e-5, method="rk4", output_dt=1e-4)
     assert np.array_equal(r.q, r2.q)
 
 
@@ -160,7 +160,7 @@ def test_rotor_on_ball_bearings_shows_the_varying_compliance_frequency():
     cf = model.characteristic_frequencies()
     assert cf["bearing_left.vc"] == pytest.approx(9 * cf["bearing_left.cage"], rel=1e-12)
     assert cf["bearing_left.cage"] == pytest.approx(30.0 / 2 * (1 - 7.938 / 39.04), rel=1e-9)
-    r = model.simulate(1.0, dt=1e-5, output_dt=1e-4)
+    r = model.simulate(1.0, dt=1e-5, method="rk4", output_dt=1e-4)
     for dof in ("rotor.x", "rotor.y"):
         f, a = amplitude_spectrum(r.dof(dof), 1e-4, skip=0.3)
         peak = find_peaks(f, a, max_peaks=1)[0]

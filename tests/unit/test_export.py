@@ -27,7 +27,7 @@ REN = ROOT / "assemblies" / "ren2015_wind_turbine.yaml"
 def results():
     """The wind turbine gearbox for 5 ms: DOFs, meshes, linear and rolling supports, shafts,
     load and wind channels."""
-    return gearnet.load(REN).simulate(5e-3, dt=1e-5, output_dt=1e-4)
+    return gearnet.load(REN).simulate(5e-3, dt=1e-5, method="rk4", output_dt=1e-4)
 
 
 def expected(results, velocities=False) -> dict:

@@ -165,7 +165,7 @@ def small_turbine(mean="6 m/s", generator="operating_curve"):
                                      "damping_ratio": 0.02}},
             "loads": {"rotor_torque": {**rotor, "body": "rotor"},
                       "generator_torque": {"type": "Torque", "body": "generator", "value": generator}},
-            "run": {"t_end": "1 s", "dt": "1e-3 s"}}
+            "run": {"t_end": "1 s", "method": "rk4", "dt": "1e-3 s"}}
 
 
 @pytest.mark.parametrize("mean, rpm", [(6.0, 7.5 * 6 / 40 / RPM), (11.0, 17.0), (18.0, 17.0)])
@@ -219,7 +219,7 @@ def test_load_channels_reproduce_the_laws():
     # generator below rated, -P / Omega above; P / w plus the pitched fluctuation on the rotor above.
     for mean in ("6 m/s", "18 m/s"):
         model = gearnet.load(small_turbine(mean))
-        r = model.simulate(0.5, dt=1e-3, output_dt=1e-2)
+        r = model.simulate(0.5, dt=1e-3, method="rk4", output_dt=1e-2)
         assert r.status == "ok"
         w = model.speeds["generator"] + r.v[:, r.dof_names.index("generator.theta")]
         k = model.compiled.kernel

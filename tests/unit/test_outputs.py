@@ -26,8 +26,8 @@ def test_the_patterns_come_from_the_command_line_then_the_assembly_then_the_run_
 
 
 def test_a_cut_keeps_the_selected_channels_and_their_bodies_alone(model):
-    whole = model.simulate(0.01, dt=1e-5, output_dt=1e-4)
-    cut = model.simulate(0.01, dt=1e-5, output_dt=1e-4, channels=["*.force", "gear4.theta", "bearing3.Fx",
+    whole = model.simulate(0.01, dt=1e-5, method="rk4", output_dt=1e-4)
+    cut = model.simulate(0.01, dt=1e-5, method="rk4", output_dt=1e-4, channels=["*.force", "gear4.theta", "bearing3.Fx",
                                                                     "loads.input"])
     assert cut.dof_names == ["gear4.theta"] and cut.v is None
     assert np.array_equal(cut.q[:, 0], whole.dof("gear4.theta"))
@@ -40,8 +40,8 @@ def test_a_cut_keeps_the_selected_channels_and_their_bodies_alone(model):
 
 
 def test_everything_but_the_velocities(model):
-    cut = model.simulate(0.01, dt=1e-5, output_dt=1e-4, channels=list(LONG_RUN_CHANNELS))
-    whole = model.simulate(0.01, dt=1e-5, output_dt=1e-4)
+    cut = model.simulate(0.01, dt=1e-5, method="rk4", output_dt=1e-4, channels=list(LONG_RUN_CHANNELS))
+    whole = model.simulate(0.01, dt=1e-5, method="rk4", output_dt=1e-4)
     assert cut.v is None and cut.dof_names == whole.dof_names and np.array_equal(cut.q, whole.q)
     assert "channels" in cut.meta and not any(n.endswith(".velocity") for n in cut.meta["channels"])
 
@@ -55,7 +55,7 @@ def test_a_pattern_that_matches_nothing_is_named_before_any_work(model):
 def test_channel_outputs_hold_the_selected_channels_alone(model, tmp_path, suffix):
     from gearnet.sinks import sink_for
     path = tmp_path / f"run{suffix}"
-    model.stream(0.01, [sink_for(path)], dt=1e-5, output_dt=1e-4, channels=["mesh34.force", "loads.*"])
+    model.stream(0.01, [sink_for(path)], dt=1e-5, method="rk4", output_dt=1e-4, channels=["mesh34.force", "loads.*"])
     if suffix == ".zarr":
         import zarr
         names = sorted(zarr.open_group(str(path), mode="r").array_keys())

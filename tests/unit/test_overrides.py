@@ -38,7 +38,7 @@ def edited(tmp_path) -> Path:
 
 
 def short_run(model):
-    return model.simulate(0.005, dt=1e-5, output_dt=1e-4)
+    return model.simulate(0.005, dt=1e-5, method="rk4", output_dt=1e-4)
 
 
 def test_set_equals_the_edited_file_bit_for_bit(tmp_path):

@@ -22,7 +22,7 @@ SHORT_MAX, MAX_BINS, DETAIL_S = 500, 100, 0.02
 @pytest.fixture(scope="module")
 def run():
     m = gearnet.load(HELICAL)
-    return m, m.simulate(T_END, dt=1e-5, output_dt=OUTPUT_DT)
+    return m, m.simulate(T_END, dt=1e-5, method="rk4", output_dt=OUTPUT_DT)
 
 
 def _sink(path, **kw):

@@ -25,13 +25,13 @@ THREE_STAGE = ROOT / "assemblies" / "three_stage_linear.yaml"
 @pytest.fixture(scope="module")
 def three_stage():
     m = gearnet.load(THREE_STAGE)
-    return m, m.simulate(0.01, dt=1e-5, output_dt=1e-4)
+    return m, m.simulate(0.01, dt=1e-5, method="rk4", output_dt=1e-4)
 
 
 @pytest.fixture(scope="module")
 def helical():
     m = gearnet.load(HELICAL)
-    return m, m.simulate(0.02, dt=1e-5, output_dt=1e-4)
+    return m, m.simulate(0.02, dt=1e-5, method="rk4", output_dt=1e-4)
 
 
 # --- ModelInfo -------------------------------------------------------------------------------
@@ -315,7 +315,7 @@ def test_recording_skips_the_window_the_report_uses(tmp_path):
     path = tmp_path / "skip.yaml"
     path.write_text(HELICAL.read_text() + "run: {spectrum_skip: 5 ms}\n")
     m = gearnet.load(path)
-    r = m.simulate(0.02, dt=1e-5, output_dt=1e-4)
+    r = m.simulate(0.02, dt=1e-5, method="rk4", output_dt=1e-4)
     assert startup_skip(0.005, r.time[0], r.time[-1]) == (0.005, "spec.run.spectrum_skip")
     out = write_recording(r, tmp_path / "skip.rrd")
     store = RrdReader(out).store()

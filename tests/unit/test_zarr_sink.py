@@ -29,7 +29,7 @@ THREE_STAGE = ROOT / "assemblies" / "three_stage_linear.yaml"
 @pytest.fixture(scope="module")
 def run():
     """The three-stage gearbox (42 DOFs, 8 meshes, 14 supports, theta columns among them), 1001 samples."""
-    return gearnet.load(THREE_STAGE).simulate(0.1, dt=1e-5, output_dt=1e-4)
+    return gearnet.load(THREE_STAGE).simulate(0.1, dt=1e-5, method="rk4", output_dt=1e-4)
 
 
 @pytest.fixture(scope="module")

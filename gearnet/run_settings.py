@@ -223,9 +223,17 @@ def _in_range(key, value, lay):
 
 def _not_taken(key, method, lay, m_layer) -> str:
     """Why `key` is refused with `method`, naming the settings to use in `lay`'s own terms."""
-    via = " (the default method)" if m_layer is _DEFAULT else f" ({m_layer.name('method')})"
-    choose = lay.name("method").rstrip("=:")
+    via = " (the default method)" if m_layer is _DEFAULT else ""
     if key == "dt":
         return (f"{method}{via} chooses its own steps and takes no dt: set its accuracy with "
-                f"{lay.name('rtol')}/{lay.name('atol')}, or a fixed step with {choose} rk4")
-    return f"rk4{via} takes a fixed step dt, not {key}: give dt, or choose {choose} dopri5"
+                f"{lay.name('rtol')}/{lay.name('atol')}, or a fixed step with {_choose(lay, 'rk4')}")
+    return f"rk4 takes a fixed step dt, not {key}: give dt, or choose {_choose(lay, 'dopri5')}"
+
+
+def _choose(lay, method) -> str:
+    """How `lay` chooses a method: "--method rk4", "run.method: rk4", 'method="rk4"'."""
+    if "method" in lay.labels:
+        return f"{lay.labels['method']} {method}"
+    if lay.rank == 1 or lay.where:
+        return f"run.method: {method}"
+    return f'method="{method}"'

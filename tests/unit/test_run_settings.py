@@ -94,7 +94,7 @@ def test_dt_with_the_default_method_is_refused():
     with pytest.raises(SpecError) as info:
         resolve_run_settings({"dt": 1e-5}, file_where=WHERE)
     assert (info.value.file, info.value.line, info.value.key) == ("a.yaml", 7, "run.dt")
-    with pytest.raises(RunSettingsError, match=r"^dt=: tsit5 \(method\)"):
+    with pytest.raises(RunSettingsError, match=r'^dt=: tsit5 chooses its own steps .* rtol=/atol=, or a fixed step with method="rk4"$'):
         resolve_run_settings(None, {"dt": 1e-5, "method": "tsit5"})
 
 
@@ -106,9 +106,9 @@ def test_a_file_dt_under_an_adaptive_option_is_noted():
 
 
 def test_rtol_and_atol_with_rk4():
-    with pytest.raises(RunSettingsError, match=r"^rtol=: rk4 \(method\) takes a fixed step dt, not rtol"):
+    with pytest.raises(RunSettingsError, match=r'^rtol=: rk4 takes a fixed step dt, not rtol: give dt, or choose method="dopri5"$'):
         resolve_run_settings(None, {"method": "rk4", "rtol": 1e-6})
-    with pytest.raises(SpecError, match="takes a fixed step dt, not atol"):
+    with pytest.raises(SpecError, match="takes a fixed step dt, not atol: give dt, or choose run.method: dopri5"):
         resolve_run_settings({"method": "rk4", "atol": 1e-9}, file_where=WHERE)
     s = resolve_run_settings({"rtol": 1e-6}, {"method": "rk4"}, file_where=WHERE)
     assert s.rtol is None and "not used" in s.notes[0]
@@ -130,7 +130,7 @@ def test_out_of_range_is_refused(key, value):
 def test_ranges_hold_their_bounds():
     for key, (lo, hi, _) in RANGES.items():
         method = "rk4" if key == "dt" else "dopri5"
-        extra = {"t_end": 1e5} if key == "output_dt" else {"output_dt": 1e-9} if key == "t_end" else {}
+        extra = {"t_end": 1e5} if key == "output_dt" else {"output_dt": 1.0} if key == "t_end" else {}
         resolve_run_settings(None, {key: hi, "method": method, **extra})
         if lo > 0:
             resolve_run_settings(None, {key: lo, "method": method, **({"t_end": 1e-3} if key in ("dt", "output_dt") else {})})
@@ -191,7 +191,7 @@ def test_yaml_run_method_is_read(tmp_path):
     ("run: {atol: 2 m}\n", "run.atol", "above the limit of 1e-07 m"),
     ("run: {atol: 0}\n", "run.atol", "must be positive"),
     ("run: {dt: 1e6 s, method: rk4}\n", "run.dt", "above the limit of 0.1 s"),
-    ("run: {t_end: 1 ms, method: rk4, output_dt: 2 ms}\n", "run.output_dt", "at least 2 samples"),
+    ("run: {t_end: 1 ms, method: rk4, output_dt: 2 ms}\n", "run.t_end", "at least 2 samples"),
     ("outputs: {interval: 2 s}\n", "outputs.interval", "at least 2 samples"),  # against the default t_end, 1 s
     ("run: {method: rk4, rtol: 1e-6}\n", "run.rtol", "takes a fixed step dt, not rtol"),
 ])

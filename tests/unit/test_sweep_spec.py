@@ -32,7 +32,7 @@ BASIC = """\
       connectors.mesh34.damping_ratio: [0.02, 0.05, 0.1]
     cases:
       - {label: stiff, connectors.mesh34.damping_ratio: 0.2, run: {dt: 2e-5 s, output_dt: 4e-5 s}}
-    run: {dt: 1e-5 s, output_dt: 1e-4 s}
+    run: {dt: 1e-5 s, output_dt: 1e-4 s, method: rk4}
     analysis: {skip: 0.5 ms}
 """
 
@@ -87,7 +87,7 @@ def test_errors_are_located_in_the_sweep_file(tmp_path):
     assert f"{f}:2: grd: unknown key (did you mean 'grid'?); a sweep has name, description, base, set, grid, cases, " \
            f"run, outputs, analysis" in lines
     assert f"{f}:8: run.t_end: must be positive" in lines
-    assert any(line.startswith(f"{f}:8: run.method: euler is not one of rk4") for line in lines)
+    assert any(line.startswith(f"{f}:8: run.method: euler is not one of dopri5, tsit5, rk4") for line in lines)
     assert any(line.startswith(f"{f}:9: outputs.channels: expected a list of name patterns") for line in lines)
     assert len(lines) == 4  # the sweep's own problems first; the cases are read when those are fixed
     path.write_text(path.read_text().replace("grd: {}\n", "").replace("t_end: -1 s, method: euler", "t_end: 1 ms")

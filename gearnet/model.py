@@ -149,7 +149,12 @@ class Model:
         method's output is held whole). channels: patterns, None for all, or "outputs": the assembly's outputs section
         and the defaults by run length (gearnet.outputs.run_channels). Returns the RunSummary
         (status, samples, what each sink's close returned)."""
-        s = settings or self.run_settings(t_end, dt, output_dt, method, rtol, atol)
+        if settings is None:
+            s = self.run_settings(t_end, dt, output_dt, method, rtol, atol)
+        elif any(v is not None for v in (dt, output_dt, method, rtol, atol)) or t_end not in (None, settings.t_end):
+            raise ValueError("give the run's settings resolved (settings=) or as arguments, not both")
+        else:
+            s = settings
         if isinstance(channels, str) and channels == "outputs":
             channels = run_channels(None, self.spec.outputs, s.t_end)
         y0 = self.initial_state(initial) if y0 is None else np.asarray(y0, dtype=float)

@@ -87,6 +87,9 @@ METHODS = {m.name: m for m in (
 )}
 
 
+FIXED_STEP = next(m.name for m in METHODS.values() if m.takes_dt)  # the method a message offers for a step dt
+
+
 class RunSettingsError(ValueError):
     """A run setting out of range or not taken by the method, named by its option or argument."""
 
@@ -203,7 +206,8 @@ def resolve_run_settings(file_run=None, overrides=None, *, file_where=None, labe
             fail(f"t_end / dt = {t_end / dt:.3g} steps, over the limit of {MAX_STEPS:.0e}: raise dt", "dt", "t_end")
         ratio = output_dt / dt
         if output_dt < dt * (1 - 1e-9) or abs(ratio - round(ratio)) > 1e-6 * ratio:
-            fail(f"output_dt ({output_dt:g} s) must be a multiple of dt ({dt:g} s) for rk4", "output_dt", "dt")
+            fail(f"output_dt ({output_dt:g} s) must be a multiple of dt ({dt:g} s) for {method}", "output_dt",
+                 "dt")
     sources = {k: "default" if chosen[k][1] in (None, _DEFAULT) else chosen[k][1].label(k) for k in KEYS}
     return RunSettings(float(t_end), None if dt is None else float(dt), float(output_dt), method, rtol, atol,
                        sources, tuple(notes))
@@ -226,8 +230,8 @@ def _not_taken(key, method, lay, m_layer) -> str:
     via = " (the default method)" if m_layer is _DEFAULT else ""
     if key == "dt":
         return (f"{method}{via} chooses its own steps and takes no dt: set its accuracy with "
-                f"{lay.name('rtol')}/{lay.name('atol')}, or a fixed step with {_choose(lay, 'rk4')}")
-    return f"rk4 takes a fixed step dt, not {key}: give dt, or choose {_choose(lay, 'dopri5')}"
+                f"{lay.name('rtol')}/{lay.name('atol')}, or a fixed step with {_choose(lay, FIXED_STEP)}")
+    return f"{method} takes a fixed step dt, not {key}: give dt, or choose {_choose(lay, DEFAULT_METHOD)}"
 
 
 def _choose(lay, method) -> str:

@@ -162,7 +162,7 @@ def run(args):
     rtf = simulated / wall if wall > 0 else float("inf")
     if not con.quiet:
         print(f"model:            {m.name} ({m.n_dofs} DOFs)")
-        print(f"method:           {args.method}" + (f", dt {dt:g} s" if args.method == "rk4" else "") +
+        print(f"method:           {args.method}" + (f", dt {dt:g} s" if dt is not None else "") +
               (f", rtol {settings.rtol:g}" if settings.rtol is not None else "") +
               (f", atol {settings.atol:g} m" if settings.atol is not None else ""))
         steps = run.meta.get("integrator")

@@ -209,7 +209,8 @@ def log_info(rec, ctx, schematic, long=None, status=None):
              + (f" every {ctx.dt:.6g} s" if ctx.uniform else " (non-uniform)")]
     else:
         lines += [long["time"]]
-    lines += [f"- method: {meta.get('method', '?')}, dt {meta.get('dt', '?')}",
+    step = f"dt {meta['dt']}" if meta.get("dt") is not None else f"rtol {meta.get('rtol', '?')}"  # adaptive: no dt
+    lines += [f"- method: {meta.get('method', '?')}, {step}",
               f"- DOFs: {len(r.dof_names)}, meshes: {len(r.mesh_names)}, supports: {len(r.support_force)}, "
               f"channels: {len(r.channels)}"]
     if long is None:

@@ -245,8 +245,8 @@ def load_spec(source, file: str | None = None, errors: list | None = None, overr
         errors.append(SpecError("an assembly needs bodies (or a planetary stage): there are none", *where))
     run_map = _map(doc, "run", errors)
     n_errors = len(errors)
-    spec.run = {k: v for k, v in read_params(run_map, RUN_PARAMS, errors).items() if v is not None}
-    spec.run_where = {k: run_map.where(k) for k in spec.run}
+    spec.run = read_params(run_map, RUN_PARAMS, errors)  # every key; None: not given (the resolver's default)
+    spec.run_where = {k: run_map.where(k) for k in run_map if k in RUN_PARAMS}
     _read_outputs(spec, _map(doc, "outputs", errors), run_map, errors)
     if len(errors) == n_errors:  # the section's settings together (dt with the method, the step count)
         try:

@@ -3,7 +3,9 @@
 static equilibrium and stream the results, block by block as they are computed, through the sink
 of the output's suffix (gearnet.sinks: .rrd Rerun recording, .npz arrays, .csv and .parquet
 tables, .zarr a Zarr store): memory does not grow with --t-end. --channels (else the assembly's
-outputs.channels, else the defaults of gearnet.outputs) chooses what is written.
+outputs.channels, else the defaults of gearnet.outputs) chooses what is written. The settings
+resolve as everywhere (gearnet.run_settings): the options, else the assembly's `run:`, else the
+defaults (dopri5, rtol 1e-5); --dt is rk4's step, refused with an error-controlled method.
 
 Before integrating with rk4, the step is checked (gearnet.analysis.step_check: a short window at
 dt, dt/2 and dt/4) when that costs at most 15 % of the run; a step whose estimated error

@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 MAX_STEPS = 1e12  # steps (or output samples) of one run
-DEFAULT_METHOD = "dopri5"  # cheaper than rk4 at 0.1 % (benchmarks/bench_accuracy.py, README Performance)
+DEFAULT_METHOD = "dopri5"  # cheaper than rk4 at 0.1 % (benchmarks/bench_accuracy.py, docs/performance.md)
 DEFAULT_RTOL = 1e-5  # the compiled pairs: about 0.04 % worst relative RMS error over 0.2 s of the gearbox
 SCIPY_RTOL, SCIPY_ATOL = 1e-8, 1e-12  # scipy's solve_ivp reference runs
 DEFAULTS = {"t_end": 1.0, "dt": 1e-5, "output_dt": 1e-4}  # s

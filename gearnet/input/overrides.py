@@ -7,7 +7,10 @@
 KEY is the dotted path of a key in the assembly file (`bodies.gear1.eccentricity`,
 `stages.stage1.ring_support.stiffness.theta`); a list item is `.N` or `[N]`
 (`stages.stage1.planet_angles.1`). VALUE is read as a YAML flow value, as if written in the file:
-`3`, `9 m/s`, `on`, `[0, 120 deg, 240 deg]`, `{x: 1e8 N/m, y: 1e8 N/m}`.
+`3`, `9 m/s`, `on`, `[0, 120 deg, 240 deg]`, `{x: 1e8 N/m, y: 1e8 N/m}`. It is read as the file
+reader reads a file (gearnet.input.yamlio: at most MAX_VALUES values once aliases are expanded, no
+recursive alias, no duplicate key), and a YAML tag (`!!set`, `!!binary`, `!x`) is refused: a
+drivetrain's values are numbers, text, lists and mappings.
 
 An override does exactly what editing the file would: the value replaces the key's value in the
 located tree (a mapping replaces a mapping whole), before library parts are merged and components
@@ -30,10 +33,11 @@ import yaml
 
 from ..errors import SpecError
 from .suggest import did_you_mean
-from .yamlio import LocatedList, LocatedMap
+from .yamlio import LocatedList, LocatedMap, explicit_tag, parse_yaml
 
 NAMED_SECTIONS = ("bodies", "stages", "connectors", "loads")  # their second level names a component
 CLI_ORIGIN = "--set"
+MAX_LABEL = 120  # characters of a key as messages show it (a longer one is cut: one readable line)
 
 
 @dataclass(frozen=True)
@@ -50,20 +54,34 @@ class Override:
 
     @property
     def where(self) -> tuple:
-        return self.file, self.line, self.prefix + self.key
+        return self.file, self.line, _cut(self.prefix + self.key, MAX_LABEL)
 
     def label(self, parts) -> str:
         """How errors name the key `parts` (a head of this override's key; the whole key as written)."""
         whole = len(parts) == len(split_key(self.key))
-        return self.prefix + (self.key if whole else ".".join(parts))
+        return _cut(self.prefix + (self.key if whole else ".".join(parts)), MAX_LABEL)
 
     def error(self, message, label=None) -> SpecError:
         return SpecError(message, self.file, self.line, label or self.where[2])
 
 
 def parse_value(text: str):
-    """A VALUE as YAML reads it in a flow context ('9 m/s' -> '9 m/s', '3' -> 3, '[1, 2]' -> [1, 2])."""
-    return yaml.safe_load(text) if text.strip() else None
+    """A VALUE as YAML reads it in a flow context ('9 m/s' -> '9 m/s', '3' -> 3, '[1, 2]' -> [1, 2]),
+    as plain Python; SpecError (unlocated) for a value the file reader would refuse, or a tag."""
+    if not text.strip():
+        return None
+    try:
+        tag = explicit_tag(text)
+    except yaml.YAMLError:
+        tag = None  # the reader below says what is wrong
+    if tag is not None:
+        raise SpecError(f"the YAML tag {tag[:40]!r} has no place in a value (write it as in the file: a number "
+                        "with its unit, text, a list or a mapping)")
+    return plain(parse_yaml(text, "<value>", what="value"))
+
+
+def _cut(text: str, n: int = 60) -> str:
+    return text if len(text) <= n else text[:n - 3] + "..."
 
 
 def parse_override(text: str, origin: str = CLI_ORIGIN) -> Override:
@@ -71,12 +89,12 @@ def parse_override(text: str, origin: str = CLI_ORIGIN) -> Override:
     key, sep, value = str(text).partition("=")
     key = key.strip()
     if not sep or not key:
-        raise SpecError("expected KEY=VALUE (e.g. loads.rotor_torque.wind.seed=3)", key=f"{origin} {text}")
+        raise SpecError("expected KEY=VALUE (e.g. loads.rotor_torque.wind.seed=3)", key=f"{origin} {_cut(text)}")
+    label = _cut(f"{origin} {key}", MAX_LABEL)
     try:
         parsed = parse_value(value)
-    except yaml.YAMLError as exc:
-        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-        raise SpecError(f"cannot read the value {value!r} as YAML: {problem}", key=f"{origin} {key}") from None
+    except SpecError as exc:
+        raise SpecError(f"cannot read the value {_cut(value)!r} as YAML: {exc.message}", key=label) from None
     return Override(key, parsed, prefix=f"{origin} ")
 
 
@@ -173,7 +191,7 @@ def _check_new_key(node, part, depth, parts, top_keys, o, label):
         if not hint and parts[0] == "connectors" and "." in ".".join(parts[1:3]):
             hint = " (a planetary stage's meshes and bearings are set on the stage: stages.<stage>.sun_mesh, ...)"
         names = ", ".join(map(str, node)) or "none"
-        raise o.error(f"no {kind} {part!r} in the file{hint}; the {parts[0]} are {names}", label)
+        raise o.error(f"no {kind} {_cut(part)!r} in the file{hint}; the {parts[0]} are {names}", label)
 
 
 def _existing_key(node: LocatedMap, part: str):
@@ -189,7 +207,7 @@ def _index(node: LocatedList, part, o, label) -> int:
     try:
         index = int(part)
     except ValueError:
-        raise o.error(f"is a list: expected an item number 0..{len(node) - 1}, got {part!r}", label) from None
+        raise o.error(f"is a list: expected an item number 0..{len(node) - 1}, got {_cut(part)!r}", label) from None
     if not -len(node) <= index < len(node):
         raise o.error(f"no item {index}: the list has {len(node)} items (0..{len(node) - 1})", label)
     return index % len(node)
@@ -204,13 +222,13 @@ def _located(value, o: Override, label):
     if isinstance(value, dict):
         result = LocatedMap(file=o.file, line=o.line, path=label)
         for k, v in value.items():
-            child = f"{label}.{k}"
+            child = _cut(f"{label}.{k}", MAX_LABEL)
             result._set(k, _located(v, o, child), (o.file, o.line, child))
         return result
     if isinstance(value, (list, tuple)):
         result = LocatedList(file=o.file, line=o.line, path=label)
         for i, v in enumerate(value):
-            result._append(_located(v, o, f"{label}[{i}]"), o.line)
+            result._append(_located(v, o, _cut(f"{label}[{i}]", MAX_LABEL)), o.line)
         return result
     return value
 

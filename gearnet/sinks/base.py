@@ -14,6 +14,11 @@ is at its path from `open()` on with `complete: false`, so that a killed run lea
 wrote; it keeps an older file at the path aside until close, and `abort()` puts that back.
 
 A sink class registers itself for its file suffix when it is defined (`suffix = ".rrd"`).
+
+`check(option)` refuses a target that cannot be written (gearnet.files.check_target): the command
+line calls it before any work, and every sink's open() again;
+an OSError of a sink's write (a full disk) reaches the caller as gearnet.errors.OutputError, one
+line naming the path (`raise_output_error`), after the sink was aborted.
 """
 from __future__ import annotations
 
@@ -24,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..files import temporary_path
+from ..files import check_target, output_error, temporary_path
 from ..results import Results
 
 REGISTRY: dict = {}  # suffix (".rrd") -> Sink subclass
@@ -34,6 +39,8 @@ class Sink(ABC):
     """Write one run to one file: open, write chunks, close (or abort)."""
 
     suffix: str | None = None  # file suffix the class registers for, lower case with the dot
+    store = False  # the output is a directory store (.zarr), not a file
+    option = None  # the command-line option that names the output ("-o"), for its error messages
 
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)
@@ -70,6 +77,10 @@ class Sink(ABC):
             self.abort()
         return False
 
+    def check(self, option=None) -> None:
+        """OutputError (naming `option` or self.option, "-o", and the path) unless the target can be written."""
+        check_target(self.path, option or self.option, store=self.store)
+
     def temporary(self) -> Path:
         """A fresh temporary path beside `path` (gearnet.files), for a sink that streams into it."""
         return temporary_path(self.path)
@@ -88,10 +99,13 @@ class Sink(ABC):
 
     def discard(self, release) -> None:
         """Abort a sink that streams into `self.tmp`: release() closes its stream (if open), and the
-        temporary is removed whatever happens."""
+        temporary is removed whatever happens. An OSError of the close (the flush of a file on a
+        full disk) is dropped: the data go with the temporary, and the caller raises its own error."""
         tmp, self.tmp = self.tmp, None
         try:
             release()
+        except OSError:
+            pass
         finally:
             if tmp is not None:
                 Path(tmp).unlink(missing_ok=True)
@@ -174,11 +188,21 @@ def channel_signature(r: Results) -> tuple:
 
 
 def write_all(sink: Sink, results: Results) -> Path:
-    """Whole Results through one sink: open, write, close; abort on any failure."""
+    """Whole Results through one sink: open, write, close; abort on any failure (an OSError
+    raised as OutputError naming the path)."""
     try:
         sink.open(results.info, results.meta)
         sink.write(results)
         return sink.close(results.status)
-    except BaseException:
+    except BaseException as exc:
         sink.abort()
+        raise_output_error(sink, exc)
         raise
+
+
+def raise_output_error(sink, exc: BaseException) -> None:
+    """Raise OutputError naming the sink's path for an OSError that is not one yet; else return."""
+    if isinstance(exc, OSError) and getattr(sink, "path", None) is not None:
+        err = output_error(sink.path, exc, getattr(sink, "option", None))
+        if err is not exc:
+            raise err from exc

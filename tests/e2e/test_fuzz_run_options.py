@@ -9,7 +9,7 @@ samples within MAX_STEPS, and uses every value given (a value not used is a note
 Accepted runs are integrated for real when they are short (CHEAP_SAMPLES, CHEAP_STEPS); a longer
 accepted run stops after its settings are checked, before the static solve (the `Accepted`
 signal), so that the case count stays affordable. GEARNET_FUZZ_CASES sets the count (60 by
-default; CI sets 1000). Derandomized, no example database: a failure in CI is the same here.
+default; CI sets 1000: 44 s here, under load). Derandomized, no example database: a failure in CI is the same here.
 """
 from __future__ import annotations
 
@@ -37,7 +37,7 @@ from gearnet.run_settings import MAX_STEPS, METHODS, RANGES  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 BASE = ROOT / "assemblies" / "lin_parker_1999.yaml"  # 18 DOFs, no input speed: cheap to load and run
-CASES = int(os.environ.get("GEARNET_FUZZ_CASES", "60"))
+CASES = int(os.environ.get("GEARNET_FUZZ_CASES", "150"))
 TIME_LIMIT = 10  # s per case
 MEMORY_LIMIT = 1 << 30  # bytes per case
 CHEAP_SAMPLES, CHEAP_STEPS, CHEAP_T_END = 200, 2000, 5e-3  # an accepted run this small is integrated
@@ -164,9 +164,10 @@ def run_case(folder: Path, text, options):
 
 @pytest.fixture(scope="module", autouse=True)
 def warm_kernels():
-    """Compile (or load) the kernels once, outside the timed cases."""
+    """Compile (or load) the kernels once, outside the timed cases: every method's (Radau's numerical
+    Jacobian calls the right-hand side with strided columns, a signature of its own)."""
     with tempfile.TemporaryDirectory(prefix="gearnet-fuzz-") as tmp, contextlib.redirect_stdout(io.StringIO()):
-        for method in ("rk4", "dopri5", "DOP853"):
+        for method in METHODS:
             assert main(["run", str(BASE), "--t-end", "1 ms", "--method", method, "-o", f"{tmp}/w.npz", "--quiet",
                          "--no-check-step"]) == 0
 

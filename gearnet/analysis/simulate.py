@@ -14,6 +14,7 @@ from ..kernel.rk4 import NOT_FINITE, OK, rk4_chunk
 from ..assembly.declared import check_made
 from ..components.base import Connector
 from ..results import Results
+from ..run_settings import DEFAULT_RTOL, MAX_STEPS
 from . import power_flow
 
 TRANSLATION_LIMIT = 1.0  # m: a gearbox body one metre off its seat has diverged
@@ -25,7 +26,6 @@ def divergence_limits(dof_names) -> np.ndarray:
     return np.array(lim + [np.inf] * len(lim))
 
 
-MAX_STEPS = 1e12  # steps of one run
 MAX_OUTPUT_BYTES = 8e9  # the array of output samples of a run held in memory
 BLOCK_SAMPLES = 8192  # output samples per block of a streamed run: a few MB, a fraction of a second
 
@@ -90,7 +90,6 @@ class RK4Blocks:
                 f"{'' if bad < len(names) else ' velocity'} {what}")
 
 
-DEFAULT_RTOL = 1e-6
 TABLEAUS = {"dopri5": dopri.dormand_prince, "tsit5": dopri.tsitouras5}  # the compiled error-controlled methods
 ATOL_SCALE = 1e-5  # m and rad: the default atol is rtol times this (the dynamic motion's scale)
 

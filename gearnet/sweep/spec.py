@@ -36,13 +36,17 @@ from ..input.suggest import did_you_mean
 from ..input.units import shown
 from ..input.yamlio import TOP as TOP_OF_FILE, LocatedList, LocatedMap, load_yaml, parse_yaml, read_input_file
 
-METHODS = ("rk4", "DOP853", "Radau", "RK45", "LSODA")
+from ..run_settings import METHODS
 TOP = ("name", "description", "base", "set", "grid", "cases", "run", "outputs", "analysis")
-RUN = {  # the ranges of an assembly's run section
+RUN = {  # the ranges of an assembly's run section (gearnet.assembly.parse.RUN_PARAMS)
     "t_end": Param("time", None, check=RUN_PARAMS["t_end"].check),
     "dt": Param("time", None, check=RUN_PARAMS["dt"].check, doc="rk4 step"),
     "output_dt": Param("time", None, check=RUN_PARAMS["output_dt"].check, doc="sample interval of the results"),
-    "method": Param(kind="choice", default=None, choices=METHODS),
+    "method": Param(kind="choice", default=None, choices=tuple(METHODS)),
+    "rtol": Param("dimensionless", None, check=RUN_PARAMS["rtol"].check,
+                  doc="relative tolerance of an error-controlled method"),
+    "atol": Param("length", None, check=RUN_PARAMS["atol"].check,
+                  doc="absolute tolerance of an error-controlled method, m and rad"),
 }
 OUTPUTS = {
     "store": Param(kind="bool", default=None, doc="write each case's channels (outputs.channels) to its own .zarr store"),

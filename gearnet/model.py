@@ -11,14 +11,14 @@ from .analysis.modal import Modes, modal_analysis
 from .analysis.static import StaticResult, solve_static, static_loads
 from .assembly.graph import validate
 from .assembly.kinematics import nominal_speeds
-from .assembly.layout import Layout
+from .layout import Layout
 from .assembly.lower import CompiledModel, lower
 from .assembly.parse import Spec, load_spec
-from .model_info import ModelInfo
-from .results import Results
-from .analysis.simulate import BLOCK_SAMPLES, MAX_OUTPUT_BYTES, check_steps, make_results
+from .output.model_info import ModelInfo
+from .output.results import Results
+from .analysis.simulate import BLOCK_SAMPLES, MAX_OUTPUT_BYTES, check_steps, make_results, run_blocks
 from .analysis.stream import Collect, RunSummary, stream_run
-from .outputs import run_channels
+from .output.selection import run_channels
 
 
 
@@ -131,7 +131,7 @@ class Model:
         waves; it takes no dt (refused). 'tsit5': the same loop with the Tsitouras 5(4) pair.
         'rk4': compiled fixed step dt, output every output_dt (a multiple of dt).
         A scipy solve_ivp method ('DOP853', 'RK45', 'Radau', 'LSODA'; rtol default 1e-8).
-        channels: output channel patterns (gearnet.channels; None: all). `stream` writes a run of
+        channels: output channel patterns (gearnet.output.channels; None: all). `stream` writes a run of
         any length to sinks instead.
         """
         summary = self.stream(t_end, [Collect()], dt=dt, output_dt=output_dt, method=method, initial=initial,
@@ -144,10 +144,10 @@ class Model:
     def stream(self, t_end, sinks, dt=None, output_dt=None, method=None, initial="static", y0=None,
                progress=None, rtol=None, atol=None, channels="outputs", in_memory=False,
                block_samples=BLOCK_SAMPLES, settings=None) -> RunSummary:
-        """Integrate as `simulate` does, writing the output to `sinks` (gearnet.sinks.base.Sink) block
+        """Integrate as `simulate` does, writing the output to `sinks` (gearnet.output.sink.Sink) block
         by block as it is computed: memory does not grow with t_end (rk4, dopri5, tsit5; a scipy
         method's output is held whole). channels: patterns, None for all, or "outputs": the assembly's outputs section
-        and the defaults by run length (gearnet.outputs.run_channels). Returns the RunSummary
+        and the defaults by run length (gearnet.output.selection.run_channels). Returns the RunSummary
         (status, samples, what each sink's close returned)."""
         if settings is None:
             s = self.run_settings(t_end, dt, output_dt, method, rtol, atol)
@@ -160,8 +160,7 @@ class Model:
         y0 = self.initial_state(initial) if y0 is None else np.asarray(y0, dtype=float)
         if in_memory:
             check_steps(s.t_end, s.dt or s.output_dt, s.output_dt, len(y0))
-        blocks = s.entry.blocks(self.compiled, y0, s, progress if s.entry.streams else None,
-                                int(MAX_OUTPUT_BYTES) if in_memory else block_samples)
+        blocks = run_blocks(self.compiled, y0, s, progress, int(MAX_OUTPUT_BYTES) if in_memory else block_samples)
         meta = {"model": self.name, "file": self.spec.file, "method": s.method, "dt": s.dt, "output_dt": s.output_dt,
                 **({"rtol": s.rtol, "atol": s.atol} if s.entry.adaptive else {}),
                 "t0": 0.0, "t_end": s.t_end, "characteristic_frequencies": self.characteristic_frequencies()}
@@ -174,22 +173,22 @@ class Model:
     def output_names(self, patterns) -> list:
         """The channel names `patterns` select, leaving out those that match nothing (a sweep's
         patterns span cases of other models): exact names for `stream(channels=...)`."""
-        from .channels import TIME, select
+        from .output.channels import TIME, select
         return [TIME, *select(self.output_layout().names, patterns, strict=False)]
 
     def output_layout(self, info=None):
-        """The channels of this model's runs (gearnet.channels.Layout), from its components'
-        declarations (gearnet.assembly.declared): no run."""
-        from .channels import Layout
-        from .model_info import declared_channel_infos
+        """The channels of this model's runs (gearnet.output.channels.Layout), from its components'
+        declarations (gearnet.output.declared): no run."""
+        from .output.channels import Layout
+        from .output.model_info import declared_channel_infos
         return Layout.declared(self.dof_names, declared_channel_infos(self) if info is None else info.channels, info)
 
     def output_selection(self, patterns, info=None):
-        """The OutputSelection of channel patterns (gearnet.outputs; None: every channel, no cut);
+        """The OutputSelection of channel patterns (gearnet.output.selection; None: every channel, no cut);
         KeyError naming a pattern that matches nothing, before any work."""
         if patterns is None:
             return None
-        from .outputs import output_selection
+        from .output.selection import output_selection
         return output_selection(self.output_layout(info), patterns)
 
 

@@ -4,7 +4,7 @@
     r = gearnet.open("run.npz", channels=["*.force", "gear1.*"])  # only these channels are read
     r.meta["complete"]                                          # False: a store of a run killed part-way
 
-`channels` are names or glob patterns of the run's catalogue, gearnet.channels (`stage1.sun.x`,
+`channels` are names or glob patterns of the run's catalogue, gearnet.output.channels (`stage1.sun.x`,
 `stage1.sun.x.velocity`, `mesh12.force`, `gear1_bearing.Fx`, `loads.rotor_torque`, `*.dte`), a
 leading "!" leaving out what it matches (["*", "!*.velocity"]); `time` is always read. The
 Results hold the DOFs, meshes and connectors of the channels read (their other channels NaN;
@@ -26,11 +26,11 @@ from pathlib import Path
 import numpy as np
 from numpy.lib import format as npy
 
-from . import results_file as check
-from .channels import clean_patterns
+from .output import results_file as check
+from .output.channels import clean_patterns
 from .errors import GearnetError, ResultsFileError
 from .files import shown
-from .results import Results
+from .output.results import Results
 
 READABLE = (".zarr", ".npz")
 
@@ -131,7 +131,7 @@ def _results(path, z, patterns) -> Results:
 
 def _layout(path, z, info):
     """The channel layout of an .npz from its names alone (no samples read)."""
-    from .channels import Layout, declared_units, dof_units
+    from .output.channels import Layout, declared_units, dof_units
     dof_names = tuple(check.names(path, "dof_names", z["dof_names"]))
     supports = {k.split("/", 1)[1]: tuple(check.names(path, k, z[k])) for k in z.files if k.startswith("support_dofs/")}
     forces = {k.split("/", 1)[1] for k in z.files if k.startswith("support_force/")}

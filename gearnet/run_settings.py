@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Callable
 
 MAX_STEPS = 1e12  # steps (or output samples) of one run
 DEFAULT_METHOD = "dopri5"  # cheaper than rk4 at 0.1 % (benchmarks/bench_accuracy.py, docs/performance.md)
@@ -43,26 +42,11 @@ WARM_UP = {"rk4": dict(t_end=1e-4, dt=1e-5, output_dt=1e-5), "dopri5": dict(t_en
 KEYS = ("t_end", "dt", "output_dt", "method", "rtol", "atol")
 
 
-def _rk4(cm, y0, s, progress, block_samples):
-    from .analysis.simulate import RK4Blocks
-    return RK4Blocks(cm, y0, s.t_end, s.dt, s.output_dt, progress=progress, block_samples=block_samples)
-
-
-def _pair(cm, y0, s, progress, block_samples):
-    from .analysis.simulate import DopriBlocks
-    return DopriBlocks(cm, y0, s.t_end, s.output_dt, rtol=s.rtol, atol=s.atol, progress=progress, method=s.method,
-                       block_samples=block_samples)
-
-
-def _scipy(cm, y0, s, progress, block_samples):
-    from .analysis.simulate import AdaptiveBlock
-    return AdaptiveBlock(cm, y0, s.t_end, s.output_dt, method=s.method, rtol=s.rtol, atol=s.atol)
-
-
 @dataclass(frozen=True)
 class Method:
-    """One integrator: `blocks(cm, y0, settings, progress, block_samples)` makes its loop, an
-    iterable of (times, Y) blocks with a `status` (gearnet.analysis.stream)."""
+    """One integrator. Its `loop` names the driver that runs it (gearnet.analysis.simulate.LOOPS:
+    an iterable of (times, Y) blocks with a `status`, gearnet.analysis.stream), so that this
+    registry stays light and below the analysis that imports the compiled kernels."""
 
     name: str
     summary: str
@@ -70,7 +54,7 @@ class Method:
     streams: bool  # gearnet's compiled loop: blocks as it goes, reports progress (else held whole)
     default_rtol: float | None
     default_atol: float | None  # None: the loop's own (rtol * ATOL_SCALE, velocities scaled)
-    blocks: Callable
+    loop: str  # "rk4", "pair" (a compiled embedded pair) or "scipy" (solve_ivp)
 
     @property
     def takes_dt(self) -> bool:
@@ -79,11 +63,11 @@ class Method:
 
 METHODS = {m.name: m for m in (
     Method("dopri5", "compiled error-controlled Dormand-Prince 5(4), steps ending on the mesh waves' switches",
-           True, True, DEFAULT_RTOL, None, _pair),
-    Method("tsit5", "the same loop with the Tsitouras 5(4) pair", True, True, DEFAULT_RTOL, None, _pair),
-    Method("rk4", "compiled fixed-step classical Runge-Kutta, step dt", False, True, None, None, _rk4),
+           True, True, DEFAULT_RTOL, None, "pair"),
+    Method("tsit5", "the same loop with the Tsitouras 5(4) pair", True, True, DEFAULT_RTOL, None, "pair"),
+    Method("rk4", "compiled fixed-step classical Runge-Kutta, step dt", False, True, None, None, "rk4"),
     *(Method(name, f"scipy solve_ivp {name} over the compiled right-hand side (a reference; output held whole)",
-             True, False, SCIPY_RTOL, SCIPY_ATOL, _scipy) for name in ("DOP853", "Radau", "RK45", "LSODA")),
+             True, False, SCIPY_RTOL, SCIPY_ATOL, "scipy") for name in ("DOP853", "Radau", "RK45", "LSODA")),
 )}
 
 

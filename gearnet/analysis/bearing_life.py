@@ -30,7 +30,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from ..physics.bearing_rating import LoadFactors, equivalent_load
-from ..sinks.base import Sink
+from ..output.sink import Sink
 
 GROUND = "ground"
 UNITS = {"dynamic_load_rating": "N", "life_exponent": "1", "equivalent_load": "N", "mean_speed": "rpm",

@@ -5,7 +5,7 @@ Analysis only (numpy, numba, the `rainflow` library): no Rerun, no command line.
 recording and `gearnet life` read the plain result objects below.
 
 Which loads (`load_channels`, gearnet.analysis.fatigue_loads, named as in the catalogue,
-gearnet.channels): those the components declare for fatigue (ChannelSpec.fatigue, .radial):
+gearnet.output.channels): those the components declare for fatigue (ChannelSpec.fatigue, .radial):
 
     <mesh>.force        N     every mesh force                          kind "mesh force"
     <connector>.T       N m   every Shaft and TorsionalCoupling torque  kind "shaft torque"
@@ -94,8 +94,8 @@ from dataclasses import asdict, dataclass, field
 import numba as nb
 import numpy as np
 
-from ..channels import select
-from ..sinks.base import Sink
+from ..output.channels import select
+from ..output.sink import Sink
 from .fatigue_loads import BEARING_RADIAL, MESH_FORCE, SHAFT_TORQUE, LoadChannel, load_channels  # noqa: F401
 
 DEFAULT_EXPONENTS = (3.0, 5.0, 8.0, 10.0)
@@ -499,7 +499,7 @@ class FatigueResult:
 
 class FatigueSink(Sink):
     """A run's fatigue over the analysed window (t >= t_from), chunk by chunk: the turning points of
-    every load of `load_channels` that the `channels` patterns select (gearnet.channels.select;
+    every load of `load_channels` that the `channels` patterns select (gearnet.output.channels.select;
     None: all), counted as they come (StreamingRainflow; keep_cycles: kept, and counted by the
     library at close), and the LDD of the shaft torques. close() returns a FatigueResult.
     A pattern that matches none of the loads is a KeyError at the first chunk."""

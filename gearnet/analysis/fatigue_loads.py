@@ -1,5 +1,5 @@
 """The loads of a run that fatigue counts (gearnet.analysis.fatigue), chosen by what the components
-declare (ModelInfo.channels; gearnet.components.channel_spec), never by their type:
+declare (ModelInfo.channels; gearnet.output.channel_spec), never by their type:
 
     a channel declared with `fatigue` (its class of loads: a mesh force, a shaft torque, ...),
         its load duration distribution binned when declared `load_duration`;
@@ -8,7 +8,7 @@ declare (ModelInfo.channels; gearnet.components.channel_spec), never by their ty
 
 Meshes first, then the connectors in the results' order (each one's columns, then its Fr), then
 the other declared channels. Results of an older file, which carry no declarations, are read
-with the declarations their connectors' types make now (ModelInfo.declared_or_registered).
+with the declarations their connectors' types make now (declared_or_registered).
 """
 from __future__ import annotations
 
@@ -29,7 +29,7 @@ class LoadChannel:
     connector: str
     body: str | None = None  # the body whose speed turns it (its load duration)
     nominal_speed: float = 0.0  # rad/s, that body's
-    field: str = "support_force"  # where it is in the Results (gearnet.channels.Channel.field)
+    field: str = "support_force"  # where it is in the Results (gearnet.output.channels.Channel.field)
     dof: str = ""  # support_force: its column's DOF type ("" for a radial load: x and y)
     load_duration: bool = False  # its load duration distribution is binned
 
@@ -60,6 +60,20 @@ def _turning_body(info, owner) -> tuple:
     return body, float(info.body(body).speed) if body is not None else 0.0
 
 
+def declared_or_registered(info) -> tuple:
+    """The model info's declared channels; for the info of an older file, which has none, the
+    channels its connectors' registered types declare on their class (every column they may have:
+    the reader keeps those the results hold)."""
+    if info.channels:
+        return info.channels
+    from ..components import registry
+    from ..output.model_info import ChannelInfo
+    types = registry("connector")
+    return tuple(ChannelInfo(s.named(c.name), s.unit, s.kind, c.name, s.field, s.dof, s.described(c.name, c.ports),
+                             fatigue=s.fatigue, load_duration=s.load_duration, radial=s.radial)
+                 for c in info.connectors for s in getattr(types.get(c.type), "channels", ()))
+
+
 def load_channels(results, info=None) -> list:
     """The loads of `results` that fatigue counts (module doc). The declarations come from the
     model's info (`info`, else `results.info`); ValueError without one."""
@@ -67,7 +81,7 @@ def load_channels(results, info=None) -> list:
     if info is None:
         raise ValueError("fatigue: these results carry no model info (an older .npz): "
                          "the connectors' channels are unknown")
-    declared = info.declared_or_registered()
+    declared = declared_or_registered(info)
     out = []
 
     def direct(c):

@@ -117,7 +117,7 @@ class LabelCandidates:
     @classmethod
     def for_model(cls, info, max_order=5, max_sideband=MAX_SIDEBAND, unresolved_bins=2,
                   mesh_harmonics=MESH_HARMONICS):
-        """The candidates of a model (a gearnet.model_info.ModelInfo): one name per distinct
+        """The candidates of a model (a gearnet.output.model_info.ModelInfo): one name per distinct
         characteristic frequency (the reference section's names preferred) with its harmonics
         (a mesh frequency's up to mesh_harmonics), the natural frequencies, and each mesh's
         sidebands by its two gears' shaft frequencies."""

@@ -11,9 +11,9 @@ from scipy.integrate import solve_ivp
 from ..kernel.rhs import state_derivative
 from ..kernel import dopri
 from ..kernel.rk4 import NOT_FINITE, OK, rk4_chunk
-from ..assembly.declared import check_made
+from ..output.declared import check_made
 from ..components.base import Connector
-from ..results import Results
+from ..output.results import Results
 from ..run_settings import DEFAULT_RTOL, MAX_STEPS
 from . import power_flow
 
@@ -248,6 +248,29 @@ class AdaptiveBlock:
     def __iter__(self):
         times, Y, self.status = run_adaptive(*self.args, **self.options)
         yield times, Y
+
+
+def _rk4_loop(cm, y0, s, progress, block_samples):
+    return RK4Blocks(cm, y0, s.t_end, s.dt, s.output_dt, progress=progress, block_samples=block_samples)
+
+
+def _pair_loop(cm, y0, s, progress, block_samples):
+    return DopriBlocks(cm, y0, s.t_end, s.output_dt, rtol=s.rtol, atol=s.atol, progress=progress, method=s.method,
+                       block_samples=block_samples)
+
+
+def _scipy_loop(cm, y0, s, progress, block_samples):
+    return AdaptiveBlock(cm, y0, s.t_end, s.output_dt, method=s.method, rtol=s.rtol, atol=s.atol)
+
+
+# The driver of each kind of method of gearnet.run_settings.METHODS: loop(cm, y0, settings, progress,
+# block_samples) -> the run's blocks.
+LOOPS = {"rk4": _rk4_loop, "pair": _pair_loop, "scipy": _scipy_loop}
+
+
+def run_blocks(cm, y0, settings, progress=None, block_samples=BLOCK_SAMPLES):
+    """The blocks of a run with resolved settings (gearnet.run_settings.RunSettings)."""
+    return LOOPS[settings.entry.loop](cm, y0, settings, progress if settings.entry.streams else None, block_samples)
 
 
 def make_results(cm, times, Y, status, meta) -> Results:

@@ -51,7 +51,7 @@ def mean_kernel(cm):
 def loads_at_rest(cm, d) -> dict:
     """Kernel arrays that hold every load at its static torque (LoweredLoads.static_torque, t = 0,
     theta' = 0) in f_const, the load laws' kernel blocks left empty: the static solve's loads are
-    the ones the Campbell diagram holds (gearnet.analysis.campbell)."""
+    the ones the Campbell diagram holds (gearnet.design.campbell)."""
     f = d.f_const.copy()
     index = {name: i for i, name in enumerate(cm.dof_names)}
     def theta(body):

@@ -15,8 +15,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..kernel.laws import apart_fraction
-from ..results import Results
-from ..sinks.base import Chunks, Sink, raise_output_error
+from ..output.results import Results
+from ..output.sink import Chunks, Sink, raise_output_error
 from .simulate import make_results
 
 

@@ -9,7 +9,7 @@ import networkx as nx
 from ..errors import SpecError, SpecErrors
 from ..input.suggest import did_you_mean
 from ..input.units import shown
-from .layout import GROUND
+from ..layout import GROUND
 
 
 def build_graph(spec, connectors=None) -> nx.MultiGraph:

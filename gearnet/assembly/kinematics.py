@@ -11,7 +11,7 @@ import numpy as np
 import scipy.linalg
 
 from ..errors import SpecErrors
-from .layout import GROUND
+from ..layout import GROUND
 
 
 def nominal_speeds(spec) -> dict:

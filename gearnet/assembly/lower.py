@@ -15,8 +15,8 @@ import numpy as np
 
 from ..kernel.schema import KernelData, kernel_data
 from ..physics.frames import rot
-from .declared import check_columns, declared_channels
-from .layout import GROUND, Layout
+from ..output.declared import check_columns, declared_channels
+from ..layout import GROUND, Layout
 from .lower_loads import LoweredLoads, lower_loads
 
 
@@ -48,7 +48,7 @@ class CompiledModel:
     kernel: KernelData
     transmitting: tuple = ()  # connectors whose theta column is their torque in the direction of power flow
     linear: dict = field(default_factory=dict)  # name -> linear connector (its derived_channels)
-    declared: tuple = ()  # gearnet.assembly.declared.Declared of every channel, in Results order
+    declared: tuple = ()  # gearnet.output.declared.Declared of every channel, in Results order
 
     @cached_property
     def meshes(self) -> MeshArrays:

@@ -17,7 +17,7 @@ from ..input.units import UnitError, shown
 from ..input.yamlio import TOP, LocatedList, LocatedMap, deep_merge, load_yaml, located_from_python
 from ..run_settings import DEFAULT_METHOD, DEFAULT_RTOL, METHODS, RANGES, resolve_run_settings
 from .bundled import LIBRARY_DIR, resolve_assembly
-from .layout import GROUND
+from ..layout import GROUND
 from .planetary import drop_free_axial, expand_planetary
 
 TOP_KEYS = {"name", "description", "library", "options", "speed", "bodies", "stages", "connectors", "loads", "run",

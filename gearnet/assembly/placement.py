@@ -10,7 +10,7 @@ from __future__ import annotations
 import networkx as nx
 import numpy as np
 
-from .layout import GROUND
+from ..layout import GROUND
 
 
 def body_positions(spec) -> dict:

@@ -14,7 +14,7 @@ from ..errors import SpecWarning
 from ..physics import gear_geometry as geo
 from ..input.params import Param, int_within, read_params, within
 from ..input.yamlio import LocatedMap
-from .layout import GROUND
+from ..layout import GROUND
 
 MAX_PLANETS = 64
 

@@ -44,7 +44,7 @@ def _global_options(parser, default):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from .. import __version__
+    from ..version import __version__
     p = argparse.ArgumentParser(prog="gearnet", description="Vibration dynamics of geared drivetrains.")
     p.add_argument("--version", action="version", version=f"gearnet {__version__}")
     _global_options(p, False)

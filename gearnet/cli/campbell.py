@@ -5,7 +5,7 @@
         -o campbell.rrd --json campbell.json
 
 At each speed the model is assembled, solved statically and linearised with its carrier frames'
-gyroscopic and centripetal terms (gearnet.analysis.campbell); the crossings of the modes with the
+gyroscopic and centripetal terms (gearnet.design.campbell); the crossings of the modes with the
 excitation lines (shaft orders, mesh frequencies and harmonics, bearing cage and VC orders) are
 printed as a table, its mode numbers those of `gearnet modes` (rigid-body modes counted). Bare
 numbers in --speed and --operating are rpm (a unit may follow the numbers: "0:100:2 rad/s").
@@ -13,14 +13,14 @@ numbers in --speed and --operating are rpm (a unit may follow the numbers: "0:10
 (default) holds the file's operating load at every speed, --loads speed lowers the loads at each
 speed (a wind torque with an operating curve follows the curve, within its speeds). Bounds: speeds
 within an assembly's speed limit, at most MAX_GRID_SIZE speeds x DOFs, at most MAX_HARMONICS
-harmonics (gearnet.analysis.campbell).
+harmonics (gearnet.design.campbell).
 """
 from __future__ import annotations
 
 import json
 import re
 
-from ..analysis.campbell import LOAD_CHOICES, MAX_HARMONICS, MAX_SPEED_RPM
+from ..design.campbell import LOAD_CHOICES, MAX_HARMONICS, MAX_SPEED_RPM
 from ..report.text import table
 from .common import UsageError, add_set_option
 from .stages import console_of, load
@@ -49,7 +49,7 @@ def add_parser(sub, common):
 
 def parse_speeds(text, option, parts) -> list:
     """'a:b[:c] [unit]' (each number may carry its own unit) -> rpm floats; UsageError naming the option."""
-    from ..analysis.campbell import RPM
+    from ..design.campbell import RPM
     from .common import si
     pieces = str(text).split(":")
     if len(pieces) != parts:
@@ -66,7 +66,7 @@ def parse_speeds(text, option, parts) -> list:
 
 
 def run(args):
-    from ..analysis.campbell import RequestError, campbell, check_request, speed_grid
+    from ..design.campbell import RequestError, campbell, check_request, speed_grid
     lo, hi, step = parse_speeds(args.speed, "--speed", 3)
     try:
         speeds = speed_grid(lo, hi, step)

@@ -23,7 +23,7 @@ def add_parser(sub, common):
 
 def read_results(path):
     """Results from an .npz; UsageError (one line) for a missing or foreign file."""
-    from ..results import Results
+    from ..output.results import Results
     p = Path(path)
     if not p.is_file():
         raise UsageError(f"--results {path}: no such file")
@@ -36,7 +36,7 @@ def read_results(path):
 
 def run(args):
     from ..report import build_report
-    from ..results import ResultsMismatch
+    from ..output.results import ResultsMismatch
     con = stages.console_of(args)
     t_end = positive(args.t_end, "time", "--t-end") if args.t_end else None
     if args.results and t_end is not None:

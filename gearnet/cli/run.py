@@ -3,7 +3,7 @@
 static equilibrium and stream the results, block by block as they are computed, through the sink
 of the output's suffix (gearnet.sinks: .rrd Rerun recording, .npz arrays, .csv and .parquet
 tables, .zarr a Zarr store): memory does not grow with --t-end. --channels (else the assembly's
-outputs.channels, else the defaults of gearnet.outputs) chooses what is written. The settings
+outputs.channels, else the defaults of gearnet.output.selection) chooses what is written. The settings
 resolve as everywhere (gearnet.run_settings): the options, else the assembly's `run:`, else the
 defaults (dopri5, rtol 1e-5); --dt is rk4's step, refused with an error-controlled method.
 
@@ -20,7 +20,7 @@ from pathlib import Path
 from .common import UsageError, add_set_option, positive  # --set KEY=VALUE (gearnet.input.overrides)
 from . import stages
 from .console import seconds
-from ..outputs import run_channels
+from ..output.selection import run_channels
 from ..run_settings import DEFAULT_METHOD, DEFAULT_RTOL, METHODS
 
 OPTIONS = {"t_end": "--t-end", "dt": "--dt", "output_dt": "--output-dt", "method": "--method", "rtol": "--rtol",

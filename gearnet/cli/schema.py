@@ -23,9 +23,9 @@ def add_parser(sub, common):
 def render(library: bool = False, markdown: bool = False) -> str:
     """The text `gearnet schema` prints (ending in a newline)."""
     if markdown:
-        from ..assembly.components_doc import components_markdown
+        from ..docgen.components_doc import components_markdown
         return components_markdown()
-    from ..assembly.json_schema import assembly_schema, library_schema, schema_text
+    from ..docgen.json_schema import assembly_schema, library_schema, schema_text
     return schema_text(library_schema() if library else assembly_schema())
 
 

@@ -7,7 +7,7 @@ import importlib
 import pkgutil
 
 from .base import Component, Connector, Group, Load, PostPass, SinkHint, registry, unregister
-from .channel_spec import ChannelSpec
+from ..output.channel_spec import ChannelSpec
 
 for _module in pkgutil.iter_modules(__path__):
     importlib.import_module(f"{__name__}.{_module.name}")

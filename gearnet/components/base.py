@@ -27,11 +27,11 @@ from typing import ClassVar
 
 import numpy as np
 
-from ..assembly.layout import GROUND
+from ..layout import GROUND
 from ..errors import SpecErrors
 from ..input.params import read_params
 from ..input.yamlio import LocatedMap, located_from_python
-from .channel_spec import ChannelSpec
+from ..output.channel_spec import ChannelSpec
 
 ROLES = ("body", "connector", "load")
 _REGISTRY: dict = {role: {} for role in ROLES}

@@ -19,7 +19,7 @@ from ..input.params import Param, within
 from ..kernel.coupling import CP_NPAR, CP_PLAY, coupling_channels_series
 from ..kernel.laws import dead_band, in_contact
 from .base import Group, PostPass, SinkHint
-from .channel_spec import ChannelSpec
+from ..output.channel_spec import ChannelSpec
 from .shaft import SHAFT_PARAMS, Shaft
 
 COUPLING_PARAMS = {

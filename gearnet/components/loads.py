@@ -25,7 +25,7 @@ from ..input.params import Param, quantity, within
 from ..input.series import read_series_csv
 from ..input.units import UnitError, convert_to, shown, to_si
 from .base import Load, SinkHint
-from .channel_spec import ChannelSpec
+from ..output.channel_spec import ChannelSpec
 from .load_laws import ConstantLaw, ConstantPowerLaw, SeriesLaw, SpeedSquaredLaw
 from .load_part import MAX_SERIES_SAMPLES, LoadPart, grid_samples, uniform
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..assembly.layout import Layout, combine
+from ..layout import Layout, combine
 from ..input.params import Param, angle_between, nonnegative, positive, read_params, within
 from ..kernel.laws import dead_band, in_contact
 from ..kernel.mesh import TABLE_POINTS, mesh_channels_series

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..assembly.layout import GROUND, Layout, combine
+from ..layout import GROUND, Layout, combine
 from ..input.params import Param, angle_between, described, int_within, positive, within
 from ..input.units import UnitError, shown, to_si
 from ..kernel.rolling import RB_NINT, RB_NPAR, RB_ROWS, RB_Z, cage_angle, pack_rb_par, rolling_channels_series
@@ -23,7 +23,7 @@ from ..physics import bearing_rating
 from ..physics import rolling_contact as rolling
 from ..physics.frames import J
 from .base import Connector, Group, PostPass, SinkHint, pack_rows
-from .channel_spec import ChannelSpec, support_specs
+from ..output.channel_spec import ChannelSpec, support_specs
 
 
 @described("must exceed 0.5 and be <= 1", exclusiveMinimum=0.5, maximum=1.0)

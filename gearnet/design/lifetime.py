@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..physics.wind_climate import WindClimate, life_hours
-from .case_loads import BEARING_FIELDS, N_REF, WINDOW
+from ..analysis.case_loads import BEARING_FIELDS, N_REF, WINDOW
 from .life_table import MAX_LDD_BINS, LifeTableError, check_table, del_exponent, load_duration
 
 DEFAULT_N_LIFE = 1e7  # cycles the lifetime DELs refer to (a common S-N reference)

@@ -209,7 +209,7 @@ def _convert_one(value, p: Param, where):
                 if msg:
                     raise UnitError(f"item {i}: {msg}")
             return values
-        if p.kind == "patterns":  # channel name patterns (gearnet.outputs): a list of text, or one
+        if p.kind == "patterns":  # channel name patterns (gearnet.output.selection): a list of text, or one
             items = [value] if isinstance(value, str) else value
             if not (isinstance(items, list) and items and all(isinstance(x, str) and x.strip("!") for x in items)):
                 raise UnitError("expected a list of channel name patterns, e.g. ['*.force', 'loads.*', '!*.velocity']")

@@ -8,7 +8,7 @@ import numpy as np
 
 from ..analysis.peak_labels import LabelCandidates
 from ..analysis.window import startup_skip
-from ..model_info import ModelInfo
+from ..output.model_info import ModelInfo
 from .findings import (Finding, check_low_band, check_stage_order, check_torsion_dominates,
                        check_vc_presence)
 from .frequencies import _frequency_rows, _total_ratio, label_set
@@ -147,8 +147,8 @@ def build_report(model, results, skip=None, max_peaks=MAX_PEAKS) -> Report:
 
 def design_loads(results, t_from) -> dict:
     """The run's damage-equivalent loads, load durations and bearing lives over the analysed window
-    (the sinks of gearnet.design.case_loads, fed the whole run)."""
-    from ..design.case_loads import design_load_sinks
+    (the sinks of gearnet.analysis.case_loads, fed the whole run)."""
+    from ..analysis.case_loads import design_load_sinks
     closed = []
     for sink in design_load_sinks(results.info, t_from):
         sink.open(results.info, results.meta)
@@ -161,8 +161,8 @@ def design_loads(results, t_from) -> dict:
 def main_report(path, results_path=None, t_end=None, overrides=None) -> str:
     """The report's text for a model file: from saved results (.npz), or from a run with the
     model's run settings (gearnet.run_settings: spec.run, else the defaults; t_end overridable, s or '2 s')."""
-    from .. import load
-    from ..results import Results
+    from ..model import load
+    from ..output.results import Results
     model = load(path, overrides=overrides)
     if results_path is not None:
         results = Results.load(results_path)

@@ -8,8 +8,8 @@
     write_results(results, "run.zarr")   # a Zarr store, streamed (gearnet.sinks.zarr; gearnet[store])
 
 A sink takes Results alone: everything beyond the samples comes from `results.info`
-(gearnet.model_info.ModelInfo). The contract (open, write chunks, close atomically, abort) is
-gearnet.sinks.base.Sink; a sink class registers itself for its suffix when it is defined. The
+(gearnet.output.model_info.ModelInfo). The contract (open, write chunks, close atomically, abort) is
+gearnet.output.sink.Sink; a sink class registers itself for its suffix when it is defined. The
 modules of the built-in sinks are imported only when a sink is asked for, so that `import gearnet`
 stays free of rerun, zarr, xarray and pyarrow; a sink whose optional dependency is missing raises
 ImportError saying which extra to install.
@@ -29,7 +29,7 @@ __all__ = ["SUFFIXES", "sink_for", "write_results", "write_recording"]
 
 def sink_class(suffix: str):
     """The Sink subclass registered for a suffix (".rrd"); ValueError naming the supported ones."""
-    from .base import REGISTRY
+    from ..output.sink import REGISTRY
     key = suffix.lower()
     if key not in REGISTRY and key in SINK_MODULES:
         importlib.import_module(SINK_MODULES[key])
@@ -46,7 +46,7 @@ def sink_for(path, **options):
 
 def write_results(results, path, **options) -> Path:
     """Write whole Results to `path` through the sink of its suffix: open, write, close."""
-    from .base import write_all
+    from ..output.sink import write_all
     return write_all(sink_for(path, **options), results)
 
 

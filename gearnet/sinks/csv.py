@@ -1,4 +1,4 @@
-"""The .csv sink: one row per output sample, one column per channel (gearnet.sinks.table), the
+"""The .csv sink: one row per output sample, one column per channel (gearnet.output.table), the
 unit in each header ("time [s]", "stage1.sun.x [m]", "mesh12.force [N]", ...), comma separated,
 values in Python's shortest round-trip form (read back equal). Needs no library beyond the
 standard one.
@@ -13,8 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .base import Sink
-from .table import columns, header
+from ..output.sink import Sink
+from ..output.table import columns, header
 
 
 class CsvSink(Sink):
@@ -28,7 +28,7 @@ class CsvSink(Sink):
 
     def open(self, info, meta: dict) -> None:
         self.check()  # the folder takes a file; no folder at the path
-        self.only = (meta or {}).get("channels")  # the run's selected outputs (gearnet.outputs)
+        self.only = (meta or {}).get("channels")  # the run's selected outputs (gearnet.output.selection)
         self.tmp = self.temporary()
         self.file = open(self.tmp, "w", newline="", encoding="utf-8")
         self.names = None

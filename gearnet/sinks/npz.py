@@ -26,7 +26,7 @@ import numpy as np
 from numpy.lib import format as npy
 
 from ..files import remove_path, temporary_path
-from .base import Sink, channel_signature, check_same_channels, check_shapes, write_all
+from ..output.sink import Sink, channel_signature, check_same_channels, check_shapes, write_all
 
 COPY_BLOCK = 4 * 2**20  # bytes per copy from a raw file into the archive
 ARCHIVE = "results.npz"  # the archive's name inside the temporary folder

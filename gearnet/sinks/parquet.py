@@ -1,5 +1,5 @@
 """The .parquet sink (pyarrow, of the export extra): one row per output sample, one float64 column
-per channel with its plain name (gearnet.sinks.table), the unit in each field's metadata
+per channel with its plain name (gearnet.output.table), the unit in each field's metadata
 (`unit`), and in the file's metadata `gearnet.units` ({column: unit}), `gearnet.info` (the
 ModelInfo as JSON), `gearnet.meta` (the run's metadata) and `gearnet.status`.
 
@@ -15,8 +15,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from .base import Sink
-from .table import columns, require
+from ..output.sink import Sink
+from ..output.table import columns, require
 
 
 class ParquetSink(Sink):
@@ -32,7 +32,7 @@ class ParquetSink(Sink):
     def open(self, info, meta: dict) -> None:
         self.check()  # the folder takes a file; no folder at the path
         self.info, self.meta = info, dict(meta or {})
-        self.only = self.meta.get("channels")  # the run's selected outputs (gearnet.outputs)
+        self.only = self.meta.get("channels")  # the run's selected outputs (gearnet.output.selection)
         self.tmp = self.temporary()
         self.writer = self.schema = None
 

@@ -4,7 +4,7 @@
     xarray.open_zarr("run.zarr")["stage1.sun.x"]        # named channels on a `time` coordinate
     gearnet.open("run.zarr", channels=["*.force"])      # back as Results, only those channels read
 
-Layout (Zarr format 3): one 1-D float64 array per channel of the run's catalogue, gearnet.channels
+Layout (Zarr format 3): one 1-D float64 array per channel of the run's catalogue, gearnet.output.channels
 (`time`, `<dof>`, `<dof>.velocity` when recorded, `<mesh>.force`, `<mesh>.dte`, `<connector>.Fx`,
 `.T`, `loads.<name>`, `wind.speed`, ...), each with `dimension_names: ["time"]` and the attributes `units` (SI) and
 `long_name`, compressed by zstd (zarr's default codec) with zstd's checksum, so that a damaged chunk
@@ -64,12 +64,12 @@ try:
 except ImportError as exc:  # the optional extra
     raise ImportError(f"install gearnet[store] for .zarr output ({exc})") from None
 
-from .. import __version__
+from ..version import __version__
 from ..errors import OutputError
 from ..files import remove_path, running, temporary_path
-from ..results import Results
-from .base import Sink, check_shapes
-from ..channels import TIME, Layout, long_name
+from ..output.results import Results
+from ..output.sink import Sink, check_shapes
+from ..output.channels import TIME, Layout, long_name
 
 FORMAT = 3
 DIMENSION = TIME
@@ -99,7 +99,7 @@ class ZarrSink(Sink):
 
     def open(self, info, meta: dict) -> None:
         self.info, self.meta = info, dict(meta or {})
-        self.only = self.meta.get("channels")  # the run's selected outputs (gearnet.outputs); None: all
+        self.only = self.meta.get("channels")  # the run's selected outputs (gearnet.output.selection); None: all
         self.layout, self.arrays, self.buffer, self.same_layout = None, [], None, None
         self.base = self.filled = self.stored = 0  # buffer start, samples in it, of them in the store
         self.last_store = clock.monotonic()

@@ -1,5 +1,5 @@
 """A store of the .zarr sink (gearnet.sinks.zarr) read back as Results (`gearnet.open`), checked
-(gearnet.results_file): the root's attributes of their types (`complete` true or false, JSON
+(gearnet.output.results_file): the root's attributes of their types (`complete` true or false, JSON
 strings of objects), each channel read a 1-D float array of the layout's, every chunk up to the
 samples read present on disk (zarr reads a missing chunk as its fill value, NaN: a store with a
 deleted chunk is refused, not read as NaNs), the times finite and non-decreasing. A damaged chunk
@@ -15,10 +15,10 @@ import numpy as np
 import zarr
 from zarr.storage import LocalStore
 
-from .. import results_file as check
-from ..channels import TIME, Layout, select
+from ..output import results_file as check
+from ..output.channels import TIME, Layout, select
 from ..errors import GearnetError
-from ..results import Results
+from ..output.results import Results
 
 
 def read_store(path, channels=None) -> Results:

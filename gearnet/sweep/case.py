@@ -17,7 +17,7 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from .. import __version__
+from ..version import __version__
 from ..analysis.fatigue import DEFAULT_EXPONENTS, WOEHLER_RANGE
 from ..assembly.bundled import LIBRARY_DIR
 from ..assembly.parse import load_spec

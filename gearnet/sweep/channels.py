@@ -1,6 +1,6 @@
 """A run's channels over the analysed window: the statistics of a sweep's table.
 
-The channels and their names are the run's catalogue (gearnet.channels), `time` aside: what a
+The channels and their names are the run's catalogue (gearnet.output.channels), `time` aside: what a
 sweep's `outputs.channels` patterns select (fnmatch globs, "!" to leave out, in order) and what
 the table's columns `<channel>.mean`, `.std`, `.min`, `.max`, `.rms` are named by:
 `gear4.theta`, `gear4.theta.velocity`, `mesh34.force`, `mesh34.dte`, `gear1_bearing.Fx`,
@@ -15,9 +15,9 @@ import math
 
 import numpy as np
 
-from ..channels import TIME, Layout, select, unmatched
+from ..output.channels import TIME, Layout, select, unmatched
 from ..input.suggest import did_you_mean
-from ..sinks.base import Sink
+from ..output.sink import Sink
 
 STATS = ("mean", "std", "min", "max", "rms")
 

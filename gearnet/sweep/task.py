@@ -15,7 +15,7 @@ import time
 import traceback
 from datetime import datetime, timezone
 
-from .. import __version__
+from ..version import __version__
 
 _WARM = {"done": False}
 STATUSES = ("ok", "diverged", "failed")
@@ -40,8 +40,8 @@ def run_case(payload: dict) -> dict:
 def _simulate(p: dict, row: dict) -> None:
     """The case's run streamed into its statistics (and its store): memory one block of samples."""
     from ..analysis.window import startup_skip
-    from ..design.case_loads import design_load_sinks, row_columns
-    from ..model_info import ModelInfo
+    from ..analysis.case_loads import design_load_sinks, row_columns
+    from ..output.model_info import ModelInfo
     from ..run_settings import WARM_UP, resolve_run_settings
     from .channels import WindowStats
     t = time.perf_counter()
@@ -130,7 +130,7 @@ def _store_sink(path, row, selection):
     if missing:
         row["store"], row["store_error"] = "", missing
         return None
-    from ..outputs import SelectedSink
+    from ..output.selection import SelectedSink
     from ..sinks import sink_for
     return StoreSink(SelectedSink(sink_for(path), selection))
 
@@ -172,7 +172,7 @@ class StoreSink:
 
 def _fatigue_column(column) -> bool:
     """The window, its N_ref and the DELs: every ok row has them finite."""
-    from ..design.case_loads import N_REF, WINDOW
+    from ..analysis.case_loads import N_REF, WINDOW
     return column in (WINDOW, N_REF) or ".DEL_m" in column
 
 

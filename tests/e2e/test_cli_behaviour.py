@@ -13,6 +13,7 @@ import pytest
 
 import gearnet
 from gearnet.cli import main
+from gearnet.sinks import write_results
 
 ROOT = Path(__file__).resolve().parents[2]
 LIN_PARKER = ROOT / "assemblies" / "lin_parker_1999.yaml"
@@ -142,7 +143,7 @@ def test_report_refuses_results_with_other_dofs(capsys, tmp_path):
     res = model.simulate(1e-3, dt=1e-5, method="rk4", output_dt=1e-4)
     res.dof_names = list(reversed(res.dof_names))  # same model name, not its DOFs
     path = tmp_path / "shuffled.npz"
-    res.save(path)
+    write_results(res, path)
     code, out, err = run_cli(capsys, "report", REN, "--results", path, "-q")
     assert code == 2
     lines = err.strip().splitlines()

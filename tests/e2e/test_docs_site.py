@@ -142,7 +142,7 @@ def test_site_builds_strict(tmp_path):
         assert (site / f"{page.stem}.html").exists(), f"{page.name} not built"
     api = (site / "api.html").read_text(encoding="utf-8")
     for name in ("gearnet.load", "gearnet.Model", "gearnet.Results", "gearnet.sinks.write_results",
-                 "gearnet.analysis.campbell.campbell", "gearnet.design.lifetime.lifetime"):
+                 "gearnet.design.campbell.campbell", "gearnet.design.lifetime.lifetime"):
         assert f'id="{name}"' in api, f"the API page has no entry {name}"
     assert "Assemble a drivetrain from a YAML file" in api  # gearnet.load's docstring, rendered
     for notebook in sorted((ROOT / "notebooks").glob("*.ipynb")):

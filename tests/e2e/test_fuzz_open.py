@@ -41,7 +41,7 @@ from hypothesis import strategies as st  # noqa: E402
 import gearnet  # noqa: E402
 from gearnet.errors import GearnetError, OutputError  # noqa: E402
 from gearnet.sinks import SUFFIXES, write_results  # noqa: E402
-from gearnet.sinks.base import write_all  # noqa: E402
+from gearnet.output.sink import write_all  # noqa: E402
 from gearnet.sinks.zarr import ZarrSink  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -74,7 +74,7 @@ def test_wind_refuses_an_unwritable_output_in_words(tmp_path, capsys):
 
 
 def test_the_library_raises_one_line_output_errors(tmp_path):
-    from gearnet.results import Results
+    from gearnet.output.results import Results
     import numpy as np
     r = Results(time=np.arange(3.0), dof_names=["a.x"], q=np.zeros((3, 1)), v=None)
     with pytest.raises(OutputError, match=r"^.*missing/x.npz: folder .*missing does not exist$") as e:

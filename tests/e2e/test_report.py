@@ -14,6 +14,7 @@ import pytest
 
 import gearnet
 from gearnet.report import (
+from gearnet.sinks import write_results
     Signals, build_report, check_low_band, check_stage_order, check_torsion_dominates,
     check_vc_presence, label_set, main_report)
 
@@ -186,7 +187,7 @@ def test_to_dict_is_json(report):
 def test_main_report_from_saved_results(ren, tmp_path):
     _, results = ren
     path = tmp_path / "ren.npz"
-    results.save(path)
+    write_results(results, path)
     text = main_report(REN, results_path=path)
     assert text.startswith("gearnet report: ren2015_wind_turbine")
     assert "spec.run.spectrum_skip" in text  # the model's 1 s skip, inside the 2 s run

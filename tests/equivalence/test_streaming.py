@@ -14,7 +14,7 @@ import pytest
 import gearnet
 from conftest import ROOT
 from gearnet.analysis.stream import Collect
-from gearnet.sinks.base import Sink
+from gearnet.output.sink import Sink
 
 BUNDLED = ROOT / "assemblies" / "ren2015_wind_turbine.yaml"
 DT, OUTPUT_DT = 1e-5, 5e-5

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 import gearnet
-from gearnet.analysis.campbell import campbell, speed_grid
+from gearnet.design.campbell import campbell, speed_grid
 
 from conftest import LIN_PARKER_YAML, read_yaml
 from test_lin_parker_and_kinematics import LP_REL, LP_ROTATIONAL, LP_TRANSLATIONAL

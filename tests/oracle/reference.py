@@ -41,7 +41,7 @@ import numpy as np
 
 from gearnet.physics.frames import J, cross_z, moment_z, rot
 from gearnet.physics import rolling_contact as rolling
-from gearnet.assembly.layout import GROUND
+from gearnet.layout import GROUND
 from gearnet.components.bearing import Bearing
 from gearnet.components.coupling import TorsionalCoupling
 from gearnet.components.loads import GeneratorTorque, Torque, TorqueSeries, WindTorque

@@ -27,9 +27,9 @@ import gearnet
 from conftest import ROOT, lin_parker_turning
 from gearnet.analysis.bearing_life import BearingLifeSink, bearing_life, unrated_bearings
 from gearnet.components.rolling_bearing import RollingBearing
-from gearnet.model_info import ConnectorInfo, ModelInfo
+from gearnet.output.model_info import ConnectorInfo, ModelInfo
 from gearnet.physics import bearing_rating as iso
-from gearnet.results import Results
+from gearnet.output.results import Results
 
 ROTOR = ROOT / "assemblies" / "rotor_ball_bearings.yaml"
 REL = 1e-12

@@ -1,4 +1,4 @@
-"""Campbell diagram (gearnet.analysis.campbell) against hand calculations: a planet on a turning
+"""Campbell diagram (gearnet.design.campbell) against hand calculations: a planet on a turning
 carrier follows sqrt(k/m) -/+ Omega over the whole grid, a crossing equals the analytic one, the
 margin to the operating range, the speed grid, held loads and the recording.
 """
@@ -11,7 +11,7 @@ import pytest
 
 import gearnet
 from conftest import spinning_planet
-from gearnet.analysis.campbell import RPM, campbell, excitation_lines, held_loads, operating_margin, speed_grid
+from gearnet.design.campbell import RPM, campbell, excitation_lines, held_loads, operating_margin, speed_grid
 
 TWO_PI = 2 * math.pi
 W0 = 1000.0  # rad/s: sqrt(k/m) of the planet on its bearing

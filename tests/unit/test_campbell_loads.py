@@ -1,4 +1,4 @@
-"""The loads and the operating range of the Campbell diagram (gearnet.analysis.campbell_loads), and its
+"""The loads and the operating range of the Campbell diagram (gearnet.design.campbell_loads), and its
 mode numbers: on every bundled assembly the diagram at the file's own speed is `Model.modes()`
 (issue 15, item 1), the held loads are the static solve's (one definition, LoadPart.static_torque),
 a variable-speed file's operating range and `loads="speed"` follow its operating curve.
@@ -12,8 +12,8 @@ import pytest
 
 import gearnet
 from conftest import ROOT
-from gearnet.analysis.campbell import RPM, RequestError, campbell
-from gearnet.analysis.campbell_loads import held_loads, loads_at_speed, operating_range
+from gearnet.design.campbell import RPM, RequestError, campbell
+from gearnet.design.campbell_loads import held_loads, loads_at_speed, operating_range
 from gearnet.analysis.static import mean_kernel
 from gearnet.kernel.rhs import forces
 

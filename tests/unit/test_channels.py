@@ -1,4 +1,4 @@
-"""The catalogue of a run's channels (gearnet/channels.py): one naming and unit for every output,
+"""The catalogue of a run's channels (gearnet/output/channels.py): one naming and unit for every output,
 selection by patterns in order with "!" exclusions, and Results without velocities (v None)
 through the catalogue, the table, the sinks, Results.load, gearnet.open and the sweep's
 statistics."""
@@ -11,11 +11,11 @@ import numpy as np
 import pytest
 
 import gearnet
-from gearnet.channels import Layout, channel_unit, select
-from gearnet.results import Results
+from gearnet.output.channels import Layout, channel_unit, select
+from gearnet.output.results import Results
 from gearnet.sinks import sink_for, write_results
-from gearnet.sinks.base import Chunks
-from gearnet.sinks.table import columns
+from gearnet.output.sink import Chunks
+from gearnet.output.table import columns
 from gearnet.sweep.channels import channel_series, window_stats
 
 ROOT = Path(__file__).resolve().parents[2]

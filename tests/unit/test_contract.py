@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 
-from gearnet.assembly.layout import Layout
+from gearnet.layout import Layout
 from gearnet.components import Connector, registry
 from gearnet.components.bearing import Bearing
 from gearnet.components.bodies import Gear

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import gearnet
-from gearnet.assembly.layout import Layout
+from gearnet.layout import Layout
 from gearnet.components.bodies import Inertia
 from gearnet.components.coupling import TorsionalCoupling
 from gearnet.errors import SpecErrors

@@ -1,4 +1,4 @@
-"""Components declare their channels (gearnet/components/channel_spec.py): a connector type defined
+"""Components declare their channels (gearnet/output/channel_spec.py): a connector type defined
 here, in a test module, with a channel of its own, shows in the catalogue, the outputs' units, the
 fatigue DELs and the recording without any production file naming it; a type that forgets its
 declarations fails when it is defined or when a run computes what it did not declare."""
@@ -12,7 +12,7 @@ import pytest
 
 import gearnet
 from gearnet.analysis.fatigue import SHAFT_TORQUE, fatigue_of, load_channels
-from gearnet.channels import Layout
+from gearnet.output.channels import Layout
 from gearnet.components import ChannelSpec, Connector, SinkHint, registry, unregister
 from gearnet.components.base import between_ports
 from gearnet.input.params import Param, positive

@@ -1,5 +1,5 @@
 """The table outputs: .csv and .parquet sinks (gearnet.sinks.csv, gearnet.sinks.parquet) and
-Results.to_pandas(), all with the column layout of gearnet.sinks.table."""
+Results.to_pandas(), all with the column layout of gearnet.output.table."""
 from __future__ import annotations
 
 import csv
@@ -13,10 +13,10 @@ import numpy as np
 import pytest
 
 import gearnet
-from gearnet.model_info import ModelInfo
+from gearnet.output.model_info import ModelInfo
 from gearnet.sinks import sink_for, write_results
-from gearnet.channels import channel_unit
-from gearnet.sinks.table import ExportUnavailable, columns
+from gearnet.output.channels import channel_unit
+from gearnet.output.table import ExportUnavailable, columns
 
 ROOT = Path(__file__).resolve().parents[2]
 HELICAL = ROOT / "assemblies" / "helical_pair.yaml"
@@ -141,7 +141,7 @@ def test_a_missing_library_names_the_extra(results, tmp_path, monkeypatch):
 
 def test_import_gearnet_does_not_import_pandas_or_pyarrow():
     code = ("import sys, gearnet, gearnet.sinks; from gearnet.sinks import sink_class; "
-            "sink_class('.csv'); sink_class('.parquet'); import gearnet.sinks.table; "
+            "sink_class('.csv'); sink_class('.parquet'); import gearnet.output.table; "
             "print(sorted(m for m in ('pandas', 'pyarrow') if m in sys.modules))")
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, env=env)

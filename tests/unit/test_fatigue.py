@@ -30,8 +30,8 @@ from gearnet.analysis.fatigue import (
     damage_equivalent_load,
     damage_equivalent_loads, fatigue_of, load_channels, load_duration, rainflow_cycles, rescale_del,
     turning_points)
-from gearnet.model_info import BodyInfo, ConnectorInfo, DofInfo, ModelInfo
-from gearnet.results import Results
+from gearnet.output.model_info import BodyInfo, ConnectorInfo, DofInfo, ModelInfo
+from gearnet.output.results import Results
 
 pytestmark = pytest.mark.unit
 

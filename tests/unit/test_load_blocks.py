@@ -22,8 +22,8 @@ import pytest
 
 import gearnet
 from conftest import ROOT, read_yaml
-from gearnet.analysis.campbell import RPM, campbell
-from gearnet.analysis.campbell_loads import held_loads
+from gearnet.design.campbell import RPM, campbell
+from gearnet.design.campbell_loads import held_loads
 from gearnet.components import base, registry
 from gearnet.components.base import Load, SinkHint
 from gearnet.components.load_laws import LAWS, ConstantLaw, LoadLaw, SpeedSquaredLaw

@@ -1,4 +1,4 @@
-"""What a run writes (gearnet/outputs.py): channel patterns from the command line, the assembly's
+"""What a run writes (gearnet/output/selection.py): channel patterns from the command line, the assembly's
 `outputs` section or the defaults by run length, and the cut of every chunk (issue 9, req. 2)."""
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import pytest
 import gearnet
 from conftest import ROOT, write_yaml
 from gearnet.cli import main
-from gearnet.outputs import LONG_RUN, LONG_RUN_CHANNELS, run_channels
+from gearnet.output.selection import LONG_RUN, LONG_RUN_CHANNELS, run_channels
 
 HELICAL = ROOT / "assemblies" / "helical_pair.yaml"
 

@@ -18,7 +18,7 @@ from gearnet.analysis.spectrum import (amplitude_db, analysed_spectrum, band_lim
                                        peak_table_markdown, spectrum_peaks, welch_amplitude_spectrum,
                                        welch_segment)
 from gearnet.analysis.vibration import split_motion
-from gearnet.model_info import ConnectorInfo, ModelInfo
+from gearnet.output.model_info import ConnectorInfo, ModelInfo
 
 FS = 2000.0
 DT = 1.0 / FS

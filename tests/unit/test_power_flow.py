@@ -11,8 +11,8 @@ import pytest
 
 import gearnet
 from gearnet.analysis.fatigue import fatigue_of
-from gearnet.channels import long_name
-from gearnet.model_info import ModelInfo
+from gearnet.output.channels import long_name
+from gearnet.output.model_info import ModelInfo
 
 ROOT = Path(__file__).resolve().parents[2]
 REN = ROOT / "assemblies" / "ren2015_wind_turbine.yaml"

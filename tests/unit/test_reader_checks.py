@@ -1,4 +1,4 @@
-"""gearnet.open refuses what is not a whole gearnet output in one line (gearnet.results_file), and
+"""gearnet.open refuses what is not a whole gearnet output in one line (gearnet.output.results_file), and
 channel patterns mean the same everywhere: surrounding spaces are no part of them, a pattern that
 is not a string is refused, and a message quotes at most ~80 characters of one. The .zarr sink puts
 an older store back even when the failed new store cannot be removed."""
@@ -12,7 +12,7 @@ import pytest
 
 import gearnet
 from gearnet.errors import PatternError, ResultsFileError, UnknownChannel
-from gearnet.results import Results
+from gearnet.output.results import Results
 from gearnet.sinks import write_results
 
 zarr = pytest.importorskip("zarr")
@@ -27,7 +27,7 @@ def run():
 
 
 def store(run, path):
-    from gearnet.sinks.base import write_all
+    from gearnet.output.sink import write_all
     from gearnet.sinks.zarr import ZarrSink
     write_all(ZarrSink(path, block_bytes=8 * 256 * 4), run)  # chunks of 256 samples: 3 per array
     return path

@@ -25,9 +25,10 @@ def file_where(run):
 # --- the registry ---------------------------------------------------------------------------------
 
 def test_registry_entries_are_complete():
+    from gearnet.analysis.simulate import LOOPS
     assert DEFAULT_METHOD == "dopri5" and DEFAULT_METHOD in METHODS
     for name, m in METHODS.items():
-        assert m.name == name and m.summary and callable(m.blocks)
+        assert m.name == name and m.summary and callable(LOOPS[m.loop])  # its driver (gearnet.analysis.simulate)
         assert m.takes_dt is (not m.adaptive)
         assert (m.default_rtol is None) is (not m.adaptive)  # rk4 takes no rtol; every adaptive one has one
     assert METHODS["dopri5"].default_rtol == METHODS["tsit5"].default_rtol == DEFAULT_RTOL == 1e-5
@@ -181,7 +182,7 @@ def test_yaml_run_method_is_read(tmp_path):
     s = model.run_settings()
     assert (s.method, s.dt) == ("rk4", 2e-5)
     assert s.sources["method"].endswith(": run.method")
-    from gearnet.model_info import ModelInfo
+    from gearnet.output.model_info import ModelInfo
     assert ModelInfo.from_model(model).run["method"] == "rk4"
 
 

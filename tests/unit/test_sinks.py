@@ -11,10 +11,10 @@ import numpy as np
 import pytest
 
 import gearnet
-from gearnet.model_info import ModelInfo
-from gearnet.results import Results
+from gearnet.output.model_info import ModelInfo
+from gearnet.output.results import Results
 from gearnet.sinks import SUFFIXES, sink_for, write_results
-from gearnet.sinks.base import Chunks
+from gearnet.output.sink import Chunks
 from gearnet.sinks.npz import NpzSink, npz_arrays
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -90,7 +90,7 @@ def test_model_info_json_round_trip(three_stage):
 def test_npz_keeps_info_and_older_files_load(three_stage, tmp_path):
     r = three_stage[1]
     path = tmp_path / "r.npz"
-    r.save(path)
+    write_results(r, path)
     back = Results.load(path)
     assert back.info == r.info
     assert np.array_equal(back.q, r.q) and back.meta == r.meta
@@ -295,7 +295,7 @@ def test_rrd_sink_in_chunks(helical, tmp_path):
 def test_recording_from_a_saved_npz(helical, tmp_path):
     from gearnet.sinks.rrd import write_recording
     r = helical[1]
-    r.save(tmp_path / "r.npz")
+    write_results(r, tmp_path / "r.npz")
     out = write_recording(Results.load(tmp_path / "r.npz"), tmp_path / "r.rrd")
     assert out.stat().st_size > 0
 

@@ -12,7 +12,7 @@ import pytest
 
 from gearnet.errors import SpecErrors
 from gearnet.sweep.case import resolve_cases, value_columns
-from gearnet.channels import select
+from gearnet.output.channels import select
 from gearnet.sweep.channels import RunningStats
 from gearnet.sweep.spec import load_sweep
 from gearnet.sweep.task import run_case
@@ -279,7 +279,7 @@ def test_a_table_that_cannot_be_written_is_said_before_any_case_runs(tmp_path):
 
 
 def test_an_ok_case_with_a_non_finite_design_load_fails(tmp_path, monkeypatch):
-    import gearnet.design.case_loads as case_loads
+    import gearnet.analysis.case_loads as case_loads
     spec = load_sweep(sweep_file(tmp_path, BASIC))
     real = case_loads.row_columns
 

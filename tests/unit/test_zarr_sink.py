@@ -17,9 +17,9 @@ zarr = pytest.importorskip("zarr")
 xr = pytest.importorskip("xarray")
 
 import gearnet  # noqa: E402
-from gearnet.results import Results  # noqa: E402
+from gearnet.output.results import Results  # noqa: E402
 from gearnet.sinks import sink_for, write_results  # noqa: E402
-from gearnet.channels import Layout, channel_unit  # noqa: E402
+from gearnet.output.channels import Layout, channel_unit  # noqa: E402
 from gearnet.sinks.zarr import ZarrSink  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -36,7 +36,7 @@ def run():
 def small(run, tmp_path_factory):
     """A few of its channels (a store of 14 arrays is quicker to write than one of 138)."""
     npz = tmp_path_factory.mktemp("small") / "run.npz"
-    run.save(npz)
+    write_results(run, npz)
     return gearnet.open(npz, channels=["gear1.*", "mesh12.*", "bearing1.*", "loads.rotor_torque"])
 
 
@@ -110,7 +110,7 @@ def test_xarray_opens_the_store_with_names_time_units_and_values(run, tmp_path):
     assert ds["stage1.ring_support.T"].attrs["long_name"] == "stage1.ring_support torque on stage1.ring"
     assert ds["mesh12.dte"].attrs["long_name"] == "mesh12 dynamic transmission error"
     assert ds.attrs["complete"] is True and ds.attrs["status"] == "ok"
-    assert gearnet.model_info.ModelInfo.from_dict(json.loads(ds.attrs["model_info"])) == run.info
+    assert gearnet.output.model_info.ModelInfo.from_dict(json.loads(ds.attrs["model_info"])) == run.info
     assert json.loads(ds.attrs["meta"]) == json.loads(json.dumps(run.meta))
 
 
@@ -133,7 +133,7 @@ def test_gearnet_open_gives_back_the_results(run, tmp_path):
     assert all(np.array_equal(back.support_force[k], f) for k, f in run.support_force.items())
     assert all(np.array_equal(back.channels[k], c) for k, c in run.channels.items())
     npz = tmp_path / "run.npz"
-    run.save(npz)
+    write_results(run, npz)
     assert np.array_equal(gearnet.open(npz).q, run.q) and gearnet.open(npz).meta["complete"] is True
 
 
@@ -162,7 +162,7 @@ def test_gearnet_open_reads_only_the_channels_asked_for(run, tmp_path, monkeypat
     assert list(r.channels) == ["loads.rotor_torque"]
     monkeypatch.undo()
     npz = tmp_path / "run.npz"
-    run.save(npz)
+    write_results(run, npz)
     from_npz = gearnet.open(npz, channels=patterns)
     for key in ("time", "q", "mesh_force"):
         assert np.array_equal(getattr(from_npz, key), getattr(r, key), equal_nan=True), key
@@ -177,7 +177,7 @@ def test_gearnet_open_reads_only_the_channels_asked_for(run, tmp_path, monkeypat
 
 KILLED_WRITER = """
 import os, signal, sys
-from gearnet.results import Results
+from gearnet.output.results import Results
 from gearnet.sinks.zarr import ZarrSink
 r = Results.load(sys.argv[1])
 sink = ZarrSink(sys.argv[2], flush_seconds=0)  # every chunk goes to the store as it is written
@@ -191,7 +191,7 @@ os.kill(os.getpid(), signal.SIGKILL)
 def test_a_killed_writer_leaves_an_incomplete_store_with_what_it_wrote(small, tmp_path):
     run = small
     npz, target = tmp_path / "run.npz", tmp_path / "run.zarr"
-    run.save(npz)
+    write_results(run, npz)
     write_results(run.samples(0, 10), target)  # an older store at the path
     done = subprocess.run([sys.executable, "-c", KILLED_WRITER, str(npz), str(target)], cwd=ROOT,
                           capture_output=True, text=True)
@@ -247,7 +247,7 @@ def test_an_older_store_is_kept_until_close_and_put_back_on_abort(small, tmp_pat
 
 LIVE_WRITER = """
 import sys
-from gearnet.results import Results
+from gearnet.output.results import Results
 from gearnet.sinks.zarr import ZarrSink
 r = Results.load(sys.argv[1])
 sink = ZarrSink(sys.argv[2])
@@ -260,7 +260,7 @@ sys.stdin.read()
 def test_a_store_being_written_by_a_running_process_is_not_overwritten(small, tmp_path):
     run = small
     npz, target = tmp_path / "run.npz", tmp_path / "run.zarr"
-    run.save(npz)
+    write_results(run, npz)
     proc = subprocess.Popen([sys.executable, "-c", LIVE_WRITER, str(npz), str(target)], cwd=ROOT,
                             stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
     try:

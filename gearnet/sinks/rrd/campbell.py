@@ -1,4 +1,4 @@
-"""A Campbell diagram (gearnet.analysis.campbell) as a Rerun recording.
+"""A Campbell diagram (gearnet.design.campbell) as a Rerun recording.
 
 The x axis is a sequence timeline of the input speed, named with its step
 ("input speed (rpm)", or "input speed (0.1 rpm)" when the grid needs tenths: a sequence holds

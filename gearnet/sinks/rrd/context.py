@@ -9,7 +9,7 @@ import numpy as np
 
 from ...analysis.peak_labels import LabelCandidates
 from ...analysis.window import first_sample, startup_skip
-from ...model_info import STAGELESS_GROUP
+from ...output.model_info import STAGELESS_GROUP
 from .style import entity, ns_times
 
 

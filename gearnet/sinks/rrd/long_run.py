@@ -47,7 +47,7 @@ from ...analysis.peak_labels import LabelCandidates, format_hz
 from ...analysis.spectrum import MIN_WELCH_SEGMENTS, Spectrum, labelled_peaks, welch_segment
 from ...analysis.welch import WelchAccumulator
 from ...analysis.window import startup_skip
-from ..base import LastChunks
+from ...output.sink import LastChunks
 from .context import Context
 from .dofs import dof_sections, log_dofs
 from .orbits import log_orbits

@@ -3,9 +3,9 @@
     from gearnet.sinks.rrd import write_recording
     write_recording(results, "run.rrd")        # then: rerun run.rrd
 
-or chunk by chunk through the sink contract (gearnet.sinks.base): `RrdSink(path).open(info,
+or chunk by chunk through the sink contract (gearnet.output.sink): `RrdSink(path).open(info,
 meta)`, `.write(chunk)` ..., `.close(status)`. Everything beyond the samples comes from
-`results.info` (gearnet.model_info.ModelInfo).
+`results.info` (gearnet.output.model_info.ModelInfo).
 
 Entity layout (<g> is a body's planetary stage or "shafts" for the bodies of no stage; a body's
 short name drops its "<stage>." prefix; all time data on the duration timeline "time"):
@@ -41,8 +41,8 @@ import rerun as rr
 
 from ...analysis.vibration import VIBRATION_CUTOFF_HZ
 from ...analysis.window import startup_skip
-from ...design.case_loads import design_load_sinks
-from ..base import Chunks, Sink, write_all
+from ...analysis.case_loads import design_load_sinks
+from ...output.sink import Chunks, Sink, write_all
 from . import long_run
 from .blueprint import blueprint
 from .design_loads import log_design_loads, run_tables

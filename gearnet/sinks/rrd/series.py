@@ -29,7 +29,7 @@ import numpy as np
 import rerun as rr
 
 from ...analysis.envelope import BinEnvelope
-from ...model_info import BEARING_GROUP
+from ...output.model_info import BEARING_GROUP
 from .context import body_columns, place
 from .style import (DOF_COLORS, PALETTE, UNIT_FACTORS, channel_color, channel_unit, entity, ns_times, shade,
                     time_index)

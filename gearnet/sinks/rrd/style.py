@@ -43,13 +43,13 @@ DISPLAY_UNITS = {"N m": "kN m", "m/s": "m/s", "rad": "mrad", "1": "elements"}  #
 
 def channel_unit(name: str, info=None) -> str:
     """Display unit of a channel: the one its component declares (ModelInfo.channels: its kind's,
-    gearnet.components.channel_spec.KINDS, or its type's SinkHint.display): load torques kN m, the
+    gearnet.output.channel_spec.KINDS, or its type's SinkHint.display): load torques kN m, the
     wind speed m/s, a coupling's twist mrad, a rolling bearing's loaded elements "elements"; ""
     shows the SI value as it is. An older file's channels, with no declarations, by their SI unit."""
     declared = info.channel(name) if info is not None and hasattr(info, "channel") else None
     if declared is not None:
         return declared.display
-    from ...channels import channel_unit as si_unit
+    from ...output.channels import channel_unit as si_unit
     return DISPLAY_UNITS.get(si_unit(name), "")
 
 

@@ -1,12 +1,12 @@
 """Results of a run: time, DOF names, displacements and velocities, and derived channels
 (mesh forces, dynamic transmission errors, support forces) by connector name, with the model's
-metadata (`info`, gearnet.model_info.ModelInfo) that sinks need to present them.
+metadata (`info`, gearnet.output.model_info.ModelInfo) that sinks need to present them.
 
 `to_pandas()` gives a DataFrame (channels as columns, time as the index; pandas from the export
 extra). `v` is None when the run did not record velocities (its outputs left them out). Saved as
 .npz holding at least `time` (n), `dof_names` (m) and `q` (n x m), and `v` (n x m) when recorded;
 the writer is the .npz sink (gearnet.sinks.npz), `Results.load` the reader. The channels' names
-and units: gearnet.channels.
+and units: gearnet.output.channels.
 """
 from __future__ import annotations
 
@@ -89,15 +89,10 @@ class Results:
 
     def to_pandas(self, velocities: bool = False):
         """A pandas DataFrame, one row per output sample and one column per channel (the columns of
-        the .csv and .parquet outputs, gearnet.sinks.table), indexed by time in s; the units in
+        the .csv and .parquet outputs, gearnet.output.table), indexed by time in s; the units in
         `df.attrs["units"]`. Needs pandas (`pip install gearnet[export]`)."""
-        from .sinks.table import to_pandas
+        from .table import to_pandas
         return to_pandas(self, velocities)
-
-    def save(self, path) -> None:
-        """Write .npz atomically (gearnet.sinks.npz, through gearnet.files)."""
-        from .sinks.npz import save_npz
-        save_npz(self, path)
 
     @classmethod
     def load(cls, path) -> "Results":

@@ -1,7 +1,7 @@
 """What a run writes: the output channels, chosen by name patterns (the `outputs` section of an
 assembly, `--channels` on the command line), cut from every chunk of a streamed run.
 
-Patterns are fnmatch globs over the channel names of gearnet.channels (`*.force`, `stage1.*`,
+Patterns are fnmatch globs over the channel names of gearnet.output.channels (`*.force`, `stage1.*`,
 `loads.*`), applied in order; a leading "!" takes the matches out again: `["*", "!*.velocity"]` is
 everything but the velocities. A pattern that matches nothing is an error naming it.
 
@@ -22,7 +22,7 @@ import numpy as np
 
 from .channels import Layout
 from .results import Results
-from .sinks.base import Sink
+from .sink import Sink
 
 
 LONG_RUN = 60.0  # s: a run longer than this writes LONG_RUN_CHANNELS by default

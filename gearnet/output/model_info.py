@@ -7,7 +7,7 @@ round-trippable (`to_dict()` / `from_dict()`): `Results.save` stores it in the .
 Read from the model through duck-typed attributes only (`kind`, `type_name`, `ports`, `stage`,
 `frame`, `axis_angle`, `pitch_radius`, `base_radius`, `radius`, `internal`, `teeth`, a connector's
 `life_rating()`), each type's `sink` hint (gearnet.components.base.SinkHint) and the channels its
-components declare (ChannelInfo, from the compiled model's declarations: gearnet.assembly.declared),
+components declare (ChannelInfo, from the compiled model's declarations: gearnet.output.declared),
 never by component class. Lengths m, angles rad, speeds rad/s, frequencies Hz.
 
 The natural frequencies are the model's modes linearised at the static operating point
@@ -84,7 +84,7 @@ class ConnectorInfo:
 
 @dataclass(frozen=True)
 class ChannelInfo:
-    """A declared channel of the run (gearnet.components.channel_spec.ChannelSpec, named)."""
+    """A declared channel of the run (gearnet.output.channel_spec.ChannelSpec, named)."""
 
     name: str  # "main_shaft.T", "coupling.twist", "loads.rotor_torque"
     unit: str  # SI
@@ -102,7 +102,7 @@ class ChannelInfo:
 
 def declared_channel_infos(model) -> tuple:
     """ChannelInfo of the compiled model's declared channels, in Results order."""
-    from .components.channel_spec import KINDS
+    from .channel_spec import KINDS
     items = {**model.spec.connectors, **model.spec.loads}
     out = []
     for d in model.compiled.declared:
@@ -153,18 +153,6 @@ class ModelInfo:
     def channel(self, name: str) -> ChannelInfo | None:
         """The declaration of a channel by name (None: not declared, or an older file)."""
         return self._channels.get(name)
-
-    def declared_or_registered(self) -> tuple:
-        """`channels`; for the info of an older file, which has none, the channels its connectors'
-        registered types declare on their class (every column they may have: the reader keeps
-        those the results hold)."""
-        if self.channels:
-            return self.channels
-        from .components import registry
-        types = registry("connector")
-        return tuple(ChannelInfo(s.named(c.name), s.unit, s.kind, c.name, s.field, s.dof, s.described(c.name, c.ports),
-                                 fatigue=s.fatigue, load_duration=s.load_duration, radial=s.radial)
-                     for c in self.connectors for s in getattr(types.get(c.type), "channels", ()))
 
     @property
     def dof_names(self) -> list:

@@ -30,7 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from ..files import check_target, output_error, temporary_path
-from ..results import Results
+from .results import Results
 
 REGISTRY: dict = {}  # suffix (".rrd") -> Sink subclass
 
@@ -55,7 +55,7 @@ class Sink(ABC):
 
     @abstractmethod
     def open(self, info, meta: dict) -> None:
-        """Start the output for a run of the model `info` (gearnet.model_info.ModelInfo)."""
+        """Start the output for a run of the model `info` (gearnet.output.model_info.ModelInfo)."""
 
     @abstractmethod
     def write(self, chunk: Results) -> None:

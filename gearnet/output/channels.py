@@ -1,6 +1,6 @@
 """The catalogue of a run's channels: every output as a named 1-D series of samples with its SI
 unit. One naming for every output and every selection: the table sinks (.csv, .parquet,
-`Results.to_pandas`; gearnet.sinks.table), the Zarr store (gearnet.sinks.zarr), `gearnet.open`
+`Results.to_pandas`; gearnet.output.table), the Zarr store (gearnet.sinks.zarr), `gearnet.open`
 (gearnet.reader) and a sweep's `outputs.channels` and statistics columns (gearnet.sweep.channels).
 
     name                      example                      unit
@@ -20,7 +20,7 @@ In this order (the catalogue order): time, every DOF, every velocity, every mesh
 mesh DTE, the connectors' columns connector by connector, the other channels.
 
 The channels after the DOFs and their units are what the components declare (ChannelSpec,
-gearnet.components.channel_spec; docs/components.md lists them per type): `Layout.declared` builds
+gearnet.output.channel_spec; docs/components.md lists them per type): `Layout.declared` builds
 the catalogue of a model's runs from the declarations (ModelInfo.channels), with no run, and
 `Layout.of(results)` takes the units from `results.info`. Results of an older file, with no
 declarations, get their units from the names (`channel_unit`, `support_unit`).
@@ -42,7 +42,7 @@ from functools import cached_property
 
 import numpy as np
 
-from .errors import PatternError, UnknownChannel, quoted
+from ..errors import PatternError, UnknownChannel, quoted
 from .model_info import DOF_UNITS
 from .results import Results
 
@@ -100,7 +100,7 @@ def select(names, patterns, *, strict: bool = True) -> list:
     if strict:
         missing = unmatched(names, patterns)
         if missing:
-            from .input.suggest import did_you_mean
+            from ..input.suggest import did_you_mean
             p = missing[0]
             raise UnknownChannel(f"no channel {quoted(p)}{did_you_mean(p.removeprefix(EXCLUDE), names)}")
     chosen = set(names) if patterns and patterns[0].startswith(EXCLUDE) else set()

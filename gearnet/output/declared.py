@@ -1,7 +1,7 @@
 """The channels a compiled model's runs carry, from its components' declarations (ChannelSpec,
-gearnet.components.channel_spec), in the order the post-pass puts them in the Results: the
+gearnet.output.channel_spec), in the order the post-pass puts them in the Results: the
 linear connectors, then each nonlinear connector type's items, then the loads (each load's torque
-in the file's order, then the loads' other channels: the wind speed). The catalogue (gearnet.channels.Layout)
+in the file's order, then the loads' other channels: the wind speed). The catalogue (gearnet.output.channels.Layout)
 and ModelInfo.channels are built from them, with no run.
 
 The post-pass is held to them: a linear connector's support columns at model build
@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..components.channel_spec import ChannelSpec
+from .channel_spec import ChannelSpec
 
 
 @dataclass(frozen=True)
@@ -59,7 +59,7 @@ def check_columns(con) -> None:
     declared, rows = support_columns(con), list(con.support_dofs)
     if declared != rows:
         raise TypeError(f"connector type {con.type_name!r}: its support columns {rows} are not the ones it "
-                        f"declares {declared} (its `channels` or `channel_specs`: gearnet.components.channel_spec)")
+                        f"declares {declared} (its `channels` or `channel_specs`: gearnet.output.channel_spec)")
 
 
 def check_made(type_name: str, items, meshes=(), supports=None, channels=()) -> None:
@@ -81,4 +81,4 @@ def check_made(type_name: str, items, meshes=(), supports=None, channels=()) -> 
                         + (f"; declared {missing} not made" if missing else ""))
     if problems:
         raise TypeError(f"connector type {type_name!r}: its post-pass made " + "; ".join(problems)
-                        + " (declare them in its `channels` or `channel_specs`: gearnet.components.channel_spec)")
+                        + " (declare them in its `channels` or `channel_specs`: gearnet.output.channel_spec)")

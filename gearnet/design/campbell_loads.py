@@ -1,4 +1,4 @@
-"""The loads and the operating range of a Campbell diagram (gearnet.analysis.campbell).
+"""The loads and the operating range of a Campbell diagram (gearnet.design.campbell).
 
 - `held_loads`: each load as the constant torque it applies in the static solve at the file's speed
   and t = 0 (LoweredLoads.static_torque, from each lowered load's LoadPart.static_torque: the one

@@ -1,5 +1,5 @@
 """Results as a table: one row per output sample, one column per channel of the run's catalogue
-(gearnet.channels: names, units, order), each with its SI unit. The layout of the .csv and
+(gearnet.output.channels: names, units, order), each with its SI unit. The layout of the .csv and
 .parquet sinks (gearnet.sinks.csv, gearnet.sinks.parquet) and of `Results.to_pandas()`.
 
 Columns, in this order (names plain; the CSV header adds " [unit]"):
@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..channels import Layout
+from .channels import Layout
 
 
 class ExportUnavailable(ImportError):
@@ -40,7 +40,7 @@ def require(module: str, what: str):
 def columns(results, velocities: bool = False, only=None) -> list:
     """[(name, unit, values (n,))] of the table of `results`, in catalogue order; the velocities
     only when asked for (and recorded); `only`: the channel names a run's outputs selected
-    (gearnet.outputs: meta["channels"]), which decide alone, time always. ValueError when two
+    (gearnet.output.selection: meta["channels"]), which decide alone, time always. ValueError when two
     columns would share a name."""
     keep = None if only is None else {*only, "time"}
     return [(c.name, c.unit, np.asarray(c.of(results), dtype=float)) for c in Layout.of(results).channels

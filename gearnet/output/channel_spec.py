@@ -1,4 +1,4 @@
-"""What a component declares about the channels it adds to a run (gearnet.channels' catalogue).
+"""What a component declares about the channels it adds to a run (gearnet.output.channels' catalogue).
 
 Each connector and load type declares its channels on its class: `channels` (a tuple of
 ChannelSpec, the same for every item) or, where they depend on the item, `channel_specs(self)`

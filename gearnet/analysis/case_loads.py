@@ -21,9 +21,9 @@ from __future__ import annotations
 
 import json
 
-from ..analysis.bearing_life import UNITS as LIFE_UNITS
-from ..analysis.bearing_life import BearingLifeSink, rated_bearings
-from ..analysis.fatigue import FatigueSink
+from .bearing_life import UNITS as LIFE_UNITS
+from .bearing_life import BearingLifeSink, rated_bearings
+from .fatigue import FatigueSink
 
 WINDOW, N_REF = "fatigue.window", "fatigue.n_ref"
 BEARING_FIELDS = {"P_eq": "equivalent_load", "revolutions": "revolutions", "speed": "mean_speed",

@@ -9,8 +9,8 @@ import math
 
 import numpy as np
 
-from .errors import GearnetError, ResultsFileError, quoted
-from .files import shown
+from ..errors import GearnetError, ResultsFileError, quoted
+from ..files import shown
 
 NUMERIC = "fiu"  # dtype kinds of sample arrays: float, int, unsigned
 

@@ -30,9 +30,9 @@ import json
 from ..components import registry
 from ..input.params import DOF_TYPES, REQUIRED, Param, describe_check
 from ..input.units import QUANTITIES, format_si
-from .layout import GROUND
-from .parse import OPTION_PARAMS, OUTPUT_PARAMS, RUN_PARAMS, SPEED_PARAMS, TOP_KEYS
-from .planetary import MEMBERS, REQUIRED_SUBS, STAGE_PARAMS, SUB_DOCS, SUB_SPECS, SUB_TYPES
+from ..layout import GROUND
+from ..assembly.parse import OPTION_PARAMS, OUTPUT_PARAMS, RUN_PARAMS, SPEED_PARAMS, TOP_KEYS
+from ..assembly.planetary import MEMBERS, REQUIRED_SUBS, STAGE_PARAMS, SUB_DOCS, SUB_SPECS, SUB_TYPES
 
 DRAFT = "http://json-schema.org/draft-07/schema#"
 GENERATED = "generated from the component registry by `gearnet schema`; do not edit"

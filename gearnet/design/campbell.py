@@ -5,11 +5,11 @@ the carrier frames' gyroscopic 2 m Omega and centripetal -m Omega^2 terms, the c
 preload), solved statically and linearised there (gearnet.analysis.modal). The load is, by
 default, the file's own operating point held at every speed (`loads="operating"`): each load
 becomes the constant torque it applies in the static solve at the file's speed and t = 0
-(gearnet.analysis.campbell_loads.held_loads), so that the diagram shows what the speed does, its
+(gearnet.design.campbell_loads.held_loads), so that the diagram shows what the speed does, its
 frequencies at the file's speed are those of `Model.modes()`, and 0 rpm is defined (a wind torque P / Omega
 is not). `loads="speed"` lowers the file's loads at each speed instead (a wind torque then grows as
 1 / Omega at a fixed wind speed; one with an operating curve follows the curve, and speeds the
-curve never runs at are refused: gearnet.analysis.campbell_loads).
+curve never runs at are refused: gearnet.design.campbell_loads).
 
 Modes are tracked from one speed to the next by the mass-weighted modal assurance criterion,
 MAC = |a^H M b|^2 / (a^H M a b^H M b), with the assignment that maximises the sum (Hungarian): a
@@ -28,7 +28,7 @@ points, placed by linear interpolation (exact when both are linear in speed). It
 operating range [lo, hi] is the distance from the nearer bound in % of that bound: positive
 outside the range (the separation), negative inside it, 0 on a bound; a bound of 0 is replaced by
 the other bound as the reference. The default range is the file's speed, or its operating curve's
-rotor speeds (gearnet.analysis.campbell_loads.operating_range).
+rotor speeds (gearnet.design.campbell_loads.operating_range).
 
 Bounds, checked before any work (RequestError): speeds within the input speed limit of an
 assembly, at most MAX_GRID_SIZE speeds x DOFs, at most MAX_HARMONICS mesh harmonics.
@@ -150,7 +150,7 @@ def speed_grid(lo: float, hi: float, step: float, most: int = MAX_GRID_SIZE) -> 
 
 
 def model_at(model, body: str, speed: float, held: dict | None):
-    """The model at input speed `speed` (rad/s) on `body`; with `held` (gearnet.analysis.campbell_loads.held_loads)
+    """The model at input speed `speed` (rad/s) on `body`; with `held` (gearnet.design.campbell_loads.held_loads)
     each load replaced by its constant torque, else the file's loads at that speed (loads_at_speed)."""
     from ..components.loads import Torque
     from ..model import Model

@@ -1,8 +1,8 @@
 """DOF addressing and the placed bodies: what connectors need to lower themselves."""
 from __future__ import annotations
 
-from ..input.params import DOF_TYPES
-from ..physics.frames import rot
+from .input.params import DOF_TYPES
+from .physics.frames import rot
 
 GROUND = "ground"
 

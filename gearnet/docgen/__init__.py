@@ -1,0 +1,2 @@
+"""The generated reference: the JSON Schema of assemblies and libraries (json_schema) and
+docs/components.md (components_doc), both from the component registry."""

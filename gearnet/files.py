@@ -24,6 +24,7 @@ from pathlib import Path
 from .errors import OutputError
 
 TMP_TAG = ".tmp"
+PROBE_TAG = ".probe"  # check_target's one-byte file
 
 
 def temporary_path(path) -> Path:
@@ -35,9 +36,11 @@ def temporary_path(path) -> Path:
 
 
 def remove_stale_temporaries(path) -> list:
-    """Remove the temporaries of `path` left by writers that no longer run; return their paths."""
+    """Remove the temporaries of `path` (and check_target's probes) left by writers that no longer
+    run; return their paths."""
     path = Path(path)
-    pattern = re.compile(re.escape(f".{path.name}.") + r"(\d+)\.[0-9a-f]{12}" + re.escape(TMP_TAG + path.suffix) + "$")
+    pattern = re.compile(re.escape(f".{path.name}.") + r"(\d+)\.[0-9a-f]{12}"
+                         + f"(?:{re.escape(TMP_TAG + path.suffix)}|{re.escape(PROBE_TAG)})$")
     removed = []
     try:
         siblings = list(path.parent.iterdir())
@@ -155,7 +158,7 @@ def _check_target(path: Path, option, store: bool) -> Path:
             raise OutputError(f"{where}: is a folder but not a Zarr store; not replacing it")
     # Named unlike a writer's temporary, so that nothing watching for one (or cleaning up stale
     # ones) takes the probe for it.
-    probe = path.with_name(f".{path.name}.{os.getpid()}.{uuid.uuid4().hex[:12]}.probe")
+    probe = path.with_name(f".{path.name}.{os.getpid()}.{uuid.uuid4().hex[:12]}{PROBE_TAG}")
     try:
         with open(probe, "xb") as f:
             f.write(b"\0")

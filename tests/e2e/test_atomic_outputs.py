@@ -29,7 +29,8 @@ def gearnet(*args, **kw):
 
 
 def temporaries(target: Path) -> list:
-    return [p for p in target.parent.iterdir() if p.name.startswith(f".{target.name}.")]
+    """A writer's temporaries of the target (gearnet.files.temporary_path), not check_target's probe."""
+    return [p for p in target.parent.iterdir() if p.name.startswith(f".{target.name}.") and ".tmp" in p.name]
 
 
 def test_a_run_killed_while_loading_leaves_nothing(tmp_path):

@@ -201,8 +201,12 @@ def check_instead_of_running(client, spec, pending, *rest):
     from gearnet.analysis.fatigue import WOEHLER_RANGE
     for c in pending:
         run = c.run
-        assert 0 < run["t_end"] <= 1e5 and 1e-9 <= run["dt"] <= 0.1, run
-        assert run["method"] != "rk4" or run["t_end"] / run["dt"] <= 1e11, run
+        assert 0 < run["t_end"] <= 1e5, run  # gearnet.run_settings.RANGES and MAX_STEPS
+        if run["dt"] is None:  # an error-controlled method: it chooses its steps within its tolerances
+            assert 1e-12 <= run["rtol"] <= 1e-2 and (run["atol"] is None or 1e-20 <= run["atol"] <= 1e-7), run
+        else:
+            assert 1e-9 <= run["dt"] <= 0.1 and run["t_end"] / run["dt"] <= 1e12, run
+        assert run["t_end"] / run["output_dt"] <= 1e12, run
         assert c.skip is None or 0 <= c.skip < 0.9 * run["t_end"], (c.skip, run)
         assert all(WOEHLER_RANGE[0] <= m <= WOEHLER_RANGE[1] for m in c.exponents), c.exponents
     SUBMITTED.append(len(pending))

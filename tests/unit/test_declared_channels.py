@@ -94,7 +94,7 @@ def run(spring_type):
                   "brake": {"type": "Torque", "body": "b", "value": "balance"}},
         "speed": {"body": "a", "value": "600 rpm"},
     })
-    return model, model.simulate(0.5, dt=1e-5, output_dt=1e-4, initial="rest")
+    return model, model.simulate(0.5, dt=1e-5, output_dt=1e-4, initial="rest", method="rk4")
 
 
 def test_its_channels_are_in_the_catalogue_with_their_units(run):
@@ -192,7 +192,7 @@ def test_a_channel_computed_but_not_declared_names_the_type(spring_type, monkeyp
     })
     monkeypatch.setattr(spring_type, "derived_channels", lambda self, d, dr: {f"{self.name}.stretch": d[:, 0]})
     with pytest.raises(TypeError, match=f"{TYPE}.*'spring.stretch'.* does not declare"):
-        model.simulate(1e-3, dt=1e-5, initial="rest")
+        model.simulate(1e-3, dt=1e-5, initial="rest", method="rk4")
 
 
 def test_a_support_column_not_declared_fails_at_model_build(spring_type):

@@ -138,7 +138,7 @@ def test_the_channels_are_the_kernels_force_at_the_samples(case, tmp_path):
     (t, theta'); the wind speed is shown with every wind torque."""
     make, speed = CASES[case]
     model = gearnet.load(one_body(make(tmp_path), speed))
-    r = model.simulate(0.3, dt=1e-3, output_dt=1e-2)
+    r = model.simulate(0.3, dt=1e-3, output_dt=1e-2, method="rk4")
     assert r.status == "ok"
     omega = model.speeds["rotor"]
     i = r.dof_names.index("rotor.theta")
@@ -206,7 +206,7 @@ def test_a_new_load_type_from_existing_laws(fan_type):
     twist = static.q[names.index("rotor.theta")] - static.q[names.index("fan.theta")]
     assert twist == pytest.approx(DRIVE / K_SHAFT, rel=1e-9)
     assert static.load_imbalance < 1e-12
-    r = model.simulate(0.05, dt=1e-4, output_dt=1e-3)
+    r = model.simulate(0.05, dt=1e-4, output_dt=1e-3, method="rk4")
     assert r.status == "ok"
     w = OMEGA + r.v[:, names.index("fan.theta")]
     np.testing.assert_allclose(r.channels["loads.fan_drag"], A_FAN - K_FAN * w * np.abs(w), rtol=ROUND_OFF)

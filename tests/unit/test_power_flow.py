@@ -52,7 +52,7 @@ def test_bundled_gearbox_shafts_read_positive_and_so_do_their_load_durations():
     (the rotor's 1.1 MN m down to the generator's 11 kN m), the same in the table (to_pandas) as
     in the results, and every load-duration bin with time in it lies on positive torque."""
     model = gearnet.load(REN)
-    r = model.simulate(0.05, dt=1e-5, output_dt=1e-4, method="dopri5")
+    r = model.simulate(0.05, output_dt=1e-4, method="dopri5")
     shafts = model.compiled.transmitting
     assert set(shafts) == {"main_shaft", "sun_shaft", "intermediate_shaft", "generator_shaft"}
     table = r.to_pandas()

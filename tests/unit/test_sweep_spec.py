@@ -194,19 +194,20 @@ def test_woehler_exponents_of_the_design_loads(tmp_path):
 
 def test_run_settings_have_the_assemblys_ranges_and_every_case_its_step_count(tmp_path):
     # issue 15: dt 1e-12 s ran for minutes on a worker; now the file is refused before anything runs
-    path = sweep_file(tmp_path, BASIC.replace("run: {dt: 1e-5 s, output_dt: 1e-4 s}",
-                                              "run: {dt: 1e-12 s, output_dt: 1e-4 s}"))
+    path = sweep_file(tmp_path, BASIC.replace("run: {dt: 1e-5 s, output_dt: 1e-4 s, method: rk4}",
+                                              "run: {dt: 1e-12 s, output_dt: 1e-4 s, method: rk4}"))
     with pytest.raises(SpecErrors, match=r"s.yaml:8: run.dt: 1e-12 s is below the minimum of 1e-09 s"):
         load_sweep(path)
-    path = sweep_file(tmp_path, BASIC.replace("set: {run.t_end: 2 ms}", "set: {run.t_end: 2000 s}")
-                      .replace("run: {dt: 1e-5 s, output_dt: 1e-4 s}", "run: {dt: 1e-8 s, output_dt: 1e-4 s}"),
+    path = sweep_file(tmp_path, BASIC.replace("set: {run.t_end: 2 ms}", "set: {run.t_end: 20000 s}")
+                      .replace("run: {dt: 1e-5 s, output_dt: 1e-4 s, method: rk4}",
+                               "run: {dt: 1e-8 s, output_dt: 1e-4 s, method: rk4}"),
                       "steps.yaml")
     with pytest.raises(SpecErrors) as exc:
         resolve_cases(load_sweep(path))
     lines = str(exc.value).splitlines()
     assert len(lines) == 6  # the grid's cases; the listed one has its own dt: 1e8 steps
-    assert lines[0] == f"{path}:3: case 0 (value=1000 rpm, damping_ratio=0.02): run: t_end / dt = 2e+11 steps, " \
-                       f"over the limit of 1e+11"
+    assert lines[0] == f"{path}:3: case 0 (value=1000 rpm, damping_ratio=0.02): run.dt: t_end / dt = 2e+12 steps, " \
+                       f"over the limit of 1e+12: raise dt"  # one limit for every run (gearnet.run_settings)
 
 
 def test_a_skip_that_leaves_less_than_a_tenth_of_the_run_is_refused(tmp_path):

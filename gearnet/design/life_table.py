@@ -6,7 +6,7 @@ the wind column and the status of every row.
 Ranges: the mean wind of a case as the wind load takes it (at most 100 m/s); a window from an
 assembly's smallest step to its longest run (1e-9 to 1e5 s); loads, ratings and counts finite and at most 1e12 (N, N m,
 cycles, revolutions: beyond any drivetrain); Woehler exponents and bearing life exponents as
-gearnet.analysis.fatigue.WOEHLER_RANGE and ISO 281 allow; load duration bins increasing, the
+gearnet.physics.rainflow.WOEHLER_RANGE and ISO 281 allow; load duration bins increasing, the
 merged bins of all cases at most MAX_LDD_BINS.
 """
 from __future__ import annotations
@@ -16,8 +16,8 @@ import math
 
 import numpy as np
 
-from ..analysis.fatigue import WOEHLER_RANGE
 from ..input.units import shown
+from ..physics.rainflow import WOEHLER_RANGE
 from ..analysis.case_loads import N_REF, WINDOW
 
 MAX_WIND = 100.0  # m/s, as the wind load's `mean`

@@ -1,1 +1,2 @@
-"""Pure physics formulas: gear geometry, Hertz rolling contact, wind and aerodynamics, frames."""
+"""Pure physics formulas: gear geometry, Hertz rolling contact, wind and aerodynamics, frames,
+rainflow counting and damage-equivalent loads, load duration distributions."""

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..version import __version__
-from ..analysis.fatigue import DEFAULT_EXPONENTS, WOEHLER_RANGE
+from ..physics.rainflow import DEFAULT_EXPONENTS, WOEHLER_RANGE
 from ..assembly.bundled import LIBRARY_DIR
 from ..assembly.parse import load_spec
 from ..errors import SpecError, SpecErrors

@@ -198,7 +198,7 @@ SUBMITTED: list = []
 
 def check_instead_of_running(client, spec, pending, *rest):
     """What `gearnet sweep` would submit: every case within the limits a run has."""
-    from gearnet.analysis.fatigue import WOEHLER_RANGE
+    from gearnet.physics.rainflow import WOEHLER_RANGE
     for c in pending:
         run = c.run
         assert 0 < run["t_end"] <= 1e5 and 1e-9 <= run["dt"] <= 0.1, run

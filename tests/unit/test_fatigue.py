@@ -1,5 +1,6 @@
-"""Fatigue of a run's loads (gearnet.analysis.fatigue): rainflow counting, damage-equivalent loads,
-load duration distributions, streamed.
+"""Fatigue of a run's loads (gearnet.analysis.fatigue; the algorithms in gearnet.physics.rainflow
+and gearnet.physics.load_duration): rainflow counting, damage-equivalent loads, load duration
+distributions, streamed.
 
 Tolerances:
 - ASTM E1049-85 worked example: exact (integer loads, integer and half counts).
@@ -25,10 +26,10 @@ import numpy as np
 import pytest
 import rainflow
 
-from gearnet.analysis.fatigue import (
-    BEARING_RADIAL, MESH_FORCE, SHAFT_TORQUE, FatigueSink, LoadDuration, StreamingRainflow, TurningPoints,
-    damage_equivalent_load,
-    damage_equivalent_loads, fatigue_of, load_channels, load_duration, rainflow_cycles, rescale_del,
+from gearnet.analysis.fatigue import BEARING_RADIAL, MESH_FORCE, SHAFT_TORQUE, FatigueSink, fatigue_of, load_channels
+from gearnet.physics.load_duration import LoadDuration, load_duration
+from gearnet.physics.rainflow import (
+    StreamingRainflow, TurningPoints, damage_equivalent_load, damage_equivalent_loads, rainflow_cycles, rescale_del,
     turning_points)
 from gearnet.output.model_info import BodyInfo, ConnectorInfo, DofInfo, ModelInfo
 from gearnet.output.results import Results

@@ -14,9 +14,9 @@ import pytest
 
 import gearnet
 from gearnet.report import (
-from gearnet.sinks import write_results
     Signals, build_report, check_low_band, check_stage_order, check_torsion_dominates,
     check_vc_presence, label_set, main_report)
+from gearnet.sinks import write_results
 
 ROOT = Path(__file__).resolve().parents[2]
 REN = ROOT / "assemblies" / "ren2015_wind_turbine.yaml"

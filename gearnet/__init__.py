@@ -1,10 +1,9 @@
 """gearnet: vibration dynamics of geared drivetrains, composed in YAML from reusable parts."""
+from .errors import SpecError, SpecErrors
+from .model import Model, load
+from .output.results import Results
+from .reader import open_results
 from .version import __version__  # noqa: F401 - gearnet.__version__
-
-from .errors import SpecError, SpecErrors  # noqa: E402
-from .model import Model, load  # noqa: E402
-from .reader import open_results  # noqa: E402
-from .output.results import Results  # noqa: E402
 
 # gearnet.open(path, channels=None): an output (.zarr, .npz) back as Results. Not in __all__, so that
 # `from gearnet import *` never shadows the builtin open.

@@ -8,18 +8,17 @@ from functools import cached_property
 import numpy as np
 
 from .analysis.modal import Modes, modal_analysis
+from .analysis.simulate import BLOCK_SAMPLES, MAX_OUTPUT_BYTES, check_steps, run_blocks
 from .analysis.static import StaticResult, solve_static, static_loads
+from .analysis.stream import Collect, RunSummary, stream_run
 from .assembly.graph import validate
 from .assembly.kinematics import nominal_speeds
-from .layout import Layout
 from .assembly.lower import CompiledModel, lower
 from .assembly.parse import Spec, load_spec
+from .layout import Layout
 from .output.model_info import ModelInfo
 from .output.results import Results
-from .analysis.simulate import BLOCK_SAMPLES, MAX_OUTPUT_BYTES, check_steps, make_results, run_blocks
-from .analysis.stream import Collect, RunSummary, stream_run
 from .output.selection import run_channels
-
 
 
 class Model:

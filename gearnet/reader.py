@@ -26,10 +26,10 @@ from pathlib import Path
 import numpy as np
 from numpy.lib import format as npy
 
-from .output import results_file as check
-from .output.channels import clean_patterns
 from .errors import GearnetError, ResultsFileError
 from .files import shown
+from .output import results_file as check
+from .output.channels import clean_patterns
 from .output.results import Results
 
 READABLE = (".zarr", ".npz")

@@ -29,8 +29,8 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from ..physics.bearing_rating import LoadFactors, equivalent_load
 from ..output.sink import Sink
+from ..physics.bearing_rating import LoadFactors, equivalent_load
 
 GROUND = "ground"
 UNITS = {"dynamic_load_rating": "N", "life_exponent": "1", "equivalent_load": "N", "mean_speed": "rpm",

@@ -42,14 +42,25 @@ import numpy as np
 
 from ..output.channels import select
 from ..output.sink import Sink
-from ..physics.load_duration import (  # noqa: F401 - re-exported
-    DEFAULT_LDD_BINS, LoadDuration, LoadDurationDistribution, load_duration)
+from ..physics.load_duration import DEFAULT_LDD_BINS, LoadDuration, LoadDurationDistribution, load_duration  # noqa: F401 - re-exported
 from ..physics.rainflow import (  # noqa: F401 - re-exported
-    DEFAULT_EXPONENTS, DEFAULT_GATE, EQUIVALENT_FREQUENCY, WOEHLER_RANGE, Cycles, StreamingRainflow,
-    TurningPoints, damage_equivalent_load, damage_equivalent_load_of_sum, damage_equivalent_loads,
-    equivalent_cycles, rainflow_cycles, rainflow_of_reversals, rescale_del, turning_points)
+    DEFAULT_EXPONENTS,
+    DEFAULT_GATE,
+    EQUIVALENT_FREQUENCY,
+    WOEHLER_RANGE,
+    Cycles,
+    StreamingRainflow,
+    TurningPoints,
+    damage_equivalent_load,
+    damage_equivalent_load_of_sum,
+    damage_equivalent_loads,
+    equivalent_cycles,
+    rainflow_cycles,
+    rainflow_of_reversals,
+    rescale_del,
+    turning_points,
+)
 from .fatigue_loads import BEARING_RADIAL, MESH_FORCE, SHAFT_TORQUE, LoadChannel, load_channels  # noqa: F401
-
 
 # --- the sink and its result -----------------------------------------------------------------
 

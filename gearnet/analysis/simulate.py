@@ -8,11 +8,11 @@ import time as wallclock
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from ..kernel.rhs import state_derivative
+from ..components.base import Connector
 from ..kernel import dopri
+from ..kernel.rhs import state_derivative
 from ..kernel.rk4 import NOT_FINITE, OK, rk4_chunk
 from ..output.declared import check_made
-from ..components.base import Connector
 from ..output.results import Results
 from ..run_settings import DEFAULT_RTOL, MAX_STEPS
 from . import power_flow

@@ -34,8 +34,16 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.signal
 
-from .peak_labels import (LabelCandidates, Peak, _finite, _positive_finite, format_hz, label_peaks,  # noqa: F401
-                          label_set, peak_label_text)  # re-exported, and the input checks
+from .peak_labels import (  # noqa: F401
+    LabelCandidates,
+    Peak,
+    _finite,
+    _positive_finite,
+    format_hz,
+    label_peaks,
+    label_set,  # re-exported, and the input checks
+    peak_label_text,
+)
 
 SPECTRUM = "amplitude_spectrum"  # what the input checks name
 MIN_SAMPLES = 8  # after the skip; fewer cannot give a spectrum with interpolable peaks

@@ -15,8 +15,8 @@ import numpy as np
 import scipy.linalg
 
 from ..components.load_laws import LAWS
-from . import power_flow
 from ..kernel.rhs import forces
+from . import power_flow
 
 RIGID_TOL = 1e-12  # of the largest eigenvalue of M^-1/2 K M^-1/2 (omega^2)
 

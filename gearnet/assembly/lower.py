@@ -14,9 +14,9 @@ from functools import cached_property
 import numpy as np
 
 from ..kernel.schema import KernelData, kernel_data
-from ..physics.frames import rot
-from ..output.declared import check_columns, declared_channels
 from ..layout import GROUND, Layout
+from ..output.declared import check_columns, declared_channels
+from ..physics.frames import rot
 from .lower_loads import LoweredLoads, lower_loads
 
 

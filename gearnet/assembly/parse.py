@@ -10,14 +10,14 @@ from pathlib import Path
 
 from ..components import registry
 from ..errors import SpecError, SpecErrors
-from ..input.suggest import did_you_mean
-from ..input.params import Param, nonnegative, quantity, read_params, within
 from ..input.overrides import apply_overrides
+from ..input.params import Param, nonnegative, quantity, read_params, within
+from ..input.suggest import did_you_mean
 from ..input.units import UnitError, shown
 from ..input.yamlio import TOP, LocatedList, LocatedMap, deep_merge, load_yaml, located_from_python
+from ..layout import GROUND
 from ..run_settings import DEFAULT_METHOD, DEFAULT_RTOL, METHODS, RANGES, resolve_run_settings
 from .bundled import LIBRARY_DIR, resolve_assembly
-from ..layout import GROUND
 from .planetary import drop_free_axial, expand_planetary
 
 TOP_KEYS = {"name", "description", "library", "options", "speed", "bodies", "stages", "connectors", "loads", "run",

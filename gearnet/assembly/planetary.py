@@ -11,10 +11,10 @@ from dataclasses import dataclass
 
 from ..components import registry
 from ..errors import SpecWarning
-from ..physics import gear_geometry as geo
 from ..input.params import Param, int_within, read_params, within
 from ..input.yamlio import LocatedMap
 from ..layout import GROUND
+from ..physics import gear_geometry as geo
 
 MAX_PLANETS = 64
 
@@ -260,7 +260,7 @@ def assembly_message(z_sun, z_ring, psi, given, fits=lambda n: True) -> str:
     step = 360.0 / total
     if given:
         intended = [math.degrees(a - psi[0]) for a in psi]
-        what = f"the planets cannot be assembled at these planet_angles"
+        what = "the planets cannot be assembled at these planet_angles"
     else:
         intended = [360.0 * k / n for k in range(n)]
         what = f"{n} planets equally spaced cannot be assembled"

@@ -19,8 +19,17 @@ import argparse
 import os
 import sys
 
-from . import campbell, info, modes, report, run, schema, wind
-from . import life, sweep  # gearnet sweep (gearnet.sweep), gearnet life (gearnet.design)
+from . import (
+    campbell,
+    info,
+    life,  # gearnet life (gearnet.design)
+    modes,
+    report,
+    run,
+    schema,
+    sweep,  # gearnet sweep (gearnet.sweep)
+    wind,
+)
 from .common import UsageError
 from .console import NORMAL, QUIET, VERBOSE, Console
 

@@ -161,6 +161,7 @@ def _parquet(result, units, path):
 
 def _json(result, units, path):
     import json
+
     from ..files import atomic_path
     with atomic_path(Path(path)) as tmp:
         Path(tmp).write_text(json.dumps(result.to_dict(), indent=1))

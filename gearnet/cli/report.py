@@ -35,8 +35,8 @@ def read_results(path):
 
 
 def run(args):
-    from ..report import build_report
     from ..output.results import ResultsMismatch
+    from ..report import build_report
     con = stages.console_of(args)
     t_end = positive(args.t_end, "time", "--t-end") if args.t_end else None
     if args.results and t_end is not None:

@@ -17,11 +17,11 @@ from __future__ import annotations
 import hashlib
 from pathlib import Path
 
-from .common import UsageError, add_set_option, positive  # --set KEY=VALUE (gearnet.input.overrides)
-from . import stages
-from .console import seconds
 from ..output.selection import run_channels
 from ..run_settings import DEFAULT_METHOD, DEFAULT_RTOL, METHODS
+from . import stages
+from .common import UsageError, add_set_option, positive  # --set KEY=VALUE (gearnet.input.overrides)
+from .console import seconds
 
 OPTIONS = {"t_end": "--t-end", "dt": "--dt", "output_dt": "--output-dt", "method": "--method", "rtol": "--rtol",
            "atol": "--atol"}

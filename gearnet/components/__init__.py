@@ -6,8 +6,8 @@ Importing this package imports every module in it, and so registers every type d
 import importlib
 import pkgutil
 
-from .base import Component, Connector, Group, Load, PostPass, SinkHint, registry, unregister
 from ..output.channel_spec import ChannelSpec
+from .base import Component, Connector, Group, Load, PostPass, SinkHint, registry, unregister
 
 for _module in pkgutil.iter_modules(__path__):
     importlib.import_module(f"{__name__}.{_module.name}")

@@ -27,10 +27,10 @@ from typing import ClassVar
 
 import numpy as np
 
-from ..layout import GROUND
 from ..errors import SpecErrors
 from ..input.params import read_params
 from ..input.yamlio import LocatedMap, located_from_python
+from ..layout import GROUND
 from ..output.channel_spec import ChannelSpec
 
 ROLES = ("body", "connector", "load")

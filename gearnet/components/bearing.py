@@ -10,11 +10,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..layout import GROUND, Layout, combine
-from ..physics.frames import rot
 from ..input.params import Param
-from .base import Connector, SinkHint
+from ..layout import GROUND, Layout, combine
 from ..output.channel_spec import support_specs
+from ..physics.frames import rot
+from .base import Connector, SinkHint
 
 BEARING_PARAMS = {
     "body": Param(kind="str", default=None),

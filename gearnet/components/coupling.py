@@ -18,8 +18,8 @@ import numpy as np
 from ..input.params import Param, within
 from ..kernel.coupling import CP_NPAR, CP_PLAY, coupling_channels_series
 from ..kernel.laws import dead_band, in_contact
-from .base import Group, PostPass, SinkHint
 from ..output.channel_spec import ChannelSpec
+from .base import Group, PostPass, SinkHint
 from .shaft import SHAFT_PARAMS, Shaft
 
 COUPLING_PARAMS = {

@@ -24,9 +24,9 @@ import numpy as np
 from ..input.params import Param, quantity, within
 from ..input.series import read_series_csv
 from ..input.units import UnitError, convert_to, shown, to_si
-from .base import Load, SinkHint
 from ..output.channel_spec import ChannelSpec
-from .load_laws import ConstantLaw, ConstantPowerLaw, SeriesLaw, SpeedSquaredLaw
+from .base import Load, SinkHint
+from .load_laws import ConstantLaw, SeriesLaw, SpeedSquaredLaw
 from .load_part import MAX_SERIES_SAMPLES, LoadPart, grid_samples, uniform
 
 __all__ = ["GeneratorTorque", "LoadPart", "MAX_SERIES_SAMPLES", "Torque", "TorqueSeries", "WindTorque", "grid_samples",

@@ -15,10 +15,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..layout import Layout, combine
 from ..input.params import Param, angle_between, nonnegative, positive, read_params, within
 from ..kernel.laws import dead_band, in_contact
 from ..kernel.mesh import TABLE_POINTS, mesh_channels_series
+from ..layout import Layout, combine
 from ..physics import gear_geometry as geo
 from ..physics.frames import rot
 from .base import ChannelSpec, Connector, Group, PostPass, SinkHint, between_ports, pack_rows

@@ -15,15 +15,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..layout import GROUND, Layout, combine
 from ..input.params import Param, angle_between, described, int_within, positive, within
 from ..input.units import UnitError, shown, to_si
 from ..kernel.rolling import RB_NINT, RB_NPAR, RB_ROWS, RB_Z, cage_angle, pack_rb_par, rolling_channels_series
+from ..layout import GROUND, Layout, combine
+from ..output.channel_spec import ChannelSpec, support_specs
 from ..physics import bearing_rating
 from ..physics import rolling_contact as rolling
 from ..physics.frames import J
 from .base import Connector, Group, PostPass, SinkHint, pack_rows
-from ..output.channel_spec import ChannelSpec, support_specs
 
 
 @described("must exceed 0.5 and be <= 1", exclusiveMinimum=0.5, maximum=1.0)

@@ -7,10 +7,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..layout import Layout
 from ..input.params import Param, nonnegative, positive
-from .base import Connector, SinkHint, between_ports
+from ..layout import Layout
 from ..output.channel_spec import ChannelSpec
+from .base import Connector, SinkHint, between_ports
 
 SHAFT_PARAMS = {
     "between": Param(kind="any", doc="[body_a, body_b], both with a theta DOF"),

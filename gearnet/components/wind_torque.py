@@ -14,10 +14,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..input.params import Param, int_within, nonnegative, positive, within
+from ..output.channel_spec import ChannelSpec
 from ..physics import wind as wind_model
 from ..physics import wind_realisation as realisation
 from ..physics.operating_curve import CurveError, OperatingCurve, high_pass
-from ..output.channel_spec import ChannelSpec
 from .load_laws import ConstantPowerLaw, SeriesLaw
 from .load_part import LoadPart, uniform
 from .loads import _TorqueLoad

@@ -13,8 +13,8 @@ import math
 from pathlib import Path
 
 from ..analysis.bearing_life import UNITS as LIFE_UNITS
-from ..files import atomic_path
 from ..analysis.case_loads import BEARING_UNITS as CASE_UNITS
+from ..files import atomic_path
 
 BEARING_UNITS = {**CASE_UNITS, "L10": LIFE_UNITS["L10"], "design_hours": "h", "life_ratio": "1"}
 

@@ -16,9 +16,9 @@ import math
 
 import numpy as np
 
+from ..analysis.case_loads import N_REF, WINDOW
 from ..input.units import shown
 from ..physics.rainflow import WOEHLER_RANGE
-from ..analysis.case_loads import N_REF, WINDOW
 
 MAX_WIND = 100.0  # m/s, as the wind load's `mean`
 MIN_WINDOW, MAX_WINDOW = 1e-9, 1e5  # s, an assembly's smallest step (run.dt) and longest run (run.t_end)

@@ -24,8 +24,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..physics.wind_climate import WindClimate, life_hours
 from ..analysis.case_loads import BEARING_FIELDS, N_REF, WINDOW
+from ..physics.wind_climate import WindClimate, life_hours
 from .life_table import MAX_LDD_BINS, LifeTableError, check_table, del_exponent, load_duration
 
 DEFAULT_N_LIFE = 1e7  # cycles the lifetime DELs refer to (a common S-N reference)

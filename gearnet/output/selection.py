@@ -24,7 +24,6 @@ from .channels import Layout
 from .results import Results
 from .sink import Sink
 
-
 LONG_RUN = 60.0  # s: a run longer than this writes LONG_RUN_CHANNELS by default
 LONG_RUN_CHANNELS = ("*", "!*.velocity")
 

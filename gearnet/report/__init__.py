@@ -40,9 +40,19 @@ Signals and conventions (all of them are printed in the report):
   sqrt(x^2 + y^2) does not depend on the frame.
 """
 from .build import Report, build_report, default_skip, main_report
-from .findings import (LOW_BAND_SHARE, UM, VC_FLOOR_BAND, VC_MIN_FLOOR_BINS, VC_RATIO, VC_SEARCH_BINS,
-                       Finding, check_low_band, check_stage_order, check_torsion_dominates,
-                       check_vc_presence)
+from .findings import (
+    LOW_BAND_SHARE,
+    UM,
+    VC_FLOOR_BAND,
+    VC_MIN_FLOOR_BINS,
+    VC_RATIO,
+    VC_SEARCH_BINS,
+    Finding,
+    check_low_band,
+    check_stage_order,
+    check_torsion_dominates,
+    check_vc_presence,
+)
 from .frequencies import INCONSISTENT, label_set
 from .peaks import MAX_PEAKS, PEAK_MIN_RELATIVE, UNRESOLVED_BINS, peak_rows
 from .signals import HIGHPASS_HZ, HIGHPASS_ORDER, LATERAL, Signals

@@ -9,8 +9,7 @@ import numpy as np
 from ..analysis.peak_labels import LabelCandidates
 from ..analysis.window import startup_skip
 from ..output.model_info import ModelInfo
-from .findings import (Finding, check_low_band, check_stage_order, check_torsion_dominates,
-                       check_vc_presence)
+from .findings import Finding, check_low_band, check_stage_order, check_torsion_dominates, check_vc_presence
 from .frequencies import _frequency_rows, _total_ratio, label_set
 from .peaks import MAX_PEAKS, UNRESOLVED_BINS, peak_rows
 from .render import render_text

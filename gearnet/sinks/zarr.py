@@ -64,12 +64,12 @@ try:
 except ImportError as exc:  # the optional extra
     raise ImportError(f"install gearnet[store] for .zarr output ({exc})") from None
 
-from ..version import __version__
 from ..errors import OutputError
 from ..files import remove_path, running, temporary_path
+from ..output.channels import TIME, Layout, long_name
 from ..output.results import Results
 from ..output.sink import Sink, check_shapes
-from ..output.channels import TIME, Layout, long_name
+from ..version import __version__
 
 FORMAT = 3
 DIMENSION = TIME

@@ -15,9 +15,9 @@ import numpy as np
 import zarr
 from zarr.storage import LocalStore
 
+from ..errors import GearnetError
 from ..output import results_file as check
 from ..output.channels import TIME, Layout, select
-from ..errors import GearnetError
 from ..output.results import Results
 
 

@@ -17,13 +17,13 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..version import __version__
-from ..physics.rainflow import DEFAULT_EXPONENTS, WOEHLER_RANGE
 from ..assembly.bundled import LIBRARY_DIR
 from ..assembly.parse import load_spec
 from ..errors import SpecError, SpecErrors
 from ..input.overrides import plain
 from ..input.yamlio import parse_yaml
+from ..physics.rainflow import DEFAULT_EXPONENTS, WOEHLER_RANGE
+from ..version import __version__
 from .spec import SweepSpec
 
 DEFAULT_CHANNELS = ("*",)

@@ -15,8 +15,8 @@ import math
 
 import numpy as np
 
-from ..output.channels import TIME, Layout, select, unmatched
 from ..input.suggest import did_you_mean
+from ..output.channels import TIME, Layout, select, unmatched
 from ..output.sink import Sink
 
 STATS = ("mean", "std", "min", "max", "rms")

@@ -28,15 +28,16 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..assembly.bundled import bundled_assemblies, resolve_assembly
+from ..assembly.parse import RUN_PARAMS
 from ..errors import SpecError, SpecErrors
 from ..input.overrides import Override, plain
-from ..assembly.parse import RUN_PARAMS
 from ..input.params import Param, nonnegative, read_params
 from ..input.suggest import did_you_mean
 from ..input.units import shown
-from ..input.yamlio import TOP as TOP_OF_FILE, LocatedList, LocatedMap, load_yaml, parse_yaml, read_input_file
-
+from ..input.yamlio import TOP as TOP_OF_FILE
+from ..input.yamlio import LocatedList, LocatedMap, load_yaml, parse_yaml, read_input_file
 from ..run_settings import METHODS
+
 TOP = ("name", "description", "base", "set", "grid", "cases", "run", "outputs", "analysis")
 RUN = {  # the ranges of an assembly's run section (gearnet.assembly.parse.RUN_PARAMS)
     "t_end": Param("time", None, check=RUN_PARAMS["t_end"].check),

@@ -62,6 +62,7 @@ def write_table(path, rows: list, varied: list, channels: list, meta: dict, inte
     numbers (kept as integers where a case does not set them)."""
     require("pandas", "pyarrow")
     import pandas as pd
+
     from .channels import STATS
     df = pd.DataFrame.from_records(rows)
     stats = [f"{ch}.{s}" for ch in channels for s in STATS]

@@ -39,10 +39,10 @@ def run_case(payload: dict) -> dict:
 
 def _simulate(p: dict, row: dict) -> None:
     """The case's run streamed into its statistics (and its store): memory one block of samples."""
-    from ..analysis.window import startup_skip
     from ..analysis.case_loads import design_load_sinks, row_columns
+    from ..analysis.window import startup_skip
     from ..output.model_info import ModelInfo
-    from ..run_settings import WARM_UP, resolve_run_settings
+    from ..run_settings import resolve_run_settings
     from .channels import WindowStats
     t = time.perf_counter()
     model = load_case_model(p)

@@ -5,8 +5,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from conftest import run_cli
+
 from gearnet.cli import main
 
 ROOT = Path(__file__).resolve().parents[2]

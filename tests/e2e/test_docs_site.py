@@ -20,8 +20,8 @@ import sys
 from html import unescape
 
 import pytest
-
 from conftest import ROOT
+
 from gearnet.cli import COMMANDS, build_parser
 
 README = ROOT / "README.md"

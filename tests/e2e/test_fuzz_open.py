@@ -22,12 +22,12 @@ from __future__ import annotations
 
 import json
 import os
-from dataclasses import replace
 import resource
 import shutil
 import signal
 import tempfile
 import zipfile
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -40,8 +40,8 @@ from hypothesis import strategies as st  # noqa: E402
 
 import gearnet  # noqa: E402
 from gearnet.errors import GearnetError, OutputError  # noqa: E402
-from gearnet.sinks import SUFFIXES, write_results  # noqa: E402
 from gearnet.output.sink import write_all  # noqa: E402
+from gearnet.sinks import SUFFIXES, write_results  # noqa: E402
 from gearnet.sinks.zarr import ZarrSink  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -141,6 +141,7 @@ def damage_npz(path: Path, op: str, draw) -> None:
 def _huge(member: bytes) -> bytes:
     """The .npy member with its shape's first length made 10**13, its data as they were."""
     import io
+
     from numpy.lib import format as npy
     f = io.BytesIO(member)
     version = npy.read_magic(f)

@@ -6,10 +6,10 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from conftest import run_cli
 
 from gearnet.errors import OutputError
 from gearnet.sinks import SUFFIXES, write_results
-from conftest import run_cli
 
 ROOT = Path(__file__).resolve().parents[2]
 MODEL = ROOT / "assemblies" / "helical_pair.yaml"
@@ -74,8 +74,9 @@ def test_wind_refuses_an_unwritable_output_in_words(tmp_path, capsys):
 
 
 def test_the_library_raises_one_line_output_errors(tmp_path):
-    from gearnet.output.results import Results
     import numpy as np
+
+    from gearnet.output.results import Results
     r = Results(time=np.arange(3.0), dof_names=["a.x"], q=np.zeros((3, 1)), v=None)
     with pytest.raises(OutputError, match=r"^.*missing/x.npz: folder .*missing does not exist$") as e:
         write_results(r, tmp_path / "missing" / "x.npz")

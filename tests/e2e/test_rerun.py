@@ -16,7 +16,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from rerun.chunk import RrdReader
 
 import gearnet

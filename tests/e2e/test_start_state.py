@@ -6,10 +6,10 @@ from __future__ import annotations
 
 import numpy as np
 import scipy.signal
+from conftest import read_yaml
 
 import gearnet
 from gearnet.assembly.bundled import ASSEMBLY_DIR, LIBRARY_DIR
-from conftest import read_yaml
 
 
 def test_steady_wind_run_does_not_ring():

@@ -10,13 +10,12 @@ import textwrap
 import numpy as np
 import pytest
 import yaml
+from conftest import LIN_PARKER_YAML, ROOT, SEED_YAML, lin_parker_turning, read_yaml, write_yaml
 
 import gearnet
 from gearnet.analysis.static import rigid_body_modes, static_forces, tangent_stiffness
 from gearnet.kernel.rhs import state_derivative
 from tests.oracle.reference import mass_vector, mesh_state, reference_acceleration
-
-from conftest import LIN_PARKER_YAML, ROOT, SEED_YAML, lin_parker_turning, read_yaml, write_yaml
 
 # Matrices stamped from symmetric pieces are symmetric up to round-off of the sums.
 SYMMETRY = 1e-12

@@ -14,8 +14,8 @@ from scipy.linalg import expm
 
 import gearnet
 from gearnet.analysis.simulate import TABLEAUS, DopriBlocks, run_rk4
-from gearnet.kernel import dopri
 from gearnet.analysis.step_check import vibration_error
+from gearnet.kernel import dopri
 from gearnet.kernel.schema import kernel_data
 
 pytestmark = pytest.mark.equivalence

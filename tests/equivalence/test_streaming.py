@@ -10,9 +10,9 @@ import tracemalloc
 
 import numpy as np
 import pytest
+from conftest import ROOT
 
 import gearnet
-from conftest import ROOT
 from gearnet.analysis.stream import Collect
 from gearnet.output.sink import Sink
 

@@ -10,12 +10,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from conftest import LIN_PARKER_YAML, read_yaml
+from test_lin_parker_and_kinematics import LP_REL, LP_ROTATIONAL, LP_TRANSLATIONAL
 
 import gearnet
 from gearnet.design.campbell import campbell, speed_grid
-
-from conftest import LIN_PARKER_YAML, read_yaml
-from test_lin_parker_and_kinematics import LP_REL, LP_ROTATIONAL, LP_TRANSLATIONAL
 
 
 @pytest.fixture(scope="module")

@@ -13,10 +13,9 @@ from decimal import Decimal
 
 import numpy as np
 import pytest
+from conftest import LIN_PARKER_YAML, ROOT, SEED_YAML, run_cli, write_yaml
 
 import gearnet
-
-from conftest import LIN_PARKER_YAML, ROOT, SEED_YAML, run_cli, write_yaml
 
 TWO_PI = 2 * math.pi
 

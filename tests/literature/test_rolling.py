@@ -21,8 +21,8 @@ import numpy as np
 import pytest
 from scipy.special import gamma
 
-from gearnet.physics import rolling_contact as rb
 from gearnet.kernel import rolling as kr
+from gearnet.physics import rolling_contact as rb
 
 deg = math.radians
 

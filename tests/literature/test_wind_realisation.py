@@ -14,8 +14,7 @@ from gearnet.assembly.parse import load_spec
 from gearnet.input.overrides import Override
 from gearnet.input.yamlio import parse_yaml
 from gearnet.physics import wind
-from gearnet.physics.wind_realisation import (REFERENCE_PERIOD, WindError, realise_wind, synthesise_kaimal,
-                                              time_average)
+from gearnet.physics.wind_realisation import REFERENCE_PERIOD, WindError, realise_wind, synthesise_kaimal, time_average
 from gearnet.sweep.case import resolve_cases
 from gearnet.sweep.spec import load_sweep
 

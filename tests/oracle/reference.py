@@ -39,9 +39,6 @@ import math
 
 import numpy as np
 
-from gearnet.physics.frames import J, cross_z, moment_z, rot
-from gearnet.physics import rolling_contact as rolling
-from gearnet.layout import GROUND
 from gearnet.components.bearing import Bearing
 from gearnet.components.coupling import TorsionalCoupling
 from gearnet.components.loads import GeneratorTorque, Torque, TorqueSeries, WindTorque
@@ -50,6 +47,10 @@ from gearnet.components.rolling_bearing import RollingBearing
 from gearnet.components.shaft import Shaft
 from gearnet.kernel.laws import dead_band, in_contact
 from gearnet.kernel.mesh import TABLE_POINTS
+from gearnet.layout import GROUND
+from gearnet.physics import rolling_contact as rolling
+from gearnet.physics.frames import J, cross_z, moment_z, rot
+
 
 class _Bodies:
     """Read body coordinates out of a state vector and put generalised forces back into f."""

@@ -22,14 +22,14 @@ import math
 import numpy as np
 import pytest
 import yaml
+from conftest import ROOT, lin_parker_turning
 
 import gearnet
-from conftest import ROOT, lin_parker_turning
 from gearnet.analysis.bearing_life import BearingLifeSink, bearing_life, unrated_bearings
 from gearnet.components.rolling_bearing import RollingBearing
 from gearnet.output.model_info import ConnectorInfo, ModelInfo
-from gearnet.physics import bearing_rating as iso
 from gearnet.output.results import Results
+from gearnet.physics import bearing_rating as iso
 
 ROTOR = ROOT / "assemblies" / "rotor_ball_bearings.yaml"
 REL = 1e-12

@@ -8,9 +8,9 @@ import math
 
 import numpy as np
 import pytest
+from conftest import spinning_planet
 
 import gearnet
-from conftest import spinning_planet
 from gearnet.design.campbell import RPM, campbell, excitation_lines, held_loads, operating_margin, speed_grid
 
 TWO_PI = 2 * math.pi

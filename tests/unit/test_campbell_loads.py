@@ -9,12 +9,12 @@ import math
 
 import numpy as np
 import pytest
+from conftest import ROOT
 
 import gearnet
-from conftest import ROOT
+from gearnet.analysis.static import mean_kernel
 from gearnet.design.campbell import RPM, RequestError, campbell
 from gearnet.design.campbell_loads import held_loads, loads_at_speed, operating_range
-from gearnet.analysis.static import mean_kernel
 from gearnet.kernel.rhs import forces
 
 ASSEMBLIES = sorted((ROOT / "assemblies").glob("*.yaml"))

@@ -13,9 +13,9 @@ import pytest
 import gearnet
 from gearnet.output.channels import Layout, channel_unit, select
 from gearnet.output.results import Results
-from gearnet.sinks import sink_for, write_results
 from gearnet.output.sink import Chunks
 from gearnet.output.table import columns
+from gearnet.sinks import sink_for, write_results
 from gearnet.sweep.channels import channel_series, window_stats
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -11,9 +11,9 @@ import math
 
 import numpy as np
 import pytest
+from conftest import spinning_planet
 
 import gearnet
-from conftest import spinning_planet
 
 TWO_PI = 2 * math.pi
 # Closed-form results compared with a dense eigen/linear solve of a handful of DOFs: the only

@@ -8,7 +8,6 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 
-from gearnet.layout import Layout
 from gearnet.components import Connector, registry
 from gearnet.components.bearing import Bearing
 from gearnet.components.bodies import Gear
@@ -16,6 +15,7 @@ from gearnet.components.load_laws import LAWS
 from gearnet.components.mesh import Mesh
 from gearnet.errors import SpecErrors
 from gearnet.kernel.schema import ARRAYS, BLOCKS, kernel_data
+from gearnet.layout import Layout
 
 
 def test_registry_lists_every_type_once():

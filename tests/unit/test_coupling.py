@@ -9,11 +9,11 @@ import numpy as np
 import pytest
 
 import gearnet
-from gearnet.layout import Layout
 from gearnet.components.bodies import Inertia
 from gearnet.components.coupling import TorsionalCoupling
 from gearnet.errors import SpecErrors
 from gearnet.kernel.rhs import forces, state_derivative
+from gearnet.layout import Layout
 from tests.oracle.reference import reference_acceleration
 
 ROUND_OFF = 1e-9  # closed forms against dense solves of two or three DOFs: round-off only

@@ -12,10 +12,10 @@ import pytest
 
 import gearnet
 from gearnet.analysis.fatigue import SHAFT_TORQUE, fatigue_of, load_channels
-from gearnet.output.channels import Layout
 from gearnet.components import ChannelSpec, Connector, SinkHint, registry, unregister
 from gearnet.components.base import between_ports
 from gearnet.input.params import Param, positive
+from gearnet.output.channels import Layout
 
 TYPE = "TestWindupSpring"
 K, JA, JB, T = 4.0e4, 0.5, 1.5, 200.0  # N m/rad, kg m^2, kg m^2, N m
@@ -135,6 +135,7 @@ def test_fatigue_counts_what_it_declares(run):
 
 def test_its_channel_is_in_the_recording(run, tmp_path):
     from rerun.chunk import RrdReader
+
     from gearnet.sinks.rrd import write_recording
     _, r = run
     path = tmp_path / "spring.rrd"

@@ -13,10 +13,10 @@ import numpy as np
 import pytest
 
 import gearnet
-from gearnet.output.model_info import ModelInfo
-from gearnet.sinks import sink_for, write_results
 from gearnet.output.channels import channel_unit
+from gearnet.output.model_info import ModelInfo
 from gearnet.output.table import ExportUnavailable, columns
+from gearnet.sinks import sink_for, write_results
 
 ROOT = Path(__file__).resolve().parents[2]
 HELICAL = ROOT / "assemblies" / "helical_pair.yaml"

@@ -27,12 +27,18 @@ import pytest
 import rainflow
 
 from gearnet.analysis.fatigue import BEARING_RADIAL, MESH_FORCE, SHAFT_TORQUE, FatigueSink, fatigue_of, load_channels
-from gearnet.physics.load_duration import LoadDuration, load_duration
-from gearnet.physics.rainflow import (
-    StreamingRainflow, TurningPoints, damage_equivalent_load, damage_equivalent_loads, rainflow_cycles, rescale_del,
-    turning_points)
 from gearnet.output.model_info import BodyInfo, ConnectorInfo, DofInfo, ModelInfo
 from gearnet.output.results import Results
+from gearnet.physics.load_duration import LoadDuration, load_duration
+from gearnet.physics.rainflow import (
+    StreamingRainflow,
+    TurningPoints,
+    damage_equivalent_load,
+    damage_equivalent_loads,
+    rainflow_cycles,
+    rescale_del,
+    turning_points,
+)
 
 pytestmark = pytest.mark.unit
 

@@ -16,14 +16,14 @@ from pathlib import Path
 import jsonschema
 import pytest
 import yaml
-
 from conftest import LIN_PARKER_YAML, ROOT, read_yaml
-from gearnet.docgen.components_doc import components_markdown
-from gearnet.docgen.json_schema import assembly_schema, library_schema, schema_text
+
 from gearnet.assembly.parse import LIBRARY_DIR, load_spec
 from gearnet.assembly.planetary import MEMBERS, STAGE_PARAMS, SUB_SPECS
 from gearnet.cli import main
 from gearnet.components import registry
+from gearnet.docgen.components_doc import components_markdown
+from gearnet.docgen.json_schema import assembly_schema, library_schema, schema_text
 
 DOCS = ROOT / "docs"
 ASSEMBLIES = LIN_PARKER_YAML.parent
@@ -287,8 +287,8 @@ def test_stage_and_sections_documented():
     stage = _section(md, "## Planetary stage")
     for key in list(STAGE_PARAMS) + list(MEMBERS) + list(SUB_SPECS):
         assert f"| `{key}` |" in stage
-    from gearnet.docgen.json_schema import SECTIONS, TOP_DOCS
     from gearnet.assembly.parse import TOP_KEYS
+    from gearnet.docgen.json_schema import SECTIONS, TOP_DOCS
     assert set(TOP_DOCS) == TOP_KEYS
     for section, params in SECTIONS.items():
         text = _section(md, f"### {section}")

@@ -19,15 +19,15 @@ from dataclasses import dataclass
 
 import numpy as np
 import pytest
+from conftest import ROOT, read_yaml
 
 import gearnet
-from conftest import ROOT, read_yaml
-from gearnet.design.campbell import RPM, campbell
-from gearnet.design.campbell_loads import held_loads
 from gearnet.components import base, registry
 from gearnet.components.base import Load, SinkHint
 from gearnet.components.load_laws import LAWS, ConstantLaw, LoadLaw, SpeedSquaredLaw
 from gearnet.components.load_part import LoadPart
+from gearnet.design.campbell import RPM, campbell
+from gearnet.design.campbell_loads import held_loads
 from gearnet.input.params import Param
 from gearnet.kernel.rhs import forces
 from gearnet.kernel.schema import BLOCKS

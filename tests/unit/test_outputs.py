@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from conftest import ROOT, write_yaml
 
 import gearnet
-from conftest import ROOT, write_yaml
 from gearnet.cli import main
 from gearnet.output.selection import LONG_RUN, LONG_RUN_CHANNELS, run_channels
 

@@ -12,11 +12,17 @@ import math
 import numpy as np
 import pytest
 
-from gearnet.analysis.peak_labels import (LabelCandidates, Peak, format_hz, hz_decimals, label_peaks,
-                                          peak_label_text)
-from gearnet.analysis.spectrum import (amplitude_db, analysed_spectrum, band_limit_hz, find_peaks,
-                                       peak_table_markdown, spectrum_peaks, welch_amplitude_spectrum,
-                                       welch_segment)
+from gearnet.analysis.peak_labels import LabelCandidates, Peak, format_hz, hz_decimals, label_peaks, peak_label_text
+from gearnet.analysis.spectrum import (
+    amplitude_db,
+    analysed_spectrum,
+    band_limit_hz,
+    find_peaks,
+    peak_table_markdown,
+    spectrum_peaks,
+    welch_amplitude_spectrum,
+    welch_segment,
+)
 from gearnet.analysis.vibration import split_motion
 from gearnet.output.model_info import ConnectorInfo, ModelInfo
 

@@ -10,8 +10,16 @@ import pytest
 
 import gearnet
 from gearnet.errors import SpecError, SpecErrors
-from gearnet.run_settings import (DEFAULT_METHOD, DEFAULT_RTOL, DEFAULTS, MAX_STEPS, METHODS, RANGES,
-                                  RunSettingsError, resolve_run_settings)
+from gearnet.run_settings import (
+    DEFAULT_METHOD,
+    DEFAULT_RTOL,
+    DEFAULTS,
+    MAX_STEPS,
+    METHODS,
+    RANGES,
+    RunSettingsError,
+    resolve_run_settings,
+)
 
 ROOT = Path(__file__).resolve().parents[2]
 HELICAL = ROOT / "assemblies" / "helical_pair.yaml"

@@ -13,8 +13,8 @@ import pytest
 import gearnet
 from gearnet.output.model_info import ModelInfo
 from gearnet.output.results import Results
-from gearnet.sinks import SUFFIXES, sink_for, write_results
 from gearnet.output.sink import Chunks
+from gearnet.sinks import SUFFIXES, sink_for, write_results
 from gearnet.sinks.npz import NpzSink, npz_arrays
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -254,6 +254,7 @@ def test_npz_sink_abort_and_a_dead_writers_folder(three_stage, tmp_path):
 
 def test_rrd_sink_in_chunks(helical, tmp_path):
     from rerun.chunk import RrdReader
+
     from gearnet.analysis.vibration import split_motion
     from gearnet.sinks.rrd import unit_factor
     m, r = helical
@@ -310,6 +311,7 @@ def test_recording_needs_the_model_info(helical, tmp_path):
 
 def test_recording_skips_the_window_the_report_uses(tmp_path):
     from rerun.chunk import RrdReader
+
     from gearnet.analysis.window import startup_skip
     from gearnet.sinks.rrd import write_recording
     path = tmp_path / "skip.yaml"

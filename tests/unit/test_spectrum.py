@@ -13,8 +13,7 @@ Tolerances and their source:
 import numpy as np
 import pytest
 
-from gearnet.analysis.spectrum import (
-    Peak, amplitude_spectrum, find_peaks, label_peaks, peak_table_markdown)
+from gearnet.analysis.spectrum import Peak, amplitude_spectrum, find_peaks, label_peaks, peak_table_markdown
 
 FS = 10_000.0
 DT = 1.0 / FS

@@ -6,11 +6,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import yaml
+from conftest import LIN_PARKER_YAML, ROOT, read_yaml
 
 import gearnet
 from gearnet.errors import SpecErrors
-
-from conftest import LIN_PARKER_YAML, ROOT, read_yaml
 
 
 def lin_parker_default_dofs() -> dict:

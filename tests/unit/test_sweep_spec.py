@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 from gearnet.errors import SpecErrors
-from gearnet.sweep.case import resolve_cases, value_columns
 from gearnet.output.channels import select
+from gearnet.sweep.case import resolve_cases, value_columns
 from gearnet.sweep.channels import RunningStats
 from gearnet.sweep.spec import load_sweep
 from gearnet.sweep.task import run_case

@@ -3,8 +3,7 @@ import textwrap
 import pytest
 
 from gearnet.errors import SpecError, SpecErrors
-from gearnet.input.yamlio import (LocatedList, LocatedMap, deep_merge, load_yaml,
-                            located_from_python, parse_yaml)
+from gearnet.input.yamlio import LocatedList, LocatedMap, deep_merge, load_yaml, located_from_python, parse_yaml
 
 MODEL = """\
 # gearbox

@@ -17,9 +17,9 @@ zarr = pytest.importorskip("zarr")
 xr = pytest.importorskip("xarray")
 
 import gearnet  # noqa: E402
+from gearnet.output.channels import Layout, channel_unit  # noqa: E402
 from gearnet.output.results import Results  # noqa: E402
 from gearnet.sinks import sink_for, write_results  # noqa: E402
-from gearnet.output.channels import Layout, channel_unit  # noqa: E402
 from gearnet.sinks.zarr import ZarrSink  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -39,14 +39,14 @@ from pathlib import Path
 
 import rerun as rr
 
+from ...analysis.case_loads import design_load_sinks
 from ...analysis.vibration import VIBRATION_CUTOFF_HZ
 from ...analysis.window import startup_skip
-from ...analysis.case_loads import design_load_sinks
 from ...output.sink import Chunks, Sink, write_all
 from . import long_run
 from .blueprint import blueprint
-from .design_loads import log_design_loads, run_tables
 from .context import Context
+from .design_loads import log_design_loads, run_tables
 from .dofs import dof_sections, log_dofs
 from .graph import log_graph
 from .orbits import log_orbits

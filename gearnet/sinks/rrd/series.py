@@ -31,8 +31,7 @@ import rerun as rr
 from ...analysis.envelope import BinEnvelope
 from ...output.model_info import BEARING_GROUP
 from .context import body_columns, place
-from .style import (DOF_COLORS, PALETTE, UNIT_FACTORS, channel_color, channel_unit, entity, ns_times, shade,
-                    time_index)
+from .style import DOF_COLORS, PALETTE, UNIT_FACTORS, channel_color, channel_unit, entity, ns_times, shade, time_index
 
 SEND_BINS = 4096  # envelope bins held per entity before they are sent (bounded memory, few large chunks)
 ENVELOPE = ("min", "mean", "max")

@@ -14,9 +14,16 @@ import pytest
 
 import gearnet
 from gearnet.report import (
+    Signals,
+    build_report,
+    check_low_band,
+    check_stage_order,
+    check_torsion_dominates,
+    check_vc_presence,
+    label_set,
+    main_report,
+)
 from gearnet.sinks import write_results
-    Signals, build_report, check_low_band, check_stage_order, check_torsion_dominates,
-    check_vc_presence, label_set, main_report)
 
 ROOT = Path(__file__).resolve().parents[2]
 REN = ROOT / "assemblies" / "ren2015_wind_turbine.yaml"
@@ -124,6 +131,7 @@ def test_report_and_recording_read_the_same_peaks(ren, tmp_path):
     """issue 8, requirement 3: one window, one spectrum, one labelling for `gearnet report` and the
     recording: a channel's peaks read the same frequencies (and labels) in both."""
     from rerun.chunk import RrdReader
+
     from gearnet.analysis.peak_labels import format_hz
     from gearnet.sinks.rrd import write_recording
     model, results = ren

@@ -116,7 +116,7 @@ def main(argv=None):
             if k >= len(settings):
                 continue
             m = models[model]
-            wall, (times, Y, stats) = timed(lambda: runner(m, settings[k]), args.repeats)
+            wall, (times, Y, stats) = timed(lambda runner=runner, m=m, s=settings[k]: runner(m, s), args.repeats)
             e = error(m.compiled, times, Y, refs[model])
             rows[label].append((settings[k], e, wall, stats))
     print(f"\n{T:g} s of {models['smoothed'].name}, output every {out:g} s; wall: best of {args.repeats}")

@@ -47,8 +47,8 @@ def main(argv=None):
     rows.append(("  + post-pass channels (simulate())", args.t_end,
                  best_of(lambda: model.simulate(args.t_end, dt=dt, method="rk4", output_dt=output_dt), args.repeats)))
     for method in ("DOP853", "Radau"):
-        wall = best_of(lambda: model.simulate(args.ivp_t_end, output_dt=output_dt, method=method, rtol=1e-6,
-                                              atol=1e-9), 1)
+        wall = best_of(lambda method=method: model.simulate(args.ivp_t_end, output_dt=output_dt, method=method,
+                                                            rtol=1e-6, atol=1e-9), 1)
         rows.append((f"solve_ivp {method} (rtol 1e-6)", args.ivp_t_end, wall))
     print(f"{model.name}: {model.n_dofs} DOF, {len(model.compiled.meshes.names)} meshes, "
           f"{len(model.compiled.rolling)} rolling bearings ({int((model.compiled.kernel.rb_int[:, 0] * model.compiled.kernel.rb_int[:, 1]).sum())} elements)")

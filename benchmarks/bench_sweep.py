@@ -95,7 +95,6 @@ def one(sweep_file, workers, out_dir, tag):
 
     from gearnet.sweep.run import run_sweep
     t0 = time.perf_counter()
-    cpu0 = _cpu()
     with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0",
                       silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
         client.run(warm)

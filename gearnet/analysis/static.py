@@ -158,7 +158,7 @@ def _solve_static(cm, max_iter, tol) -> StaticResult:
     r = residual(q)
     r0 = max(np.linalg.norm(f_ext), 1e-30)
     it = 0
-    for it in range(1, max_iter + 1):
+    for it in range(1, max_iter + 1):  # noqa: B007 - the count is returned (iterations=it)
         A = tangent_stiffness(cm, q) + _open_floor(cm, floor, q) + shift * Mphi @ Mphi.T / scale
         dq = scipy.linalg.solve(A, r)
         if has_rigid:

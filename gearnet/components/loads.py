@@ -29,8 +29,9 @@ from .base import Load, SinkHint
 from .load_laws import ConstantLaw, SeriesLaw, SpeedSquaredLaw
 from .load_part import MAX_SERIES_SAMPLES, LoadPart, grid_samples, uniform
 
-__all__ = ["GeneratorTorque", "LoadPart", "MAX_SERIES_SAMPLES", "Torque", "TorqueSeries", "WindTorque", "grid_samples",
-           "uniform"]
+__all__ = ["GeneratorTorque", "LoadPart", "MAX_SERIES_SAMPLES", "Torque", "TorqueSeries",
+           "WindTorque",  # noqa: F822 - from the module __getattr__ below (gearnet.components.wind_torque)
+           "grid_samples", "uniform"]
 
 
 def _value_or_balance(spec, key, raw, convert, errors, words=("balance",)):

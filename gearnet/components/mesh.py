@@ -357,8 +357,8 @@ class Mesh(Connector):
         _, kt = cls.mean_forces(cm, group, q)
         return group.rows.T @ (kt[:, None] * group.rows)
 
-    @classmethod
-    def damping(cls, cm, group):
+    @classmethod  # the field's default is this method, not None (same name): Mesh.from_spec always passes damping
+    def damping(cls, cm, group):  # noqa: F811 - the Connector contract's name (base.Connector.damping)
         return group.rows.T @ (cm.kernel.mesh_c[:, None] * group.rows)
 
     @classmethod

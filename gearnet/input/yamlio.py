@@ -242,7 +242,7 @@ def _path_before_error(text) -> str:
     except yaml.YAMLError:
         pass
     parts = []
-    for kind, key, expecting in stack:
+    for kind, key, _expecting in stack:
         if kind == "map" and key is not None:  # inside its value, or just after it
             parts.append(f".{key}")
         elif kind == "seq":

@@ -136,7 +136,7 @@ def contact_force_cs(x, y, z, c, s, rb_par, rb_int, b):
     if a0 == 0.0 and z == 0.0:
         # Radial bearing without axial offset: S = A + r exactly, delta = r - c_r, a'_j = 0.
         inv_n = 1.0 / 9.0 if n == 10.0 / 9.0 else n - 1.0
-        for j in range(Z):
+        for _j in range(Z):
             d = x * c + y * s - cl
             if d > 0.0:
                 if is15:
@@ -155,7 +155,7 @@ def contact_force_cs(x, y, z, c, s, rb_par, rb_int, b):
     two_rows = rb_int[b, RB_ROWS] == 2
     wb = -Asa + z                         # the second row of a pair, at -alpha0
     pzb = -2.0 * Asa * z + z * z
-    for j in range(Z):
+    for _j in range(Z):
         r = x * c + y * s
         gx, gz, k = _element(r, Aca, wa, pz, q0, B, Kc, n, is15)
         if two_rows:

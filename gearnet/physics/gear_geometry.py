@@ -319,14 +319,14 @@ def stiffness_table(kind, n_points=2048, eps_alpha=None, double_to_single=2.0, e
         if fourier is None:
             raise ValueError("stiffness_table('fourier') needs fourier=[(a_1, b_1), ...]")
         table = np.ones(n_points)
-        for l, ab in enumerate(fourier, start=1):
+        for h, ab in enumerate(fourier, start=1):
             a_l, b_l = ab
-            if l >= n_points / 2:
+            if h >= n_points / 2:
                 raise ValueError(
-                    f"Fourier harmonic {l} is at or above the Nyquist order {n_points / 2} "
+                    f"Fourier harmonic {h} is at or above the Nyquist order {n_points / 2} "
                     f"of an n_points = {n_points} table; increase n_points"
                 )
-            table += a_l * np.cos(2.0 * math.pi * l * tau) + b_l * np.sin(2.0 * math.pi * l * tau)
+            table += a_l * np.cos(2.0 * math.pi * h * tau) + b_l * np.sin(2.0 * math.pi * h * tau)
         if table.min() <= 0.0:
             raise ValueError(
                 f"Fourier stiffness table has minimum {table.min():.4g} <= 0: "

@@ -86,7 +86,7 @@ def _active(bp: dict, key: str):
 
 
 def _root(bp: dict) -> str | None:
-    for key, entry in bp.items():
+    for _key, entry in bp.items():
         root = entry.get("ViewportBlueprint", {}).get("root_container")
         if root:
             return "/container/" + str(root).replace("container/", "")

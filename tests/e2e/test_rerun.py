@@ -301,7 +301,7 @@ def blueprint_views(reader):
         path = rb.schema.metadata[b"rerun:entity_path"].decode()
         cols = rb.schema.names
         if path.startswith("/view/") and "ViewBlueprint:class_identifier" in cols:
-            get = lambda c: rb.column(c).to_pylist()[-1][0] if c in cols else None  # noqa: E731
+            get = lambda c, rb=rb, cols=cols: rb.column(c).to_pylist()[-1][0] if c in cols else None  # noqa: E731
             views[path.removeprefix("/view/").replace("-", "")] = (
                 get("ViewBlueprint:class_identifier"), get("ViewBlueprint:display_name"),
                 get("ViewBlueprint:space_origin"))
@@ -316,7 +316,7 @@ def test_blueprint_layout(run, reader):
     for tab in ("Overview", "Time series", "Meshes & bearings", "Spectra", "Orbits"):
         assert tab in containers
     by_origin = {}
-    for cls, name, origin in views.values():
+    for cls, _name, origin in views.values():
         by_origin.setdefault(origin.lstrip("/"), set()).add(cls)
     assert "2D" in by_origin["schematic"] and "Graph" in by_origin["graph"]
     for body in {name.rsplit(".", 1)[0] for name in r.dof_names}:
@@ -361,7 +361,7 @@ def test_real_viewer_shows_every_view(reader, recording, monkeypatch):
     views, _ = blueprint_views(reader)
     got = {check._uuid(vid): v for vid, v in rep.views.items()}
     assert set(got) == set(views), "the viewer's views differ from the file's blueprint"
-    for key, (cls, name, origin) in views.items():
+    for key, (cls, name, _origin) in views.items():
         assert got[key][0] == cls and got[key][1] == name
     assert len(rep.shown) == len(rep.views), "some views were never on screen"
     assert not rep.reports, rep.reports

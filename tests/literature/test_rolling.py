@@ -180,16 +180,16 @@ def test_hertz_sphere_limits():
 
 
 def test_palmgren_roller_constant():
-    # Harris: Q = 8.06e4 l^(8/9) delta^(10/9), N and mm. l = 10 mm, delta = 10 um:
+    # Harris: Q = 8.06e4 l^(8/9) delta^(10/9), N and mm. l = length = 10 mm, delta = 10 um:
     #   8.06e4 * 10^(8/9) * 0.01^(10/9) = 8.06e4 * 7.742637 * 5.994843e-3 = 3741.1 N
-    l, d = 10e-3, 10e-6
+    length, d = 10e-3, 10e-6
     Q_mm = 8.06e4 * 10.0 ** (8 / 9) * (d * 1e3) ** (10 / 9)
     assert Q_mm == pytest.approx(3741.1, rel=1e-4)
-    assert rb.hertz_constant_line(l) * d ** (10 / 9) == pytest.approx(Q_mm, rel=1e-12)
+    assert rb.hertz_constant_line(length) * d ** (10 / 9) == pytest.approx(Q_mm, rel=1e-12)
     # both raceways in series, equal length: / 2^(10/9) = / 2.160119
-    assert rb.hertz_constant_roller(l) == pytest.approx(rb.hertz_constant_line(l) / 2 ** (10 / 9), rel=1e-12)
+    assert rb.hertz_constant_roller(length) == pytest.approx(rb.hertz_constant_line(length) / 2 ** (10 / 9), rel=1e-12)
     # E scaling is exactly 1 at Harris's steel
-    assert rb.hertz_constant_line(l, E=2.075e11, nu=0.3) == pytest.approx(rb.hertz_constant_line(l), rel=1e-14)
+    assert rb.hertz_constant_line(length, E=2.075e11, nu=0.3) == pytest.approx(rb.hertz_constant_line(length), rel=1e-14)
 
 
 # ----------------------------------------------------------------------------- kinematics
@@ -354,7 +354,7 @@ def test_kernel_contact_force_equals_reference_on_random_states():
     (the two evaluate delta the same way, the kernel with a rotation recurrence for the angles)."""
     rng = np.random.default_rng(20150101)
     n_loaded_total = 0
-    for trial in range(200):
+    for _trial in range(200):
         roller = rng.random() < 0.3
         Z = int(rng.choice((9, 12, 16, 20)))
         a0 = 0.0 if (roller or rng.random() < 0.4) else rng.uniform(-0.7, 0.7)

@@ -92,7 +92,8 @@ def test_torque_sensitivity_is_three_torques_per_wind():
     # difference of 1/2 rho pi R^2 cp V^3 / Omega at 6 m/s agrees to 1e-6 relative.
     c = curve()
     op = c.operating_point(6.0)
-    f = lambda v: 0.5 * 1.225 * math.pi * 1600 * 0.47 * v ** 3 / op.rotor_speed
+    def f(v):
+        return 0.5 * 1.225 * math.pi * 1600 * 0.47 * v ** 3 / op.rotor_speed
     assert op.torque_per_wind == pytest.approx((f(6.001) - f(5.999)) / 0.002, rel=1e-6)
     np.testing.assert_allclose(c.wind_torque([5.0, 6.0, 7.0], 6.0), op.torque + op.torque_per_wind * np.array([-1, 0, 1]),
                                rtol=1e-15)

@@ -280,7 +280,7 @@ def test_channel_names_must_be_unique(run):
     clash = run.samples(0, 5)
     clash.channels = {**clash.channels, "mesh12.force": clash.time}
     with pytest.raises(ValueError, match="'mesh12.force'"):
-        Layout.of(clash).channels
+        _ = Layout.of(clash).channels
 
 
 def test_layout_json_round_trip(run):

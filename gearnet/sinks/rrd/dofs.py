@@ -78,7 +78,7 @@ def dof_sections(ctx, meshes) -> dict:
              for body, cols in ctx.body_dofs.items() for kind, dofs in KINDS.items()}
     planets = {b.name: b.kind == "Planet" for b in ctx.info.bodies}
     reps, seen = [], []
-    for group, items in meshes.items():
+    for _group, items in meshes.items():
         for name, force, _ in items:
             f = ctx.info.characteristic_frequencies.get(f"{name}.mesh")
             if f is None or not any(abs(f - g) <= 1e-6 * max(abs(f), abs(g)) for g in seen):

@@ -3,10 +3,10 @@ smoothed rectangular mesh wave) and the compiled error-controlled loop with its 
 Dormand-Prince 5(4) (dopri5) and Tsitouras 5(4) (tsit5), their steps ending on the switches of
 the true rectangular wave (sharp), or on the smoothed wave, each at the settings that reach a
 worst relative RMS error of 1 %, 0.1 % and 0.01 % against a reference run of its own model
-(dopri5 at rtol 1e-10; RK4 at 1.25e-6 s is checked against it). RHS: right-hand-side evaluations. The error is the worst over
-the DOFs' vibrations and the mesh forces (gearnet.analysis.step_check.vibration_error). Wall times
-are measured in the same process, the methods interleaved, best of --repeats. Prints, asserts
-nothing.
+(dopri5 at rtol 1e-10; RK4 at 1.25e-6 s is checked against it). RHS: right-hand-side evaluations.
+The error is the worst over the DOFs' vibrations and the mesh forces
+(gearnet.analysis.step_check.vibration_error). Wall times are measured in the same process, the
+methods interleaved, best of --repeats. Prints, asserts nothing.
 
     python benchmarks/bench_accuracy.py [--t-end 0.2] [--long 20] [--only-long rk4=1.25e-5,tsit5=1e-4]
 
@@ -196,7 +196,8 @@ def long_run(models, runs, T, out, ref_rtol):
               f"{rhs_evaluations(st)} RHS; {status}")
     f_mesh = float(np.max(models["smoothed"].compiled.kernel.mesh_freq))
     print(f"\n{T:g} s runs at the 0.1 % settings against the reference of their model: per mesh "
-          f"(the model's {models['smoothed'].compiled.kernel.mesh_k.shape[0]} meshes in order), the relative difference of the mesh force's RMS, of its RMS about the mean, "
+          f"(the model's {models['smoothed'].compiled.kernel.mesh_k.shape[0]} meshes in order), "
+          f"the relative difference of the mesh force's RMS, of its RMS about the mean, "
           f"the relative L2 difference of the amplitude spectra over 0-{3 * f_mesh:.0f} Hz (3 x the highest mesh "
           f"frequency), the worst of the 5 main peaks' amplitudes, and the relative L2 difference of the Welch "
           f"amplitude spectral densities (1 s segments) over the same band")

@@ -17,7 +17,8 @@ import gearnet
 from gearnet.kernel.rk4 import rhs_loop, rk4_chunk
 
 ROOT = Path(__file__).resolve().parents[1]
-MODELS = ["assemblies/lin_parker_1999.yaml", "assemblies/three_stage_linear.yaml", "assemblies/ren2015_wind_turbine.yaml"]
+MODELS = ["assemblies/lin_parker_1999.yaml", "assemblies/three_stage_linear.yaml",
+          "assemblies/ren2015_wind_turbine.yaml"]
 
 
 def best_of(fn, repeats=5):
@@ -41,7 +42,8 @@ def bench(path, n_calls=200_000):
     rhs_loop(d, y, 0.0, 10, dy)  # compile / load from cache
     rk4_chunk(d, y.copy(), 0.0, 1e-6, 10, 10**9, 0, out, 0, limit, work)
     t_rhs = best_of(lambda: rhs_loop(d, y, 0.123, n_calls, dy)) / n_calls
-    t_step = best_of(lambda: rk4_chunk(d, y.copy(), 0.0, 1e-6, n_calls // 4, 10**9, 0, out, 0, limit, work)) / (n_calls // 4)
+    t_step = best_of(lambda: rk4_chunk(d, y.copy(), 0.0, 1e-6, n_calls // 4, 10**9, 0, out, 0, limit,
+                                       work)) / (n_calls // 4)
     return model, t_rhs, t_step
 
 

@@ -51,7 +51,8 @@ def main(argv=None):
                                                             rtol=1e-6, atol=1e-9), 1)
         rows.append((f"solve_ivp {method} (rtol 1e-6)", args.ivp_t_end, wall))
     print(f"{model.name}: {model.n_dofs} DOF, {len(model.compiled.meshes.names)} meshes, "
-          f"{len(model.compiled.rolling)} rolling bearings ({int((model.compiled.kernel.rb_int[:, 0] * model.compiled.kernel.rb_int[:, 1]).sum())} elements)")
+          f"{len(model.compiled.rolling)} rolling bearings "
+          f"({int((model.compiled.kernel.rb_int[:, 0] * model.compiled.kernel.rb_int[:, 1]).sum())} elements)")
     print(f"{'integrator':44s} {'simulated (s)':>13s} {'wall (s)':>9s} {'real-time factor':>17s}")
     for name, sim, wall in rows:
         print(f"{name:44s} {sim:13.3f} {wall:9.2f} {sim / wall:17.3f}")

@@ -141,7 +141,8 @@ def _layout(path, z, info):
     if ("mesh_force" in z.files) != ("mesh_dte" in z.files):
         raise check.bad(path, "mesh_force and mesh_dte: one without the other")
     layout = Layout(dof_names, dof_units(dof_names, info),
-                    mesh_names=tuple(check.names(path, "mesh_names", z["mesh_names"])) if "mesh_names" in z.files else (),
+                    mesh_names=(tuple(check.names(path, "mesh_names", z["mesh_names"]))
+                                if "mesh_names" in z.files else ()),
                     mesh_arrays="mesh_force" in z.files, support_dofs=supports,
                     channel_names=tuple(k.split("/", 1)[1] for k in z.files if k.startswith("channel/")),
                     velocities="v" in z.files, units=declared_units(info))

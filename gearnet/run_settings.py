@@ -86,7 +86,8 @@ class RunSettings:
     method: str
     rtol: float | None  # None with rk4
     atol: float | None  # None: the method's default
-    sources: dict = field(default_factory=dict)  # key -> where its value came from ("--dt", "a.yaml:3: run.dt", "default")
+    # key -> where its value came from ("--dt", "a.yaml:3: run.dt", "default")
+    sources: dict = field(default_factory=dict)
     notes: tuple = ()  # settings given but not used (a file's dt when an option chose an adaptive method)
 
     @property

@@ -44,7 +44,8 @@ class Peak:
     amplitude: float
     label: str | None = None
     combination: list | None = None  # [(n, name), (m, name)], signed integer orders, label order
-    kind: str | None = None  # "mode", "harmonic", "sideband", "combination", "unexplained", "unresolved"; None: not labelled
+    # "mode", "harmonic", "sideband", "combination", "unexplained", "unresolved"; None: not labelled
+    kind: str | None = None
     error_hz: float | None = None  # candidate frequency - peak frequency
     tolerance_hz: float | None = None  # the tolerance it was labelled with
     alternatives: tuple = ()  # labels of other candidates as simple and within the tolerance
@@ -163,7 +164,8 @@ class LabelCandidates:
             if higher and all(n.endswith(".mesh") for n in self.harmonic_orders):
                 text += f" (mesh frequencies n <= {', '.join(map(str, higher))})"
             elif higher:
-                text += " (" + ", ".join(f"{n} n <= {k}" for n, k in self.harmonic_orders.items() if n in self.names) + ")"
+                text += " (" + ", ".join(f"{n} n <= {k}" for n, k in self.harmonic_orders.items()
+                                         if n in self.names) + ")"
             out.append(text)
         if self.max_terms >= 2 and self.names:
             if self.sidebands is None:

@@ -107,10 +107,11 @@ def absolute_tolerances(cm, rtol, atol=None) -> np.ndarray:
 
 class DopriBlocks:
     """The compiled error-controlled loop (gearnet.kernel.dopri; the pair: `method`, "dopri5" for
-    Dormand-Prince 5(4), "tsit5" for Tsitouras 5(4), or a `tableau`) from t0 to the last output time, as RK4Blocks: (times, Y) blocks of output samples every output_dt (the
-    continuous extension of the steps that hold them), the first row the start state; `status`
-    after the last block; `stats` (steps, rejected steps, smallest and largest step, steps ended on
-    a stiffness-wave breakpoint). rtol relative, atol absolute (absolute_tolerances)."""
+    Dormand-Prince 5(4), "tsit5" for Tsitouras 5(4), or a `tableau`) from t0 to the last output
+    time, as RK4Blocks: (times, Y) blocks of output samples every output_dt (the continuous
+    extension of the steps that hold them), the first row the start state; `status` after the last
+    block; `stats` (steps, rejected steps, smallest and largest step, steps ended on a stiffness-wave
+    breakpoint). rtol relative, atol absolute (absolute_tolerances)."""
 
     def __init__(self, cm, y0, t_end, output_dt, rtol=DEFAULT_RTOL, atol=None, t0=0.0, progress=None,
                  block_samples=BLOCK_SAMPLES, h_max=None, h0=None, tableau=None, method="dopri5"):

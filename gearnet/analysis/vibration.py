@@ -5,10 +5,10 @@
 mean motion: the motion below VIBRATION_CUTOFF_HZ (5 Hz, the report's high-pass too): the linear
 trend of the whole record plus a zero-phase 4th-order Butterworth low-pass (scipy sosfiltfilt) of
 what is left, padded at both ends by point reflection over three cut-off periods, so that a
-record ending on a drift (a free drivetrain's wander) does not bend at its ends. For a planet in the carrier frame that is its static deflection
-and the carrier's rigid wander under the wind (y near -3000 um); for a turning body the
-drivetrain's torsional swing. vibration: the rest, x - mean (mesh, bearing and shaft orders,
-modes above the cut-off), which the recording's default views show.
+record ending on a drift (a free drivetrain's wander) does not bend at its ends. For a planet in the
+carrier frame that is its static deflection and the carrier's rigid wander under the wind (y near
+-3000 um); for a turning body the drivetrain's torsional swing. vibration: the rest, x - mean (mesh,
+bearing and shaft orders, modes above the cut-off), which the recording's default views show.
 
 A record too short for the filter (or sampled too coarsely for the cut-off) keeps only its mean
 as the mean motion.

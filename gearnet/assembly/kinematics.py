@@ -42,7 +42,8 @@ def nominal_speeds(spec) -> dict:
     where = spec.where["<speed>"]
     if np.linalg.norm(A @ omega - b) > 1e-9 * max(1.0, abs(value)):
         raise SpecErrors([where.error("value", "the gear train locks: its speed constraints are inconsistent "
-                                               "(a loop of meshes and shafts with different ratios, or two fixed members)")])
+                                               "(a loop of meshes and shafts with different ratios, "
+                                               "or two fixed members)")])
     null = scipy.linalg.null_space(A)
     if null.size:
         meshed = {p for c in spec.connectors.values() if c.speed_constraint(spec.bodies) for p in c.ports}

@@ -132,7 +132,8 @@ def load_spec(source, file: str | None = None, errors: list | None = None, overr
         file = file or "<dict>"
         doc = located_from_python(source, file)
     if not isinstance(doc, LocatedMap):
-        raise SpecErrors([SpecError("expected a mapping at the top of the file", file, getattr(doc, "line", 1) or 1, TOP)])
+        raise SpecErrors([SpecError("expected a mapping at the top of the file", file,
+                                    getattr(doc, "line", 1) or 1, TOP)])
     errors = errors if collect else []
     if overrides:
         doc = apply_overrides(doc, overrides, errors, TOP_KEYS)

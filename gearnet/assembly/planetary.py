@@ -182,7 +182,8 @@ def _planet_angles(raw, p, n, errors):
     for k, a in enumerate(psi):
         if abs(a) > 2 * math.pi * (1 + 1e-12):
             errors.append(raw.error("planet_angles", f"planet {k + 1} at {math.degrees(a):.6g} deg is outside "
-                                                     "-360..360 deg (a bare number is radians: write e.g. \"[0, 120, 240] deg\")"))
+                                                     "-360..360 deg (a bare number is radians: "
+                                                     "write e.g. \"[0, 120, 240] deg\")"))
             return None
     for i in range(n):
         for j in range(i):
@@ -208,7 +209,8 @@ def _place(raw, subs, sun, ring, carrier, planets, psi, errors, warnings) -> boo
         ring_distance = ring.pitch_radius - planet.pitch_radius
         if abs(ring_distance - (sun.pitch_radius + planet.pitch_radius)) > 1e-6 * radius:
             errors.append(raw.error_here(
-                f"sun-planet and ring-planet centre distances differ ({1e3 * (sun.pitch_radius + planet.pitch_radius):.3f}"
+                f"sun-planet and ring-planet centre distances differ "
+                f"({1e3 * (sun.pitch_radius + planet.pitch_radius):.3f}"
                 f" vs {1e3 * ring_distance:.3f} mm): teeth must satisfy z_ring = z_sun + 2 z_planet"))
             return False
         if not geo.planet_assembly_ok(sun.teeth, ring.teeth, [a - psi[0] for a in psi]):

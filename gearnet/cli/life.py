@@ -131,7 +131,8 @@ def render(result, units) -> str:
                          f"{b['L10h']:10.4g} {b['life_ratio']:9.3g}")
     for shaft, ldd in result.load_duration.items():
         hours = sum(ldd["hours"])
-        lines += ["", f"load duration of {shaft}: {len(ldd['hours'])} bins of {ldd['edges'][1] - ldd['edges'][0]:g} N m, "
+        lines += ["", f"load duration of {shaft}: {len(ldd['hours'])} bins of "
+                      f"{ldd['edges'][1] - ldd['edges'][0]:g} N m, "
                       f"{hours:.0f} h, {sum(ldd['revolutions']):.4g} revolutions"]
     lines += [""] + [f"note: {n}" for n in result.notes]
     return "\n".join(lines)

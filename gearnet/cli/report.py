@@ -17,7 +17,8 @@ def add_parser(sub, common):
     add_set_option(s)
     s.add_argument("--results", default=None, metavar="NPZ",
                    help="use saved results (.npz of this model) instead of simulating")
-    s.add_argument("--t-end", default=None, metavar="T", help="simulated time (default: the assembly's run.t_end, else 1 s)")
+    s.add_argument("--t-end", default=None, metavar="T",
+                   help="simulated time (default: the assembly's run.t_end, else 1 s)")
     s.set_defaults(func=run)
 
 

@@ -49,7 +49,8 @@ def add_parser(sub, common):
                         f"{DEFAULT_RTOL:g}; scipy's 1e-8)")
     s.add_argument("--atol", default=None, metavar="A",
                    help="dopri5/tsit5 absolute tolerance on displacements (m) and rotations (rad), velocities scaled "
-                        "by 2 pi times the highest mesh frequency, 1e-20 to 1e-7 m (default: run.atol, else rtol * 1e-5 m)")
+                        "by 2 pi times the highest mesh frequency, 1e-20 to 1e-7 m "
+                        "(default: run.atol, else rtol * 1e-5 m)")
     s.add_argument("-o", "--output", default=None, metavar="PATH",
                    help=f"results file, its format by suffix: {', '.join(SUFFIXES)} (.rrd: Rerun recording, "
                         f"the default <yaml stem>{DEFAULT_SUFFIX} in the current folder, <yaml stem>.set-<hash>"
@@ -67,8 +68,8 @@ def add_parser(sub, common):
                         "'!' takes out: --channels '*,!*.velocity'; default: the assembly's outputs.channels, else "
                         "every channel, but no velocities for runs over 60 s)")
     s.add_argument("--velocities", action="store_true",
-                   help="also write each DOF's velocity in a table (.csv and .parquet; the other outputs hold the velocities "
-                        "the channels select)")
+                   help="also write each DOF's velocity in a table (.csv and .parquet; "
+                        "the other outputs hold the velocities the channels select)")
     s.set_defaults(func=run)
 
 

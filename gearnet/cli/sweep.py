@@ -11,7 +11,8 @@ from .common import UsageError
 
 
 def add_parser(sub, common):
-    s = sub.add_parser("sweep", parents=[common], help="run the cases of a sweep file on Dask distributed, one table row per case")
+    s = sub.add_parser("sweep", parents=[common],
+                       help="run the cases of a sweep file on Dask distributed, one table row per case")
     s.add_argument("file", help="sweep YAML (or a bundled sweep's name: ren2015_smoke, ren2015_seeds)")
     s.add_argument("--scheduler", default=None, metavar="ADDRESS",
                    help="an existing Dask scheduler (tcp://host:8786, or a scheduler file); default: a local "

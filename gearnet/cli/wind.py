@@ -20,7 +20,8 @@ def add_parser(sub, common):
     s.add_argument("--seed", required=True, type=int, metavar="S", help="random seed")
     s.add_argument("--order", type=int, default=None, metavar="P", help="AR order of --model ar (default: automatic)")
     s.add_argument("--model", choices=("kaimal", "ar"), default="kaimal",
-                   help="kaimal: spectral synthesis (IEC / TurbSim practice, default); ar: the AR process of Ren et al. (2015)")
+                   help="kaimal: spectral synthesis (IEC / TurbSim practice, default); "
+                        "ar: the AR process of Ren et al. (2015)")
     s.add_argument("--window-start", default="0 s", metavar="T0",
                    help="start of the analysed window, where the mean is exactly --mean (default 0 s)")
     s.add_argument("--window-end", default=None, metavar="T1", help="end of the analysed window (default: --duration)")

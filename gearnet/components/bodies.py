@@ -225,7 +225,8 @@ class Ring(Gear):
 CARRIER_PARAMS = {
     "radius": Param("length", None, check=within(0, 100, "m", lo_open=True),
                     doc="planet centre radius; default sun + planet pitch radii"),
-    "diameter": Param("length", None, check=within(0, 200, "m", lo_open=True), doc="plate diameter, to derive mass/inertia"),
+    "diameter": Param("length", None, check=within(0, 200, "m", lo_open=True),
+                      doc="plate diameter, to derive mass/inertia"),
     "width": Param("length", None, check=within(0, 10, "m", lo_open=True), doc="plate width, to derive mass/inertia"),
     **MASS_PARAMS,
 }

@@ -161,7 +161,8 @@ class RollingBearing(Connector):
         except ValueError as exc:
             c, source = None, str(exc)
         try:
-            factors, factors_note = bearing_rating.load_factors(self.kind, self.contact_angle, self.n_rows).to_dict(), ""
+            factors = bearing_rating.load_factors(self.kind, self.contact_angle, self.n_rows).to_dict()
+            factors_note = ""
         except ValueError as exc:
             factors, factors_note = None, str(exc)
         return {"kind": self.kind, "dynamic_load_rating": c, "rating_source": source,
@@ -217,7 +218,8 @@ class RollingBearing(Connector):
         iz, oz = layout.dof(self.body, "z"), layout.dof(self.other, "z")
         rz = combine((1.0, {iz: 1.0} if iz is not None else {}), (-1.0, {oz: 1.0} if oz is not None else {}))
         sign = 1.0 if self.inner_race == "body" else -1.0
-        return [combine((sign, bx), (-sign, ox)), combine((sign, by), (-sign, oy)), {k: sign * v for k, v in rz.items()}]
+        return [combine((sign, bx), (-sign, ox)), combine((sign, by), (-sign, oy)),
+                {k: sign * v for k, v in rz.items()}]
 
     # --- lowering and the kernel block gearnet.kernel.rolling -------------------------------------
     @classmethod

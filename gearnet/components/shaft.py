@@ -41,8 +41,9 @@ class Shaft(Connector):
     port_dofs = ("theta",)
     transmits_torque = True  # its .T: the torque transmitted, positive in the direction of power flow
     sink = SinkHint(group="shafts", unit="N m", schematic="link", staged=False)
-    channels = (ChannelSpec("{name}.T", "N m", "torque", "{name} torque transmitted (positive in the direction of power "
-                            "flow)", "support_force", "theta", fatigue="shaft torque", load_duration=True),)
+    channels = (ChannelSpec("{name}.T", "N m", "torque",
+                            "{name} torque transmitted (positive in the direction of power flow)", "support_force",
+                            "theta", fatigue="shaft torque", load_duration=True),)
 
     @classmethod
     def from_spec(cls, name, spec, errors):

@@ -191,7 +191,8 @@ class WindTorque(_TorqueLoad):
         through the pitch's high-pass."""
         op = self.operating_point()
         if not math.isclose(abs(speed), op.rotor_speed, rel_tol=1e-9):
-            raise ValueError(f"load {self.name!r}: its body turns at {abs(speed) * 30 / math.pi:.6g} rpm, the operating "
+            raise ValueError(f"load {self.name!r}: its body turns at {abs(speed) * 30 / math.pi:.6g} rpm, "
+                             "the operating "
                              f"curve at {op.mean_wind:g} m/s at {op.rotor_speed * 30 / math.pi:.6g} rpm: give "
                              "`speed: {body: ..., value: operating_curve}`")
         t, v = self.wind()

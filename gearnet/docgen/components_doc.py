@@ -140,7 +140,8 @@ def _ranges_section() -> list:
     out = ["## Ranges", "",
            "Every value is read within a range, and a value outside it is an error located at its key. Beyond "
            "the checks above, each quantity has a largest size (SI), far beyond any drivetrain's:", ""]
-    rows = [[name.replace("_", " "), f"{limit:g} {QUANTITIES[name]}".rstrip()] for name, limit in QUANTITY_LIMITS.items()]
+    rows = [[name.replace("_", " "), f"{limit:g} {QUANTITIES[name]}".rstrip()]
+            for name, limit in QUANTITY_LIMITS.items()]
     out += _table(["Quantity", "At most (in size)"], rows)
     out += ["", f"A body with translational DOFs has a mass of at least {MASS_FLOOR:g} kg, one with a theta DOF an "
             f"inertia of at least {INERTIA_FLOOR:g} kg m^2 (derived ones too). Sizes: at most {planetary.MAX_PLANETS} "

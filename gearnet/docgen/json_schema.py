@@ -51,7 +51,8 @@ TOP_DOCS = {
                "override them)",
     "reference": "published values to compare with (`gearnet report`): free-form",
 }
-SECTIONS = {"options": OPTION_PARAMS, "speed": SPEED_PARAMS, "run": RUN_PARAMS, "outputs": OUTPUT_PARAMS}  # sections read by a Param table
+# sections read by a Param table
+SECTIONS = {"options": OPTION_PARAMS, "speed": SPEED_PARAMS, "run": RUN_PARAMS, "outputs": OUTPUT_PARAMS}
 NULLABLE_SECTIONS = ("options", "run", "outputs")  # an empty `options:` is no options; an empty `speed:` lacks its keys
 PART_DOC = ("a library part, `<file>.<name>` (library/<file>.yaml, or a folder named by `library:`); "
             "the other keys here override the part's")

@@ -28,7 +28,8 @@ def read_series_csv(path):
         raise ValueError(f"file not found: {path}" if not path.exists() else f"{path}: not a regular file")
     size = path.stat().st_size
     if size > MAX_CSV_BYTES:
-        raise ValueError(f"{path}: {size / 1e6:.0f} MB, over the limit of {MAX_CSV_BYTES / 1e6:.0f} MB of a series file")
+        raise ValueError(f"{path}: {size / 1e6:.0f} MB, over the limit of {MAX_CSV_BYTES / 1e6:.0f} MB "
+                         "of a series file")
     with open(path, newline="") as fh:
         rows = list(csv.reader(fh))
     try:

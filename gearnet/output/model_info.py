@@ -79,7 +79,8 @@ class ConnectorInfo:
     unit: str = ""  # SI unit of its post-pass channels ("N", "N m")
     schematic: str = "none"  # "mesh", "link" or "none" (SinkHint)
     transmits_torque: bool = False  # a shaft or coupling: its .T is in the direction of power flow
-    life_rating: dict | None = None  # rolling bearings: their `life_rating()` (kind, C, p, X/Y; gearnet.analysis.bearing_life)
+    # rolling bearings: their `life_rating()` (kind, C, p, X/Y; gearnet.analysis.bearing_life)
+    life_rating: dict | None = None
 
 
 @dataclass(frozen=True)

@@ -10,8 +10,9 @@ Columns, in this order (names plain; the CSV header adds " [unit]"):
     <mesh>.force, then <mesh>.dte         N, m          mesh forces and dynamic transmission errors
     <connector>.Fx, .Fy, .Fz, .T          N, N m        bearing and support loads on the first body; a
                                                         shaft's .T in the direction of power flow
-    <channel>                             its unit      loads.<name> (N m, on its body, + along +theta), wind.speed (m/s),
-                                                        <bearing>.loaded_elements (1), <coupling>.twist (rad)
+    <channel>                             its unit      loads.<name> (N m, on its body, + along +theta),
+                                                        wind.speed (m/s), <bearing>.loaded_elements (1),
+                                                        <coupling>.twist (rad)
 
 Velocities are left out by default: they double the table, and what is read from it (RMS, spectra,
 orbits, loads) needs the displacements and forces; the .npz, .zarr and .rrd outputs hold them

@@ -31,7 +31,8 @@ import numpy as np
 
 from . import wind
 
-__all__ = ["MODELS", "REFERENCE_PERIOD", "MIN_MEAN", "MAX_MEAN", "MIN_INTENSITY", "MAX_INTENSITY", "MIN_HUB_HEIGHT", "MAX_HUB_HEIGHT", "MAX_SAMPLES",
+__all__ = ["MODELS", "REFERENCE_PERIOD", "MIN_MEAN", "MAX_MEAN", "MIN_INTENSITY", "MAX_INTENSITY", "MIN_HUB_HEIGHT",
+           "MAX_HUB_HEIGHT", "MAX_SAMPLES",
            "WindError", "synthesise_kaimal", "time_average", "realise_wind"]
 
 MODELS = ("kaimal", "ar")

@@ -31,7 +31,8 @@ class Report:
     peaks: list  # [{"channel", "body", "dof", "unit", "peaks": [{"frequency_hz", "amplitude_m", "label"}]}]
     findings: list  # [Finding]
     notes: list = field(default_factory=list)
-    design: dict = field(default_factory=dict)  # {"fatigue": FatigueResult.to_dict(), "bearings": {name: BearingLife dict}}
+    # {"fatigue": FatigueResult.to_dict(), "bearings": {name: BearingLife dict}}
+    design: dict = field(default_factory=dict)
 
     def finding(self, key) -> Finding:
         return next(f for f in self.findings if f.key == key)

@@ -49,7 +49,8 @@ def render_text(report) -> str:
     out.append(_wrap(f"labels: {LabelCandidates({}).rules(df)}. Candidate sets: "
                      + "; ".join(report.candidate_sets) + ".", "   ", "   "))
     out.append(_indent(table(["label f_<name>", "Hz", "same frequency as"],
-                              [[lab["name"], f"{lab['hz']:.4f}", _short(lab["also"], 2)] for lab in report.labels], "lrl")))
+                              [[lab["name"], f"{lab['hz']:.4f}", _short(lab["also"], 2)] for lab in report.labels],
+                              "lrl")))
     if report.natural:
         out.append(_wrap("natural frequencies (Hz; linearised at the static point; mode number as in gearnet "
                          "modes): " + ", ".join(f"{n['name'].split(' (')[0].removeprefix('mode ')}: {n['hz']:.2f}"

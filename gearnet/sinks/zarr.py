@@ -13,8 +13,8 @@ all NaN), so that a missing chunk file is a damaged store (gearnet.sinks.zarr_re
 attributes: `complete` (false until close), `status` ("running", then the run's status: "ok" or
 why it stopped), `model_info` (the ModelInfo as JSON), `meta` (the run's metadata as JSON),
 `layout` (the channels as JSON) and `chunk_samples` (both written with the first samples),
-`title`, `source`, and the writer's `writer_host` and `writer_pid`. JSON strings, not nested attributes, so that a Dataset
-opened by xarray can be written to netCDF as it is.
+`title`, `source`, and the writer's `writer_host` and `writer_pid`. JSON strings, not nested
+attributes, so that a Dataset opened by xarray can be written to netCDF as it is.
 
 Format 3, not 2: xarray (2025+, with zarr 3) reads the dimension from format 3's own
 `dimension_names`, and takes no array's fill value for a missing-value marker there; with format
@@ -198,7 +198,8 @@ class ZarrSink(Sink):
             return await _all(*(self.group.create_array(
                 c.name, shape=(0,), dtype="float64", chunks=(samples,), fill_value=np.nan,
                 config={"write_empty_chunks": True},  # every chunk a file: a missing one is a damaged store
-                compressors=[ZstdCodec(level=0, checksum=True)],  # zarr's default, with a checksum: a bad chunk is an error
+                # zarr's default, with a checksum: a bad chunk is an error
+                compressors=[ZstdCodec(level=0, checksum=True)],
                 dimension_names=[DIMENSION], attributes={"units": c.unit, "long_name": long_name(c, self.info)})
                 for c in channels))
 

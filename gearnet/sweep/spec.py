@@ -50,7 +50,8 @@ RUN = {  # the ranges of an assembly's run section (gearnet.assembly.parse.RUN_P
                   doc="absolute tolerance of an error-controlled method, m and rad"),
 }
 OUTPUTS = {
-    "store": Param(kind="bool", default=None, doc="write each case's channels (outputs.channels) to its own .zarr store"),
+    "store": Param(kind="bool", default=None,
+                   doc="write each case's channels (outputs.channels) to its own .zarr store"),
     "channels": Param(kind="any", default=None,
                       doc="name patterns of the channels in the table (fnmatch, in order; a leading ! leaves out)"),
 }

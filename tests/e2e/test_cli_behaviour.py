@@ -181,7 +181,8 @@ def test_run_warns_of_a_coarse_step_with_the_step_to_use(capsys, tmp_path):
     assert len(warning) == 1 and "step check ... done" in err
     assert warning[0].startswith("gearnet run: warning: the step is too coarse for this model: estimated error ")
     assert "use --dt 2.5e-05 s" in warning[0]
-    code, out, err = run_cli(capsys, "run", REN, "--method", "rk4", "--dt", "5e-5", "--t-end", "1 s", "-o", target, "--no-check-step")
+    code, out, err = run_cli(capsys, "run", REN, "--method", "rk4", "--dt", "5e-5", "--t-end", "1 s", "-o", target,
+                             "--no-check-step")
     assert code == 0 and "step check" not in err and "warning" not in err
     code, out, err = run_cli(capsys, "run", REN, "--method", "rk4", "--t-end", "1 s", "-o", target)  # dt 1e-5 s: fine
     assert code == 0 and "step check ... done" in err and "warning" not in err
@@ -189,8 +190,8 @@ def test_run_warns_of_a_coarse_step_with_the_step_to_use(capsys, tmp_path):
 
 def test_run_warns_of_a_step_that_diverges(capsys, tmp_path):
     target = tmp_path / "r.npz"
-    code, out, err = run_cli(capsys, "run", REN, "--method", "rk4", "--dt", "5e-4", "--output-dt", "5e-4", "--t-end", "1 s",
-                             "-o", target)
+    code, out, err = run_cli(capsys, "run", REN, "--method", "rk4", "--dt", "5e-4", "--output-dt", "5e-4",
+                             "--t-end", "1 s", "-o", target)
     assert code == 1  # the run diverges too, and says so
     assert "warning: the step is too coarse for this model: dt 0.0005 s diverges" in err
     assert "RK4's stability limit" in err

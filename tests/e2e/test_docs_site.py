@@ -29,7 +29,8 @@ DOCS = ROOT / "docs"
 PAGES = sorted(DOCS.glob("*.md"))
 TWO_COMMANDS = [
     "```sh",
-    "python3 -m venv .venv && . .venv/bin/activate && pip install -e . && gearnet run assemblies/ren2015_wind_turbine.yaml",
+    "python3 -m venv .venv && . .venv/bin/activate && pip install -e . "
+    "&& gearnet run assemblies/ren2015_wind_turbine.yaml",
     "python3 -m venv .venv && . .venv/bin/activate && pip install -e '.[test]' && python -m pytest",
     "```",
 ]

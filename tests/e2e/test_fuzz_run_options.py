@@ -175,7 +175,8 @@ def warm_kernels():
 
 RUN_BLOCK = st.one_of(st.none(), st.fixed_dictionaries({}, optional=RUN_KEYS))
 OUTPUTS_BLOCK = st.one_of(st.none(), st.fixed_dictionaries({}, optional={
-    "interval": _value("output_dt", WILD_TIMES), "channels": st.sampled_from([["*"], ["*.theta"], ["nothing.*"], "*", 3])}))
+    "interval": _value("output_dt", WILD_TIMES),
+    "channels": st.sampled_from([["*"], ["*.theta"], ["nothing.*"], "*", 3])}))
 OPTION_SET = st.fixed_dictionaries({}, optional=OPTIONS)
 
 

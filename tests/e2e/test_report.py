@@ -168,7 +168,8 @@ def test_findings_have_verdicts_and_numbers(report):
     for entry in a["bodies"].values():
         for kind in ("detrended", "vibration"):
             assert entry[kind]["torsional_m"] > 0 and entry[kind]["lateral_m"] > 0
-    assert a["bodies"]["gear1"]["vibration"]["axial_m"] > 0 and a["bodies"]["stage1.sun"]["vibration"]["axial_m"] is None
+    assert (a["bodies"]["gear1"]["vibration"]["axial_m"] > 0
+            and a["bodies"]["stage1.sun"]["vibration"]["axial_m"] is None)
     assert report.finding("torsion").held == (a["count_vibration"] > 4)
     assert "highpass_changes_verdict" in a and f"{a['count_vibration']} of 8" in report.finding("torsion").summary
     b = report.finding("stage_order").data
@@ -275,7 +276,8 @@ def test_torsion_check_detrends_and_high_passes():
     rb = 0.1
     # body a: torsional vibration 50 um at the base circle on top of a large drift (wander)
     # and a 1 Hz swing; lateral 10 um; axial 5 um
-    wander = lambda t: 1e-2 * t + 5e-3 * np.sin(2 * np.pi * 1.0 * t)  # rad: 500 um swing at r_b
+    def wander(t):  # rad: 500 um swing at r_b
+        return 1e-2 * t + 5e-3 * np.sin(2 * np.pi * 1.0 * t)
     sig_a = {"a.x": sine(10e-6, 163.7), "a.y": sine(10e-6, 163.7, 1.0), "a.z": sine(5e-6, 80.0),
              "a.theta": add(wander, sine(50e-6 / rb, 163.7))}
     # body b: lateral larger than torsional

@@ -50,7 +50,8 @@ def test_the_files_dt_under_an_adaptive_method_option_is_a_warning(capsys, tmp_p
 @pytest.mark.parametrize("options, message", [
     (["--dt", "1e300"], "--dt: 1e+300 s is out of range: must be >= 1e-09 and <= 0.1 s"),  # was OverflowError, exit 3
     (["--method", "rk4", "--dt", "1e300"], "--dt: 1e+300 s is out of range"),
-    (["--atol", "1e-320"], "--atol: 9.99989e-321 m is out of range: must be >= 1e-20 and <= 1e-07 m"),  # ZeroDivisionError
+    # was a ZeroDivisionError
+    (["--atol", "1e-320"], "--atol: 9.99989e-321 m is out of range: must be >= 1e-20 and <= 1e-07 m"),
     (["--atol", "0"], "--atol: must be positive"),
     (["--rtol", "0.5"], "--rtol: 0.5 is out of range: must be >= 1e-12 and <= 0.01"),  # was accepted
     (["--atol", "2"], "--atol: 2 m is out of range"),  # metres: was accepted
@@ -91,8 +92,8 @@ def test_report_runs_with_the_files_settings(capsys, tmp_path):
     assert (s.method, s.dt, s.output_dt, s.t_end) == ("rk4", 1e-5, 5e-5, 4.0)
     code, out, err = run_cli(capsys, "report", ROOT / "assemblies" / "ren2015_wind_turbine.yaml", "--t-end", "1e-5")
     assert code == 2
-    assert err.strip().splitlines()[-1].startswith("gearnet report: error: --t-end: t_end (1e-05 s) is shorter than one "
-                                                   "output_dt (5e-05 s)"), err
+    assert err.strip().splitlines()[-1].startswith("gearnet report: error: --t-end: t_end (1e-05 s) is shorter "
+                                                   "than one output_dt (5e-05 s)"), err
 
 
 def test_sweep_case_settings_are_resolved_as_run_resolves_them(tmp_path):

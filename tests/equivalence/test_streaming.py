@@ -54,7 +54,8 @@ def test_a_streamed_run_equals_the_run_in_memory_sample_for_sample(model, tmp_pa
 def test_an_output_interval_that_does_not_divide_the_run(model):
     # 0.10004 s: 10004 steps, output every 5 steps; the last 4 steps give no sample, as before streaming
     whole = model.simulate(0.10004, dt=DT, method="rk4", output_dt=OUTPUT_DT)
-    parts = model.stream(0.10004, [Collect()], dt=DT, method="rk4", output_dt=OUTPUT_DT, channels=None, block_samples=64)
+    parts = model.stream(0.10004, [Collect()], dt=DT, method="rk4", output_dt=OUTPUT_DT, channels=None,
+                         block_samples=64)
     assert len(whole.time) == 2001 and whole.time[-1] == pytest.approx(0.1, rel=1e-12)
     same_results(whole, parts.closed[0])
 
@@ -92,8 +93,8 @@ def test_the_memory_of_a_streamed_run_does_not_grow_with_its_length(model):
     # 1 MB: one block at a time. The run held in memory, measured the same way, grows with it: the
     # measurement sees growth when there is some.
     def streamed(t_end):
-        return traced_peak(lambda: model.stream(t_end, [Count()], dt=DT, method="rk4", output_dt=OUTPUT_DT, channels=None,
-                                                block_samples=200))
+        return traced_peak(lambda: model.stream(t_end, [Count()], dt=DT, method="rk4", output_dt=OUTPUT_DT,
+                                                channels=None, block_samples=200))
 
     def in_memory(t_end):
         return traced_peak(lambda: model.simulate(t_end, dt=DT, method="rk4", output_dt=OUTPUT_DT))

@@ -189,7 +189,8 @@ def test_palmgren_roller_constant():
     # both raceways in series, equal length: / 2^(10/9) = / 2.160119
     assert rb.hertz_constant_roller(length) == pytest.approx(rb.hertz_constant_line(length) / 2 ** (10 / 9), rel=1e-12)
     # E scaling is exactly 1 at Harris's steel
-    assert rb.hertz_constant_line(length, E=2.075e11, nu=0.3) == pytest.approx(rb.hertz_constant_line(length), rel=1e-14)
+    assert rb.hertz_constant_line(length, E=2.075e11, nu=0.3) == pytest.approx(rb.hertz_constant_line(length),
+                                                                               rel=1e-14)
 
 
 # ----------------------------------------------------------------------------- kinematics

@@ -116,8 +116,9 @@ def test_a_turbulence_too_large_for_the_mean_is_refused():
 
 @pytest.mark.parametrize("kwargs, key", [
     (dict(mean_speed=0.5), "mean"), (dict(mean_speed=71.0), "mean"), (dict(mean_speed=1e300), "mean"),
-    (dict(intensity=1.01), "intensity"), (dict(intensity=0.0), "intensity"), (dict(intensity=5e-324), "intensity"), (dict(hub_height=301.0), "hub_height"),
-    (dict(hub_height=1e300), "hub_height"), (dict(hub_height=5e-324), "hub_height"), (dict(dt=1e-3), "dt"), (dict(duration=1e300), "duration"),
+    (dict(intensity=1.01), "intensity"), (dict(intensity=0.0), "intensity"), (dict(intensity=5e-324), "intensity"),
+    (dict(hub_height=301.0), "hub_height"), (dict(hub_height=1e300), "hub_height"),
+    (dict(hub_height=5e-324), "hub_height"), (dict(dt=1e-3), "dt"), (dict(duration=1e300), "duration"),
     (dict(duration=1e6), "duration"), (dict(window=(50.0, 40.0)), "window_start"),
     (dict(window=(0.0, 700.0)), "window_end"), (dict(model="turbsim"), "model"), (dict(seed=-1), "seed"),
     (dict(order=32), "order"),

@@ -106,7 +106,8 @@ def test_poisson_ratio_in_its_physical_range(capsys, tmp_path, nu, fragment):
 @pytest.mark.parametrize("run, key, fragment", [
     ("{dt: 1e-300 s}", "run.dt", "below the minimum of 1e-09 s"),
     ("{t_end: 1e300 s}", "run.t_end", "out of range"),
-    ("{t_end: 1e4 s, dt: 1e-9 s, method: rk4}", "run.dt", "over the limit of 1e+12"),  # one limit: run_settings.MAX_STEPS
+    # one limit: run_settings.MAX_STEPS
+    ("{t_end: 1e4 s, dt: 1e-9 s, method: rk4}", "run.dt", "over the limit of 1e+12"),
 ])
 def test_run_settings_that_cannot_run(capsys, tmp_path, run, key, fragment):
     one_error(capsys, tmp_path, HELICAL + f"run: {run}\n", key, fragment)

@@ -126,7 +126,8 @@ def test_compiled_kernel_equals_reference():
         "options": {"gravity": True},
         "speed": {"body": "pinion", "value": "600 rpm"},
         "bodies": {
-            "pinion": {"type": "Gear", "teeth": 21, "module": "3 mm", "pressure_angle": "20 deg", "face_width": "30 mm"},
+            "pinion": {"type": "Gear", "teeth": 21, "module": "3 mm", "pressure_angle": "20 deg",
+                       "face_width": "30 mm"},
             "wheel": {"type": "Gear", "teeth": 67, "module": "3 mm", "pressure_angle": "20 deg", "face_width": "30 mm"},
             "generator": {"type": "Inertia", "inertia": 0.8}},
         "connectors": {

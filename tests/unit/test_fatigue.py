@@ -324,7 +324,8 @@ def test_streamed_count_equals_the_librarys_count_of_the_kept_points():
     s, k = streamed.close("ok"), kept.close("ok")
     for name, c in s.channels.items():
         w = k.channels[name]
-        assert (c.cycles, c.turning_points) == (w.cycles, w.turning_points) and c.max_range == pytest.approx(w.max_range)
+        assert (c.cycles, c.turning_points) == (w.cycles, w.turning_points)
+        assert c.max_range == pytest.approx(w.max_range)
         for m in EXPONENTS:
             assert c.damage_equivalent_loads[m] == pytest.approx(w.damage_equivalent_loads[m], rel=1e-12), (name, m)
     assert all(counter.n < 200 for counter in streamed.counters.values())  # the residue, not the run

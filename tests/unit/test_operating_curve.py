@@ -95,8 +95,8 @@ def test_torque_sensitivity_is_three_torques_per_wind():
     def f(v):
         return 0.5 * 1.225 * math.pi * 1600 * 0.47 * v ** 3 / op.rotor_speed
     assert op.torque_per_wind == pytest.approx((f(6.001) - f(5.999)) / 0.002, rel=1e-6)
-    np.testing.assert_allclose(c.wind_torque([5.0, 6.0, 7.0], 6.0), op.torque + op.torque_per_wind * np.array([-1, 0, 1]),
-                               rtol=1e-15)
+    np.testing.assert_allclose(c.wind_torque([5.0, 6.0, 7.0], 6.0),
+                               op.torque + op.torque_per_wind * np.array([-1, 0, 1]), rtol=1e-15)
 
 
 def test_parked_outside_cut_in_cut_out():
@@ -159,7 +159,8 @@ def small_turbine(mean="6 m/s", generator="operating_curve"):
     doc = operating_doc()
     rotor = copy.deepcopy(doc["loads"]["rotor_torque"])
     rotor["wind"].update(mean=mean, duration="4 s")
-    return {"name": "two_inertia", "options": {"gravity": False}, "speed": {"body": "rotor", "value": "operating_curve"},
+    return {"name": "two_inertia", "options": {"gravity": False},
+            "speed": {"body": "rotor", "value": "operating_curve"},
             "bodies": {"rotor": {"type": "Inertia", "inertia": "3.5e6 kg*m^2"},
                        "generator": {"type": "Inertia", "inertia": "7.3e5 kg*m^2"}},
             "connectors": {"shaft": {"type": "Shaft", "between": ["rotor", "generator"], "stiffness": "1.5e8 N*m/rad",

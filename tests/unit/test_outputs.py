@@ -77,7 +77,8 @@ def test_the_outputs_section_and_the_command_line(tmp_path, capsys):
     assert main(["run", str(path), "--t-end", "0.01", "-o", str(out), "--quiet"]) == 0
     header = out.read_text().splitlines()[0]
     assert header == "time [s],mesh34.force [N]" and len(out.read_text().splitlines()) == 1 + 21
-    assert main(["run", str(path), "--t-end", "0.01", "-o", str(out), "--quiet", "--channels", "loads.*,!loads.input"]) == 0
+    assert main(["run", str(path), "--t-end", "0.01", "-o", str(out), "--quiet",
+                 "--channels", "loads.*,!loads.input"]) == 0
     assert out.read_text().splitlines()[0] == "time [s],loads.generator [N m]"
     capsys.readouterr()
     assert main(["run", str(path), "--t-end", "0.01", "-o", str(out), "--channels", "gear9.*"]) == 2

@@ -4,8 +4,8 @@ one entry per peak, frequencies printed to the resolution; Welch spectra, the ba
 
 Tolerances: refined Hann peak frequencies are within 0.02 bin of an isolated line
 (tests/unit/test_spectrum.py), so a line lies well inside the one-bin tolerance; Welch's
-amplitude of a bin-centred sine is exact to 1e-7 (the per-segment detrend: measured 6e-9), 1 % off-bin (the log-parabola's
-amplitude correction, as for the periodogram).
+amplitude of a bin-centred sine is exact to 1e-7 (the per-segment detrend: measured 6e-9), 1 %
+off-bin (the log-parabola's amplitude correction, as for the periodogram).
 """
 import math
 

@@ -73,7 +73,8 @@ def test_file_then_overrides():
     assert s.sources["dt"] == "a.yaml:7: run.dt" and s.sources["rtol"] == "default"
     s = resolve_run_settings(run, {"dt": 1e-5, "t_end": 0.1}, file_where=file_where(run), labels={"dt": "--dt"})
     assert (s.t_end, s.dt, s.output_dt) == (0.1, 1e-5, 2e-4)
-    assert s.sources["dt"] == "--dt" and s.sources["t_end"] == "t_end=" and s.sources["output_dt"] == "a.yaml:7: run.output_dt"
+    assert (s.sources["dt"] == "--dt" and s.sources["t_end"] == "t_end="
+            and s.sources["output_dt"] == "a.yaml:7: run.output_dt")
 
 
 def test_scipy_defaults_and_rk4_default_interval():
@@ -103,7 +104,8 @@ def test_dt_with_the_default_method_is_refused():
     with pytest.raises(SpecError) as info:
         resolve_run_settings({"dt": 1e-5}, file_where=WHERE)
     assert (info.value.file, info.value.line, info.value.key) == ("a.yaml", 7, "run.dt")
-    with pytest.raises(RunSettingsError, match=r'^dt=: tsit5 chooses its own steps .* rtol=/atol=, or a fixed step with method="rk4"$'):
+    with pytest.raises(RunSettingsError,
+                       match=r'^dt=: tsit5 chooses its own steps .* rtol=/atol=, or a fixed step with method="rk4"$'):
         resolve_run_settings(None, {"dt": 1e-5, "method": "tsit5"})
 
 
@@ -115,7 +117,8 @@ def test_a_file_dt_under_an_adaptive_option_is_noted():
 
 
 def test_rtol_and_atol_with_rk4():
-    with pytest.raises(RunSettingsError, match=r'^rtol=: rk4 takes a fixed step dt, not rtol: give dt, or choose method="dopri5"$'):
+    with pytest.raises(RunSettingsError,
+                       match=r'^rtol=: rk4 takes a fixed step dt, not rtol: give dt, or choose method="dopri5"$'):
         resolve_run_settings(None, {"method": "rk4", "rtol": 1e-6})
     with pytest.raises(SpecError, match="takes a fixed step dt, not atol: give dt, or choose run.method: dopri5"):
         resolve_run_settings({"method": "rk4", "atol": 1e-9}, file_where=WHERE)
@@ -142,7 +145,8 @@ def test_ranges_hold_their_bounds():
         extra = {"t_end": 1e5} if key == "output_dt" else {"output_dt": 1.0} if key == "t_end" else {}
         resolve_run_settings(None, {key: hi, "method": method, **extra})
         if lo > 0:
-            resolve_run_settings(None, {key: lo, "method": method, **({"t_end": 1e-3} if key in ("dt", "output_dt") else {})})
+            resolve_run_settings(None, {key: lo, "method": method,
+                                        **({"t_end": 1e-3} if key in ("dt", "output_dt") else {})})
 
 
 def test_a_run_writes_at_least_two_samples():

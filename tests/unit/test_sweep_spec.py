@@ -141,7 +141,8 @@ def test_a_case_on_its_own_ok_and_failed(tmp_path):
     assert {"gear3.theta.rms", "mesh34.force.max", "mesh34.dte.mean", "gear4.theta.velocity.std"} <= set(row)
     # a case that passes the file's checks but cannot be built fails alone, its row saying why
     broken = case.payload(spec, None)
-    broken["overrides"] = broken["overrides"] + [("connectors.mesh34.between", ["gear3", "gear3"], None, None, "--set ")]
+    broken["overrides"] = broken["overrides"] + [("connectors.mesh34.between", ["gear3", "gear3"], None, None,
+                                                  "--set ")]
     row = run_case(broken)
     assert row["status"] == "failed" and row["error"].startswith("SpecErrors:") and "traceback" in row
 
@@ -179,8 +180,8 @@ def test_the_bundled_sweeps_resolve():
 
 
 def test_woehler_exponents_of_the_design_loads(tmp_path):
-    chosen = resolve_cases(load_sweep(sweep_file(tmp_path, BASIC.replace("analysis: {skip: 0.5 ms}",
-                                                                          "analysis: {skip: 0.5 ms, woehler_exponents: [4, 9]}"))))
+    chosen_text = BASIC.replace("analysis: {skip: 0.5 ms}", "analysis: {skip: 0.5 ms, woehler_exponents: [4, 9]}")
+    chosen = resolve_cases(load_sweep(sweep_file(tmp_path, chosen_text)))
     default = resolve_cases(load_sweep(sweep_file(tmp_path, BASIC, "d.yaml")))
     assert chosen[0].exponents == (4.0, 9.0) and default[0].exponents == (3.0, 5.0, 8.0, 10.0)
     assert not {c.hash for c in chosen} & {c.hash for c in default}  # the slopes are an input of the case

@@ -98,7 +98,8 @@ def test_xarray_opens_the_store_with_names_time_units_and_values(run, tmp_path):
         warnings.simplefilter("error")  # no fallback from consolidated metadata, no decoding surprises
         ds = xr.open_zarr(path)
     expected = expected_series(run)
-    assert set(ds.variables) == set(expected) and len(expected) == 1 + 2 * 42 + 2 * 8 + 35 + 2  # time, q, v, meshes, supports, loads
+    # time, q, v, meshes, supports, loads
+    assert set(ds.variables) == set(expected) and len(expected) == 1 + 2 * 42 + 2 * 8 + 35 + 2
     assert list(ds.coords) == ["time"] and ds.sizes == {"time": len(run.time)}
     assert "time" in ds.indexes and ds["time"].dtype == np.float64
     for name, (unit, values) in expected.items():

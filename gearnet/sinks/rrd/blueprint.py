@@ -142,7 +142,8 @@ def _meshes_and_bearings(s):
         if group == "shafts":
             torques = [e for _, parts in items for e, kind in parts if kind == "torque"]
             if torques:
-                supports.append(series_view(s, "supports/shafts", "shaft torques [kN m] (+ along the power flow)", torques))
+                supports.append(series_view(s, "supports/shafts", "shaft torques [kN m] (+ along the power flow)",
+                                            torques))
             continue
         for name, parts in items:
             for path, kind in parts:

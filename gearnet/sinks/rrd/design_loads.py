@@ -64,7 +64,8 @@ def log_design_loads(rec, loads, bearings, ldd, n_ref_text: str, time_unit: str 
     for (kind, unit), rows in by_kind.items():
         factor = UNIT_FACTORS.get(unit, 1.0)
         for i, row in enumerate(rows):
-            lines.append(f"| {i} | {row['load']} | {unit} | " + " | ".join(f"{row[k] * factor:.4g}" for k in exponents) + " |")
+            lines.append(f"| {i} | {row['load']} | {unit} | "
+                         + " | ".join(f"{row[k] * factor:.4g}" for k in exponents) + " |")
         for j, key in enumerate(exponents):
             path = entity("design", "del", kind.replace(" ", "_"), f"m{key[5:]}")
             values = np.array([row[key] * factor for row in rows], dtype=np.float64)
@@ -80,14 +81,17 @@ def log_design_loads(rec, loads, bearings, ldd, n_ref_text: str, time_unit: str 
         path = entity("design", "ldd", shaft)
         rec.log(path, rr.BarChart(values, abscissa=0.5 * (edges[1:] + edges[:-1]), widths=[float(edges[1] - edges[0])],
                                   color=PALETTE[2]), static=True)
-        views.append(rrb.BarChartView(origin=path, name=f"{shaft}: time at torque level [{time_unit}] against [kN m] (+ along the power flow)",
+        views.append(rrb.BarChartView(origin=path, name=f"{shaft}: time at torque level [{time_unit}] against "
+                                                        "[kN m] (+ along the power flow)",
                                       plot_legend=rrb.PlotLegend(visible=False)))
     if bearings:
         rows = ["# Bearing basic rating life L10 (ISO 281)", "",
-                "| bearing | C kN | P_eq kN | speed rpm | L10h h |" + (" L10h / design |" if "life_ratio" in bearings[0] else ""),
+                "| bearing | C kN | P_eq kN | speed rpm | L10h h |"
+                + (" L10h / design |" if "life_ratio" in bearings[0] else ""),
                 "|:---|---:|---:|---:|---:|" + ("---:|" if "life_ratio" in bearings[0] else "")]
         for b in bearings:
-            rows.append(f"| {b['bearing']} | {b['C'] / 1e3:.4g} | {b['P_eq'] / 1e3:.4g} | {b['speed']:.4g} | {b['L10h']:.4g} |"
+            rows.append(f"| {b['bearing']} | {b['C'] / 1e3:.4g} | {b['P_eq'] / 1e3:.4g} | {b['speed']:.4g} | "
+                        f"{b['L10h']:.4g} |"
                         + (f" {b['life_ratio']:.3g} |" if "life_ratio" in b else ""))
         rec.log("design/bearings", markdown("\n".join(rows)), static=True)
         views.append(rrb.TextDocumentView(origin="design/bearings", name="Bearing lives"))

@@ -195,7 +195,8 @@ class RrdSink(Sink):
         fatigue, lives = (closed[0], closed[1] if len(closed) > 1 else {}) if closed else (None, {})
         if fatigue is None or not fatigue.samples or not (fatigue.channels or lives):
             return []  # no window, or a model with no mesh, shaft or bearing: no tab
-        window = f"over {fatigue.t_start:.6g} - {fatigue.t_end:.6g} s, at {fatigue.n_ref:.4g} cycles ({fatigue.n_ref_rule})"
+        window = (f"over {fatigue.t_start:.6g} - {fatigue.t_end:.6g} s, "
+                  f"at {fatigue.n_ref:.4g} cycles ({fatigue.n_ref_rule})")
         return log_design_loads(rec, *run_tables(fatigue, lives), window)
 
     def _file_error(self, exc: RuntimeError) -> OSError:

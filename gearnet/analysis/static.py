@@ -15,8 +15,8 @@ import numpy as np
 import scipy.linalg
 
 from ..components.load_laws import LAWS
-from . import power_flow
 from ..kernel.rhs import forces
+from . import power_flow
 
 RIGID_TOL = 1e-12  # of the largest eigenvalue of M^-1/2 K M^-1/2 (omega^2)
 
@@ -158,7 +158,7 @@ def _solve_static(cm, max_iter, tol) -> StaticResult:
     r = residual(q)
     r0 = max(np.linalg.norm(f_ext), 1e-30)
     it = 0
-    for it in range(1, max_iter + 1):
+    for it in range(1, max_iter + 1):  # noqa: B007 - the count is returned (iterations=it)
         A = tangent_stiffness(cm, q) + _open_floor(cm, floor, q) + shift * Mphi @ Mphi.T / scale
         dq = scipy.linalg.solve(A, r)
         if has_rigid:

@@ -10,14 +10,14 @@ from pathlib import Path
 
 from ..components import registry
 from ..errors import SpecError, SpecErrors
-from ..input.suggest import did_you_mean
-from ..input.params import Param, nonnegative, quantity, read_params, within
 from ..input.overrides import apply_overrides
+from ..input.params import Param, nonnegative, quantity, read_params, within
+from ..input.suggest import did_you_mean
 from ..input.units import UnitError, shown
 from ..input.yamlio import TOP, LocatedList, LocatedMap, deep_merge, load_yaml, located_from_python
+from ..layout import GROUND
 from ..run_settings import DEFAULT_METHOD, DEFAULT_RTOL, METHODS, RANGES, resolve_run_settings
 from .bundled import LIBRARY_DIR, resolve_assembly
-from ..layout import GROUND
 from .planetary import drop_free_axial, expand_planetary
 
 TOP_KEYS = {"name", "description", "library", "options", "speed", "bodies", "stages", "connectors", "loads", "run",
@@ -132,7 +132,8 @@ def load_spec(source, file: str | None = None, errors: list | None = None, overr
         file = file or "<dict>"
         doc = located_from_python(source, file)
     if not isinstance(doc, LocatedMap):
-        raise SpecErrors([SpecError("expected a mapping at the top of the file", file, getattr(doc, "line", 1) or 1, TOP)])
+        raise SpecErrors([SpecError("expected a mapping at the top of the file", file,
+                                    getattr(doc, "line", 1) or 1, TOP)])
     errors = errors if collect else []
     if overrides:
         doc = apply_overrides(doc, overrides, errors, TOP_KEYS)

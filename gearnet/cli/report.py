@@ -17,7 +17,8 @@ def add_parser(sub, common):
     add_set_option(s)
     s.add_argument("--results", default=None, metavar="NPZ",
                    help="use saved results (.npz of this model) instead of simulating")
-    s.add_argument("--t-end", default=None, metavar="T", help="simulated time (default: the assembly's run.t_end, else 1 s)")
+    s.add_argument("--t-end", default=None, metavar="T",
+                   help="simulated time (default: the assembly's run.t_end, else 1 s)")
     s.set_defaults(func=run)
 
 
@@ -35,8 +36,8 @@ def read_results(path):
 
 
 def run(args):
-    from ..report import build_report
     from ..output.results import ResultsMismatch
+    from ..report import build_report
     con = stages.console_of(args)
     t_end = positive(args.t_end, "time", "--t-end") if args.t_end else None
     if args.results and t_end is not None:

@@ -7,10 +7,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..layout import Layout
 from ..input.params import Param, nonnegative, positive
-from .base import Connector, SinkHint, between_ports
+from ..layout import Layout
 from ..output.channel_spec import ChannelSpec
+from .base import Connector, SinkHint, between_ports
 
 SHAFT_PARAMS = {
     "between": Param(kind="any", doc="[body_a, body_b], both with a theta DOF"),
@@ -41,8 +41,9 @@ class Shaft(Connector):
     port_dofs = ("theta",)
     transmits_torque = True  # its .T: the torque transmitted, positive in the direction of power flow
     sink = SinkHint(group="shafts", unit="N m", schematic="link", staged=False)
-    channels = (ChannelSpec("{name}.T", "N m", "torque", "{name} torque transmitted (positive in the direction of power "
-                            "flow)", "support_force", "theta", fatigue="shaft torque", load_duration=True),)
+    channels = (ChannelSpec("{name}.T", "N m", "torque",
+                            "{name} torque transmitted (positive in the direction of power flow)", "support_force",
+                            "theta", fatigue="shaft torque", load_duration=True),)
 
     @classmethod
     def from_spec(cls, name, spec, errors):

@@ -14,10 +14,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..input.params import Param, int_within, nonnegative, positive, within
+from ..output.channel_spec import ChannelSpec
 from ..physics import wind as wind_model
 from ..physics import wind_realisation as realisation
 from ..physics.operating_curve import CurveError, OperatingCurve, high_pass
-from ..output.channel_spec import ChannelSpec
 from .load_laws import ConstantPowerLaw, SeriesLaw
 from .load_part import LoadPart, uniform
 from .loads import _TorqueLoad
@@ -191,7 +191,8 @@ class WindTorque(_TorqueLoad):
         through the pitch's high-pass."""
         op = self.operating_point()
         if not math.isclose(abs(speed), op.rotor_speed, rel_tol=1e-9):
-            raise ValueError(f"load {self.name!r}: its body turns at {abs(speed) * 30 / math.pi:.6g} rpm, the operating "
+            raise ValueError(f"load {self.name!r}: its body turns at {abs(speed) * 30 / math.pi:.6g} rpm, "
+                             "the operating "
                              f"curve at {op.mean_wind:g} m/s at {op.rotor_speed * 30 / math.pi:.6g} rpm: give "
                              "`speed: {body: ..., value: operating_curve}`")
         t, v = self.wind()

@@ -25,10 +25,10 @@ from __future__ import annotations
 
 import json
 
-from ..components import registry
-from ..layout import GROUND
 from ..assembly.parse import OPTION_PARAMS, OUTPUT_PARAMS, RUN_PARAMS, SPEED_PARAMS, TOP_KEYS
 from ..assembly.planetary import MEMBERS, REQUIRED_SUBS, STAGE_PARAMS, SUB_DOCS, SUB_SPECS, SUB_TYPES
+from ..components import registry
+from ..layout import GROUND
 from .param_schema import _sentence, property_schema, required_keys, section_schema
 
 DRAFT = "http://json-schema.org/draft-07/schema#"
@@ -51,7 +51,8 @@ TOP_DOCS = {
                "override them)",
     "reference": "published values to compare with (`gearnet report`): free-form",
 }
-SECTIONS = {"options": OPTION_PARAMS, "speed": SPEED_PARAMS, "run": RUN_PARAMS, "outputs": OUTPUT_PARAMS}  # sections read by a Param table
+# sections read by a Param table
+SECTIONS = {"options": OPTION_PARAMS, "speed": SPEED_PARAMS, "run": RUN_PARAMS, "outputs": OUTPUT_PARAMS}
 NULLABLE_SECTIONS = ("options", "run", "outputs")  # an empty `options:` is no options; an empty `speed:` lacks its keys
 PART_DOC = ("a library part, `<file>.<name>` (library/<file>.yaml, or a folder named by `library:`); "
             "the other keys here override the part's")

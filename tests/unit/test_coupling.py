@@ -9,11 +9,11 @@ import numpy as np
 import pytest
 
 import gearnet
-from gearnet.layout import Layout
 from gearnet.components.bodies import Inertia
 from gearnet.components.coupling import TorsionalCoupling
 from gearnet.errors import SpecErrors
 from gearnet.kernel.rhs import forces, state_derivative
+from gearnet.layout import Layout
 from tests.oracle.reference import reference_acceleration
 
 ROUND_OFF = 1e-9  # closed forms against dense solves of two or three DOFs: round-off only
@@ -126,7 +126,8 @@ def test_compiled_kernel_equals_reference():
         "options": {"gravity": True},
         "speed": {"body": "pinion", "value": "600 rpm"},
         "bodies": {
-            "pinion": {"type": "Gear", "teeth": 21, "module": "3 mm", "pressure_angle": "20 deg", "face_width": "30 mm"},
+            "pinion": {"type": "Gear", "teeth": 21, "module": "3 mm", "pressure_angle": "20 deg",
+                       "face_width": "30 mm"},
             "wheel": {"type": "Gear", "teeth": 67, "module": "3 mm", "pressure_angle": "20 deg", "face_width": "30 mm"},
             "generator": {"type": "Inertia", "inertia": 0.8}},
         "connectors": {

@@ -4,19 +4,25 @@ one entry per peak, frequencies printed to the resolution; Welch spectra, the ba
 
 Tolerances: refined Hann peak frequencies are within 0.02 bin of an isolated line
 (tests/unit/test_spectrum.py), so a line lies well inside the one-bin tolerance; Welch's
-amplitude of a bin-centred sine is exact to 1e-7 (the per-segment detrend: measured 6e-9), 1 % off-bin (the log-parabola's
-amplitude correction, as for the periodogram).
+amplitude of a bin-centred sine is exact to 1e-7 (the per-segment detrend: measured 6e-9), 1 %
+off-bin (the log-parabola's amplitude correction, as for the periodogram).
 """
 import math
 
 import numpy as np
 import pytest
 
-from gearnet.analysis.peak_labels import (LabelCandidates, Peak, format_hz, hz_decimals, label_peaks,
-                                          peak_label_text)
-from gearnet.analysis.spectrum import (amplitude_db, analysed_spectrum, band_limit_hz, find_peaks,
-                                       peak_table_markdown, spectrum_peaks, welch_amplitude_spectrum,
-                                       welch_segment)
+from gearnet.analysis.peak_labels import LabelCandidates, Peak, format_hz, hz_decimals, label_peaks, peak_label_text
+from gearnet.analysis.spectrum import (
+    amplitude_db,
+    analysed_spectrum,
+    band_limit_hz,
+    find_peaks,
+    peak_table_markdown,
+    spectrum_peaks,
+    welch_amplitude_spectrum,
+    welch_segment,
+)
 from gearnet.analysis.vibration import split_motion
 from gearnet.output.model_info import ConnectorInfo, ModelInfo
 

@@ -17,9 +17,9 @@ zarr = pytest.importorskip("zarr")
 xr = pytest.importorskip("xarray")
 
 import gearnet  # noqa: E402
+from gearnet.output.channels import Layout, channel_unit  # noqa: E402
 from gearnet.output.results import Results  # noqa: E402
 from gearnet.sinks import sink_for, write_results  # noqa: E402
-from gearnet.output.channels import Layout, channel_unit  # noqa: E402
 from gearnet.sinks.zarr import ZarrSink  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -98,7 +98,8 @@ def test_xarray_opens_the_store_with_names_time_units_and_values(run, tmp_path):
         warnings.simplefilter("error")  # no fallback from consolidated metadata, no decoding surprises
         ds = xr.open_zarr(path)
     expected = expected_series(run)
-    assert set(ds.variables) == set(expected) and len(expected) == 1 + 2 * 42 + 2 * 8 + 35 + 2  # time, q, v, meshes, supports, loads
+    # time, q, v, meshes, supports, loads
+    assert set(ds.variables) == set(expected) and len(expected) == 1 + 2 * 42 + 2 * 8 + 35 + 2
     assert list(ds.coords) == ["time"] and ds.sizes == {"time": len(run.time)}
     assert "time" in ds.indexes and ds["time"].dtype == np.float64
     for name, (unit, values) in expected.items():
@@ -280,7 +281,7 @@ def test_channel_names_must_be_unique(run):
     clash = run.samples(0, 5)
     clash.channels = {**clash.channels, "mesh12.force": clash.time}
     with pytest.raises(ValueError, match="'mesh12.force'"):
-        Layout.of(clash).channels
+        _ = Layout.of(clash).channels
 
 
 def test_layout_json_round_trip(run):

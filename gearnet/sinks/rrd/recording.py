@@ -39,14 +39,14 @@ from pathlib import Path
 
 import rerun as rr
 
+from ...analysis.case_loads import design_load_sinks
 from ...analysis.vibration import VIBRATION_CUTOFF_HZ
 from ...analysis.window import startup_skip
-from ...analysis.case_loads import design_load_sinks
 from ...output.sink import Chunks, Sink, write_all
 from . import long_run
 from .blueprint import blueprint
-from .design_loads import log_design_loads, run_tables
 from .context import Context
+from .design_loads import log_design_loads, run_tables
 from .dofs import dof_sections, log_dofs
 from .graph import log_graph
 from .orbits import log_orbits
@@ -195,7 +195,8 @@ class RrdSink(Sink):
         fatigue, lives = (closed[0], closed[1] if len(closed) > 1 else {}) if closed else (None, {})
         if fatigue is None or not fatigue.samples or not (fatigue.channels or lives):
             return []  # no window, or a model with no mesh, shaft or bearing: no tab
-        window = f"over {fatigue.t_start:.6g} - {fatigue.t_end:.6g} s, at {fatigue.n_ref:.4g} cycles ({fatigue.n_ref_rule})"
+        window = (f"over {fatigue.t_start:.6g} - {fatigue.t_end:.6g} s, "
+                  f"at {fatigue.n_ref:.4g} cycles ({fatigue.n_ref_rule})")
         return log_design_loads(rec, *run_tables(fatigue, lives), window)
 
     def _file_error(self, exc: RuntimeError) -> OSError:

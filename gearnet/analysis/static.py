@@ -15,8 +15,8 @@ import numpy as np
 import scipy.linalg
 
 from ..components.load_laws import LAWS
-from . import power_flow
 from ..kernel.rhs import forces
+from . import power_flow
 
 RIGID_TOL = 1e-12  # of the largest eigenvalue of M^-1/2 K M^-1/2 (omega^2)
 
@@ -51,7 +51,7 @@ def mean_kernel(cm):
 def loads_at_rest(cm, d) -> dict:
     """Kernel arrays that hold every load at its static torque (LoweredLoads.static_torque, t = 0,
     theta' = 0) in f_const, the load laws' kernel blocks left empty: the static solve's loads are
-    the ones the Campbell diagram holds (gearnet.analysis.campbell)."""
+    the ones the Campbell diagram holds (gearnet.design.campbell)."""
     f = d.f_const.copy()
     index = {name: i for i, name in enumerate(cm.dof_names)}
     def theta(body):
@@ -158,7 +158,7 @@ def _solve_static(cm, max_iter, tol) -> StaticResult:
     r = residual(q)
     r0 = max(np.linalg.norm(f_ext), 1e-30)
     it = 0
-    for it in range(1, max_iter + 1):
+    for it in range(1, max_iter + 1):  # noqa: B007 - the count is returned (iterations=it)
         A = tangent_stiffness(cm, q) + _open_floor(cm, floor, q) + shift * Mphi @ Mphi.T / scale
         dq = scipy.linalg.solve(A, r)
         if has_rigid:

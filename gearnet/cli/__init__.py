@@ -19,8 +19,17 @@ import argparse
 import os
 import sys
 
-from . import campbell, info, modes, report, run, schema, wind
-from . import life, sweep  # gearnet sweep (gearnet.sweep), gearnet life (gearnet.design)
+from . import (
+    campbell,
+    info,
+    life,  # gearnet life (gearnet.design)
+    modes,
+    report,
+    run,
+    schema,
+    sweep,  # gearnet sweep (gearnet.sweep)
+    wind,
+)
 from .common import UsageError
 from .console import NORMAL, QUIET, VERBOSE, Console
 
@@ -44,7 +53,7 @@ def _global_options(parser, default):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from .. import __version__
+    from ..version import __version__
     p = argparse.ArgumentParser(prog="gearnet", description="Vibration dynamics of geared drivetrains.")
     p.add_argument("--version", action="version", version=f"gearnet {__version__}")
     _global_options(p, False)

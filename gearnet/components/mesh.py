@@ -15,10 +15,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..assembly.layout import Layout, combine
 from ..input.params import Param, angle_between, nonnegative, positive, read_params, within
 from ..kernel.laws import dead_band, in_contact
 from ..kernel.mesh import TABLE_POINTS, mesh_channels_series
+from ..layout import Layout, combine
 from ..physics import gear_geometry as geo
 from ..physics.frames import rot
 from .base import ChannelSpec, Connector, Group, PostPass, SinkHint, between_ports, pack_rows
@@ -357,8 +357,8 @@ class Mesh(Connector):
         _, kt = cls.mean_forces(cm, group, q)
         return group.rows.T @ (kt[:, None] * group.rows)
 
-    @classmethod
-    def damping(cls, cm, group):
+    @classmethod  # the field's default is this method, not None (same name): Mesh.from_spec always passes damping
+    def damping(cls, cm, group):  # noqa: F811 - the Connector contract's name (base.Connector.damping)
         return group.rows.T @ (cm.kernel.mesh_c[:, None] * group.rows)
 
     @classmethod

@@ -4,7 +4,7 @@
     xarray.open_zarr("run.zarr")["stage1.sun.x"]        # named channels on a `time` coordinate
     gearnet.open("run.zarr", channels=["*.force"])      # back as Results, only those channels read
 
-Layout (Zarr format 3): one 1-D float64 array per channel of the run's catalogue, gearnet.channels
+Layout (Zarr format 3): one 1-D float64 array per channel of the run's catalogue, gearnet.output.channels
 (`time`, `<dof>`, `<dof>.velocity` when recorded, `<mesh>.force`, `<mesh>.dte`, `<connector>.Fx`,
 `.T`, `loads.<name>`, `wind.speed`, ...), each with `dimension_names: ["time"]` and the attributes `units` (SI) and
 `long_name`, compressed by zstd (zarr's default codec) with zstd's checksum, so that a damaged chunk
@@ -13,8 +13,8 @@ all NaN), so that a missing chunk file is a damaged store (gearnet.sinks.zarr_re
 attributes: `complete` (false until close), `status` ("running", then the run's status: "ok" or
 why it stopped), `model_info` (the ModelInfo as JSON), `meta` (the run's metadata as JSON),
 `layout` (the channels as JSON) and `chunk_samples` (both written with the first samples),
-`title`, `source`, and the writer's `writer_host` and `writer_pid`. JSON strings, not nested attributes, so that a Dataset
-opened by xarray can be written to netCDF as it is.
+`title`, `source`, and the writer's `writer_host` and `writer_pid`. JSON strings, not nested
+attributes, so that a Dataset opened by xarray can be written to netCDF as it is.
 
 Format 3, not 2: xarray (2025+, with zarr 3) reads the dimension from format 3's own
 `dimension_names`, and takes no array's fill value for a missing-value marker there; with format
@@ -64,12 +64,12 @@ try:
 except ImportError as exc:  # the optional extra
     raise ImportError(f"install gearnet[store] for .zarr output ({exc})") from None
 
-from .. import __version__
 from ..errors import OutputError
 from ..files import remove_path, running, temporary_path
-from ..results import Results
-from .base import Sink, check_shapes
-from ..channels import TIME, Layout, long_name
+from ..output.channels import TIME, Layout, long_name
+from ..output.results import Results
+from ..output.sink import Sink, check_shapes
+from ..version import __version__
 
 FORMAT = 3
 DIMENSION = TIME
@@ -99,7 +99,7 @@ class ZarrSink(Sink):
 
     def open(self, info, meta: dict) -> None:
         self.info, self.meta = info, dict(meta or {})
-        self.only = self.meta.get("channels")  # the run's selected outputs (gearnet.outputs); None: all
+        self.only = self.meta.get("channels")  # the run's selected outputs (gearnet.output.selection); None: all
         self.layout, self.arrays, self.buffer, self.same_layout = None, [], None, None
         self.base = self.filled = self.stored = 0  # buffer start, samples in it, of them in the store
         self.last_store = clock.monotonic()
@@ -198,7 +198,8 @@ class ZarrSink(Sink):
             return await _all(*(self.group.create_array(
                 c.name, shape=(0,), dtype="float64", chunks=(samples,), fill_value=np.nan,
                 config={"write_empty_chunks": True},  # every chunk a file: a missing one is a damaged store
-                compressors=[ZstdCodec(level=0, checksum=True)],  # zarr's default, with a checksum: a bad chunk is an error
+                # zarr's default, with a checksum: a bad chunk is an error
+                compressors=[ZstdCodec(level=0, checksum=True)],
                 dimension_names=[DIMENSION], attributes={"units": c.unit, "long_name": long_name(c, self.info)})
                 for c in channels))
 

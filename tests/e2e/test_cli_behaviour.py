@@ -13,6 +13,7 @@ import pytest
 
 import gearnet
 from gearnet.cli import main
+from gearnet.sinks import write_results
 
 ROOT = Path(__file__).resolve().parents[2]
 LIN_PARKER = ROOT / "assemblies" / "lin_parker_1999.yaml"
@@ -142,7 +143,7 @@ def test_report_refuses_results_with_other_dofs(capsys, tmp_path):
     res = model.simulate(1e-3, dt=1e-5, method="rk4", output_dt=1e-4)
     res.dof_names = list(reversed(res.dof_names))  # same model name, not its DOFs
     path = tmp_path / "shuffled.npz"
-    res.save(path)
+    write_results(res, path)
     code, out, err = run_cli(capsys, "report", REN, "--results", path, "-q")
     assert code == 2
     lines = err.strip().splitlines()
@@ -180,7 +181,8 @@ def test_run_warns_of_a_coarse_step_with_the_step_to_use(capsys, tmp_path):
     assert len(warning) == 1 and "step check ... done" in err
     assert warning[0].startswith("gearnet run: warning: the step is too coarse for this model: estimated error ")
     assert "use --dt 2.5e-05 s" in warning[0]
-    code, out, err = run_cli(capsys, "run", REN, "--method", "rk4", "--dt", "5e-5", "--t-end", "1 s", "-o", target, "--no-check-step")
+    code, out, err = run_cli(capsys, "run", REN, "--method", "rk4", "--dt", "5e-5", "--t-end", "1 s", "-o", target,
+                             "--no-check-step")
     assert code == 0 and "step check" not in err and "warning" not in err
     code, out, err = run_cli(capsys, "run", REN, "--method", "rk4", "--t-end", "1 s", "-o", target)  # dt 1e-5 s: fine
     assert code == 0 and "step check ... done" in err and "warning" not in err
@@ -188,8 +190,8 @@ def test_run_warns_of_a_coarse_step_with_the_step_to_use(capsys, tmp_path):
 
 def test_run_warns_of_a_step_that_diverges(capsys, tmp_path):
     target = tmp_path / "r.npz"
-    code, out, err = run_cli(capsys, "run", REN, "--method", "rk4", "--dt", "5e-4", "--output-dt", "5e-4", "--t-end", "1 s",
-                             "-o", target)
+    code, out, err = run_cli(capsys, "run", REN, "--method", "rk4", "--dt", "5e-4", "--output-dt", "5e-4",
+                             "--t-end", "1 s", "-o", target)
     assert code == 1  # the run diverges too, and says so
     assert "warning: the step is too coarse for this model: dt 0.0005 s diverges" in err
     assert "RK4's stability limit" in err

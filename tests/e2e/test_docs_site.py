@@ -20,8 +20,8 @@ import sys
 from html import unescape
 
 import pytest
-
 from conftest import ROOT
+
 from gearnet.cli import COMMANDS, build_parser
 
 README = ROOT / "README.md"
@@ -29,7 +29,8 @@ DOCS = ROOT / "docs"
 PAGES = sorted(DOCS.glob("*.md"))
 TWO_COMMANDS = [
     "```sh",
-    "python3 -m venv .venv && . .venv/bin/activate && pip install -e . && gearnet run assemblies/ren2015_wind_turbine.yaml",
+    "python3 -m venv .venv && . .venv/bin/activate && pip install -e . "
+    "&& gearnet run assemblies/ren2015_wind_turbine.yaml",
     "python3 -m venv .venv && . .venv/bin/activate && pip install -e '.[test]' && python -m pytest",
     "```",
 ]
@@ -142,7 +143,7 @@ def test_site_builds_strict(tmp_path):
         assert (site / f"{page.stem}.html").exists(), f"{page.name} not built"
     api = (site / "api.html").read_text(encoding="utf-8")
     for name in ("gearnet.load", "gearnet.Model", "gearnet.Results", "gearnet.sinks.write_results",
-                 "gearnet.analysis.campbell.campbell", "gearnet.design.lifetime.lifetime"):
+                 "gearnet.design.campbell.campbell", "gearnet.design.lifetime.lifetime"):
         assert f'id="{name}"' in api, f"the API page has no entry {name}"
     assert "Assemble a drivetrain from a YAML file" in api  # gearnet.load's docstring, rendered
     for notebook in sorted((ROOT / "notebooks").glob("*.ipynb")):

@@ -1,4 +1,4 @@
-"""Components declare their channels (gearnet/components/channel_spec.py): a connector type defined
+"""Components declare their channels (gearnet/output/channel_spec.py): a connector type defined
 here, in a test module, with a channel of its own, shows in the catalogue, the outputs' units, the
 fatigue DELs and the recording without any production file naming it; a type that forgets its
 declarations fails when it is defined or when a run computes what it did not declare."""
@@ -12,10 +12,10 @@ import pytest
 
 import gearnet
 from gearnet.analysis.fatigue import SHAFT_TORQUE, fatigue_of, load_channels
-from gearnet.channels import Layout
 from gearnet.components import ChannelSpec, Connector, SinkHint, registry, unregister
 from gearnet.components.base import between_ports
 from gearnet.input.params import Param, positive
+from gearnet.output.channels import Layout
 
 TYPE = "TestWindupSpring"
 K, JA, JB, T = 4.0e4, 0.5, 1.5, 200.0  # N m/rad, kg m^2, kg m^2, N m
@@ -94,7 +94,7 @@ def run(spring_type):
                   "brake": {"type": "Torque", "body": "b", "value": "balance"}},
         "speed": {"body": "a", "value": "600 rpm"},
     })
-    return model, model.simulate(0.5, dt=1e-5, output_dt=1e-4, initial="rest")
+    return model, model.simulate(0.5, dt=1e-5, output_dt=1e-4, initial="rest", method="rk4")
 
 
 def test_its_channels_are_in_the_catalogue_with_their_units(run):
@@ -135,6 +135,7 @@ def test_fatigue_counts_what_it_declares(run):
 
 def test_its_channel_is_in_the_recording(run, tmp_path):
     from rerun.chunk import RrdReader
+
     from gearnet.sinks.rrd import write_recording
     _, r = run
     path = tmp_path / "spring.rrd"
@@ -192,7 +193,7 @@ def test_a_channel_computed_but_not_declared_names_the_type(spring_type, monkeyp
     })
     monkeypatch.setattr(spring_type, "derived_channels", lambda self, d, dr: {f"{self.name}.stretch": d[:, 0]})
     with pytest.raises(TypeError, match=f"{TYPE}.*'spring.stretch'.* does not declare"):
-        model.simulate(1e-3, dt=1e-5, initial="rest")
+        model.simulate(1e-3, dt=1e-5, initial="rest", method="rk4")
 
 
 def test_a_support_column_not_declared_fails_at_model_build(spring_type):

@@ -1,5 +1,6 @@
-"""Fatigue of a run's loads (gearnet.analysis.fatigue): rainflow counting, damage-equivalent loads,
-load duration distributions, streamed.
+"""Fatigue of a run's loads (gearnet.analysis.fatigue; the algorithms in gearnet.physics.rainflow
+and gearnet.physics.load_duration): rainflow counting, damage-equivalent loads, load duration
+distributions, streamed.
 
 Tolerances:
 - ASTM E1049-85 worked example: exact (integer loads, integer and half counts).
@@ -25,13 +26,19 @@ import numpy as np
 import pytest
 import rainflow
 
-from gearnet.analysis.fatigue import (
-    BEARING_RADIAL, MESH_FORCE, SHAFT_TORQUE, FatigueSink, LoadDuration, StreamingRainflow, TurningPoints,
+from gearnet.analysis.fatigue import BEARING_RADIAL, MESH_FORCE, SHAFT_TORQUE, FatigueSink, fatigue_of, load_channels
+from gearnet.output.model_info import BodyInfo, ConnectorInfo, DofInfo, ModelInfo
+from gearnet.output.results import Results
+from gearnet.physics.load_duration import LoadDuration, load_duration
+from gearnet.physics.rainflow import (
+    StreamingRainflow,
+    TurningPoints,
     damage_equivalent_load,
-    damage_equivalent_loads, fatigue_of, load_channels, load_duration, rainflow_cycles, rescale_del,
-    turning_points)
-from gearnet.model_info import BodyInfo, ConnectorInfo, DofInfo, ModelInfo
-from gearnet.results import Results
+    damage_equivalent_loads,
+    rainflow_cycles,
+    rescale_del,
+    turning_points,
+)
 
 pytestmark = pytest.mark.unit
 
@@ -317,7 +324,8 @@ def test_streamed_count_equals_the_librarys_count_of_the_kept_points():
     s, k = streamed.close("ok"), kept.close("ok")
     for name, c in s.channels.items():
         w = k.channels[name]
-        assert (c.cycles, c.turning_points) == (w.cycles, w.turning_points) and c.max_range == pytest.approx(w.max_range)
+        assert (c.cycles, c.turning_points) == (w.cycles, w.turning_points)
+        assert c.max_range == pytest.approx(w.max_range)
         for m in EXPONENTS:
             assert c.damage_equivalent_loads[m] == pytest.approx(w.damage_equivalent_loads[m], rel=1e-12), (name, m)
     assert all(counter.n < 200 for counter in streamed.counters.values())  # the residue, not the run

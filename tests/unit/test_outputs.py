@@ -1,14 +1,14 @@
-"""What a run writes (gearnet/outputs.py): channel patterns from the command line, the assembly's
+"""What a run writes (gearnet/output/selection.py): channel patterns from the command line, the assembly's
 `outputs` section or the defaults by run length, and the cut of every chunk (issue 9, req. 2)."""
 from __future__ import annotations
 
 import numpy as np
 import pytest
+from conftest import ROOT, write_yaml
 
 import gearnet
-from conftest import ROOT, write_yaml
 from gearnet.cli import main
-from gearnet.outputs import LONG_RUN, LONG_RUN_CHANNELS, run_channels
+from gearnet.output.selection import LONG_RUN, LONG_RUN_CHANNELS, run_channels
 
 HELICAL = ROOT / "assemblies" / "helical_pair.yaml"
 
@@ -77,7 +77,8 @@ def test_the_outputs_section_and_the_command_line(tmp_path, capsys):
     assert main(["run", str(path), "--t-end", "0.01", "-o", str(out), "--quiet"]) == 0
     header = out.read_text().splitlines()[0]
     assert header == "time [s],mesh34.force [N]" and len(out.read_text().splitlines()) == 1 + 21
-    assert main(["run", str(path), "--t-end", "0.01", "-o", str(out), "--quiet", "--channels", "loads.*,!loads.input"]) == 0
+    assert main(["run", str(path), "--t-end", "0.01", "-o", str(out), "--quiet",
+                 "--channels", "loads.*,!loads.input"]) == 0
     assert out.read_text().splitlines()[0] == "time [s],loads.generator [N m]"
     capsys.readouterr()
     assert main(["run", str(path), "--t-end", "0.01", "-o", str(out), "--channels", "gear9.*"]) == 2

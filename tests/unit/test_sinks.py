@@ -11,10 +11,10 @@ import numpy as np
 import pytest
 
 import gearnet
-from gearnet.model_info import ModelInfo
-from gearnet.results import Results
+from gearnet.output.model_info import ModelInfo
+from gearnet.output.results import Results
+from gearnet.output.sink import Chunks
 from gearnet.sinks import SUFFIXES, sink_for, write_results
-from gearnet.sinks.base import Chunks
 from gearnet.sinks.npz import NpzSink, npz_arrays
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -90,7 +90,7 @@ def test_model_info_json_round_trip(three_stage):
 def test_npz_keeps_info_and_older_files_load(three_stage, tmp_path):
     r = three_stage[1]
     path = tmp_path / "r.npz"
-    r.save(path)
+    write_results(r, path)
     back = Results.load(path)
     assert back.info == r.info
     assert np.array_equal(back.q, r.q) and back.meta == r.meta
@@ -254,6 +254,7 @@ def test_npz_sink_abort_and_a_dead_writers_folder(three_stage, tmp_path):
 
 def test_rrd_sink_in_chunks(helical, tmp_path):
     from rerun.chunk import RrdReader
+
     from gearnet.analysis.vibration import split_motion
     from gearnet.sinks.rrd import unit_factor
     m, r = helical
@@ -295,7 +296,7 @@ def test_rrd_sink_in_chunks(helical, tmp_path):
 def test_recording_from_a_saved_npz(helical, tmp_path):
     from gearnet.sinks.rrd import write_recording
     r = helical[1]
-    r.save(tmp_path / "r.npz")
+    write_results(r, tmp_path / "r.npz")
     out = write_recording(Results.load(tmp_path / "r.npz"), tmp_path / "r.rrd")
     assert out.stat().st_size > 0
 
@@ -310,6 +311,7 @@ def test_recording_needs_the_model_info(helical, tmp_path):
 
 def test_recording_skips_the_window_the_report_uses(tmp_path):
     from rerun.chunk import RrdReader
+
     from gearnet.analysis.window import startup_skip
     from gearnet.sinks.rrd import write_recording
     path = tmp_path / "skip.yaml"

@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 from gearnet.errors import SpecErrors
+from gearnet.output.channels import select
 from gearnet.sweep.case import resolve_cases, value_columns
-from gearnet.channels import select
 from gearnet.sweep.channels import RunningStats
 from gearnet.sweep.spec import load_sweep
 from gearnet.sweep.task import run_case
@@ -141,7 +141,8 @@ def test_a_case_on_its_own_ok_and_failed(tmp_path):
     assert {"gear3.theta.rms", "mesh34.force.max", "mesh34.dte.mean", "gear4.theta.velocity.std"} <= set(row)
     # a case that passes the file's checks but cannot be built fails alone, its row saying why
     broken = case.payload(spec, None)
-    broken["overrides"] = broken["overrides"] + [("connectors.mesh34.between", ["gear3", "gear3"], None, None, "--set ")]
+    broken["overrides"] = broken["overrides"] + [("connectors.mesh34.between", ["gear3", "gear3"], None, None,
+                                                  "--set ")]
     row = run_case(broken)
     assert row["status"] == "failed" and row["error"].startswith("SpecErrors:") and "traceback" in row
 
@@ -179,8 +180,8 @@ def test_the_bundled_sweeps_resolve():
 
 
 def test_woehler_exponents_of_the_design_loads(tmp_path):
-    chosen = resolve_cases(load_sweep(sweep_file(tmp_path, BASIC.replace("analysis: {skip: 0.5 ms}",
-                                                                          "analysis: {skip: 0.5 ms, woehler_exponents: [4, 9]}"))))
+    chosen_text = BASIC.replace("analysis: {skip: 0.5 ms}", "analysis: {skip: 0.5 ms, woehler_exponents: [4, 9]}")
+    chosen = resolve_cases(load_sweep(sweep_file(tmp_path, chosen_text)))
     default = resolve_cases(load_sweep(sweep_file(tmp_path, BASIC, "d.yaml")))
     assert chosen[0].exponents == (4.0, 9.0) and default[0].exponents == (3.0, 5.0, 8.0, 10.0)
     assert not {c.hash for c in chosen} & {c.hash for c in default}  # the slopes are an input of the case
@@ -194,19 +195,20 @@ def test_woehler_exponents_of_the_design_loads(tmp_path):
 
 def test_run_settings_have_the_assemblys_ranges_and_every_case_its_step_count(tmp_path):
     # issue 15: dt 1e-12 s ran for minutes on a worker; now the file is refused before anything runs
-    path = sweep_file(tmp_path, BASIC.replace("run: {dt: 1e-5 s, output_dt: 1e-4 s}",
-                                              "run: {dt: 1e-12 s, output_dt: 1e-4 s}"))
+    path = sweep_file(tmp_path, BASIC.replace("run: {dt: 1e-5 s, output_dt: 1e-4 s, method: rk4}",
+                                              "run: {dt: 1e-12 s, output_dt: 1e-4 s, method: rk4}"))
     with pytest.raises(SpecErrors, match=r"s.yaml:8: run.dt: 1e-12 s is below the minimum of 1e-09 s"):
         load_sweep(path)
-    path = sweep_file(tmp_path, BASIC.replace("set: {run.t_end: 2 ms}", "set: {run.t_end: 2000 s}")
-                      .replace("run: {dt: 1e-5 s, output_dt: 1e-4 s}", "run: {dt: 1e-8 s, output_dt: 1e-4 s}"),
+    path = sweep_file(tmp_path, BASIC.replace("set: {run.t_end: 2 ms}", "set: {run.t_end: 20000 s}")
+                      .replace("run: {dt: 1e-5 s, output_dt: 1e-4 s, method: rk4}",
+                               "run: {dt: 1e-8 s, output_dt: 1e-4 s, method: rk4}"),
                       "steps.yaml")
     with pytest.raises(SpecErrors) as exc:
         resolve_cases(load_sweep(path))
     lines = str(exc.value).splitlines()
     assert len(lines) == 6  # the grid's cases; the listed one has its own dt: 1e8 steps
-    assert lines[0] == f"{path}:3: case 0 (value=1000 rpm, damping_ratio=0.02): run: t_end / dt = 2e+11 steps, " \
-                       f"over the limit of 1e+11"
+    assert lines[0] == f"{path}:3: case 0 (value=1000 rpm, damping_ratio=0.02): run.dt: t_end / dt = 2e+12 steps, " \
+                       f"over the limit of 1e+12: raise dt"  # one limit for every run (gearnet.run_settings)
 
 
 def test_a_skip_that_leaves_less_than_a_tenth_of_the_run_is_refused(tmp_path):
@@ -279,7 +281,7 @@ def test_a_table_that_cannot_be_written_is_said_before_any_case_runs(tmp_path):
 
 
 def test_an_ok_case_with_a_non_finite_design_load_fails(tmp_path, monkeypatch):
-    import gearnet.design.case_loads as case_loads
+    import gearnet.analysis.case_loads as case_loads
     spec = load_sweep(sweep_file(tmp_path, BASIC))
     real = case_loads.row_columns
 

@@ -1,5 +1,5 @@
 """Results as a table: one row per output sample, one column per channel of the run's catalogue
-(gearnet.channels: names, units, order), each with its SI unit. The layout of the .csv and
+(gearnet.output.channels: names, units, order), each with its SI unit. The layout of the .csv and
 .parquet sinks (gearnet.sinks.csv, gearnet.sinks.parquet) and of `Results.to_pandas()`.
 
 Columns, in this order (names plain; the CSV header adds " [unit]"):
@@ -10,8 +10,9 @@ Columns, in this order (names plain; the CSV header adds " [unit]"):
     <mesh>.force, then <mesh>.dte         N, m          mesh forces and dynamic transmission errors
     <connector>.Fx, .Fy, .Fz, .T          N, N m        bearing and support loads on the first body; a
                                                         shaft's .T in the direction of power flow
-    <channel>                             its unit      loads.<name> (N m, on its body, + along +theta), wind.speed (m/s),
-                                                        <bearing>.loaded_elements (1), <coupling>.twist (rad)
+    <channel>                             its unit      loads.<name> (N m, on its body, + along +theta),
+                                                        wind.speed (m/s), <bearing>.loaded_elements (1),
+                                                        <coupling>.twist (rad)
 
 Velocities are left out by default: they double the table, and what is read from it (RMS, spectra,
 orbits, loads) needs the displacements and forces; the .npz, .zarr and .rrd outputs hold them
@@ -21,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..channels import Layout
+from .channels import Layout
 
 
 class ExportUnavailable(ImportError):
@@ -40,7 +41,7 @@ def require(module: str, what: str):
 def columns(results, velocities: bool = False, only=None) -> list:
     """[(name, unit, values (n,))] of the table of `results`, in catalogue order; the velocities
     only when asked for (and recorded); `only`: the channel names a run's outputs selected
-    (gearnet.outputs: meta["channels"]), which decide alone, time always. ValueError when two
+    (gearnet.output.selection: meta["channels"]), which decide alone, time always. ValueError when two
     columns would share a name."""
     keep = None if only is None else {*only, "time"}
     return [(c.name, c.unit, np.asarray(c.of(results), dtype=float)) for c in Layout.of(results).channels

@@ -15,19 +15,18 @@ import contextlib
 import copy
 import io
 import math
-import os
 import re
-import resource
-import signal
 import tempfile
-import warnings
 from pathlib import Path
 
 import pytest
 import yaml
 
 hypothesis = pytest.importorskip("hypothesis")
-from hypothesis import HealthCheck, given, settings  # noqa: E402
+from fuzz_rules import BOMB, FILE_LINE, bounded_cli, check_rule, fuzz_cases, fuzz_settings, mutate_lines, pick_from  # noqa: E402
+from fuzz_rules import parent_of as _parent  # noqa: E402
+from fuzz_rules import tree_paths as _paths  # noqa: E402
+from hypothesis import given  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 from gearnet.assembly.planetary import STAGE_PARAMS  # noqa: E402
@@ -39,10 +38,7 @@ ASSEMBLIES = sorted((ROOT / "assemblies").glob("*.yaml"))
 LIBRARIES = sorted((ROOT / "library").glob("*.yaml"))
 # A library file is fuzzed as the library of an assembly that uses it (`library: lib` beside it).
 USERS = {"bearings": "ren2015_wind_turbine", "ren2015": "three_stage_linear", "supports": "helical_pair"}
-CASES = int(os.environ.get("GEARNET_FUZZ_CASES", "150"))
-TIME_LIMIT = 10  # s per case
-MEMORY_LIMIT = 1 << 30  # bytes per case
-LINE = re.compile(r"^([^:]+):\d+: (?:[^\s']|'[^']*')+: .+")  # file:line: key: message (a key with spaces quoted)
+CASES = fuzz_cases(150)
 
 EXTREMES = [
     0, -1, 1e300, -1e300, 5e-324, 1e-300, math.nan, math.inf, -math.inf, 10 ** 30, 2 ** 63, 0.5, 64, 65, 1000,
@@ -60,34 +56,7 @@ VOCABULARY = sorted({key for role in ("body", "connector", "load") for cls in re
 SCALES = [0.0, -1.0, 1e-12, 1e-6, 1e6, 1e12, 1e300]
 
 
-class CaseTimeout(BaseException):
-    """Raised by the alarm inside a case that runs too long (a BaseException: no `except
-    Exception` in gearnet can swallow it)."""
-
-
-def _alarm(signum, frame):
-    raise CaseTimeout(f"over {TIME_LIMIT} s")
-
-
 # --- mutations of a YAML tree -----------------------------------------------------------------------
-
-def _paths(node, path=()):
-    """Every (path, value) of the tree, the root included."""
-    yield path, node
-    if isinstance(node, dict):
-        for key, value in node.items():
-            yield from _paths(value, path + (key,))
-    elif isinstance(node, list):
-        for i, value in enumerate(node):
-            yield from _paths(value, path + (i,))
-
-
-def _parent(tree, path):
-    node = tree
-    for step in path[:-1]:
-        node = node[step]
-    return node
-
 
 def _inside(tree, path, value) -> bool:
     """Whether `value` is the node at `path` or one above it (an alias there would be a cycle)."""
@@ -159,28 +128,14 @@ def mutate_tree(tree, op, pick):
 
 # --- mutations of a YAML text --------------------------------------------------------------------
 
-BOMB = "".join(f"l{i}: &l{i} [{', '.join([f'*l{i - 1}'] * 9)}]\n" for i in range(1, 9))
-BOMB = "l0: &l0 [lol, lol, lol, lol, lol, lol, lol, lol, lol]\n" + BOMB
+def _bomb(lines, pick):
+    key = f"bomb{pick(1000)}"
+    lines.append(BOMB.replace("l0:", f"{key}:") if pick(2) else "")
+    lines.insert(0, BOMB)
 
 
 def mutate_text(text, op, pick):
-    lines = text.splitlines(keepends=True) or ["\n"]
-    i, j = pick(len(lines)), pick(len(lines))
-    if op == "delete_line":
-        del lines[i]
-    elif op == "duplicate_line":  # a duplicate key, most of the time
-        lines.insert(i, lines[i])
-    elif op == "swap_lines":
-        lines[i], lines[j] = lines[j], lines[i]
-    elif op == "indent":
-        lines[i] = " " + lines[i]
-    elif op == "cut":
-        lines = lines[:i]
-    elif op == "bomb":
-        key = f"bomb{pick(1000)}"
-        lines.append(BOMB.replace("l0:", f"{key}:") if pick(2) else "")
-        lines.insert(0, BOMB)
-    return "".join(lines)
+    return mutate_lines(text, op, pick, bomb=_bomb)
 
 
 TREE_OPS = ("delete", "rename", "extreme", "extreme", "scale", "swap", "alias", "reference", "null", "wrap",
@@ -210,14 +165,8 @@ OPS = st.lists(st.one_of(st.tuples(st.just("tree"), st.sampled_from(TREE_OPS)),
                          st.tuples(st.just("text"), st.sampled_from(TEXT_OPS))), min_size=1, max_size=4)
 
 
-def _rss() -> int:
-    with open("/proc/self/statm") as f:
-        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
-
-
 def run_case(kind, source, text, folder: Path):
-    """(exit code, stderr, the files of the case, seconds, peak bytes over the start) of `gearnet
-    info` on the mutated file."""
+    """(the Case of `gearnet info` on the mutated file, the files of the case)."""
     if kind == "assembly":
         target = folder / source.name
         target.write_text(text, encoding="utf-8")
@@ -230,18 +179,7 @@ def run_case(kind, source, text, folder: Path):
         target = folder / user.name
         target.write_text(user.read_text(encoding="utf-8") + "library: lib\n", encoding="utf-8")
         files = {str(target), str(lib)}
-    err = io.StringIO()
-    start_rss = _rss()
-    old = signal.signal(signal.SIGALRM, _alarm)
-    signal.alarm(TIME_LIMIT)
-    try:
-        with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(err):
-            code = main(["info", str(target)])
-    finally:
-        signal.alarm(0)
-        signal.signal(signal.SIGALRM, old)
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 - start_rss
-    return code, err.getvalue(), files, peak
+    return bounded_cli("info", target), files
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -252,28 +190,17 @@ def warm_kernels():
             assert main(["info", str(path)]) == 0
 
 
-@settings(max_examples=CASES, derandomize=True, database=None, deadline=None, print_blob=True,
-          suppress_health_check=list(HealthCheck))
+@fuzz_settings(CASES)
 @given(source=st.sampled_from(SOURCES), ops=OPS, data=st.data())
 def test_mutated_input_is_reported_never_crashes(source, ops, data):
     kind, path = source
 
-    def draw(n):
-        return data.draw(st.integers(0, max(n - 1, 0)), label="choice")
+    text = mutated(path, ops, pick_from(data))
+    with tempfile.TemporaryDirectory(prefix="gearnet-fuzz-") as tmp:
+        case, files = run_case(kind, path, text, Path(tmp))
 
-    text = mutated(path, ops, draw)
-    with tempfile.TemporaryDirectory(prefix="gearnet-fuzz-") as tmp, warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        code, err, files, peak = run_case(kind, path, text, Path(tmp))
-    assert code in (0, 2), f"exit {code}\n{err}"
-    assert "Traceback" not in err, err
-    lines = err.splitlines()
-    assert code == 0 or lines, "exit 2 without a message"
-    for line in lines:
-        m = LINE.match(line)
-        assert m, f"not file:line: key: message: {line!r}"
-        named = m.group(1)
-        assert named in files or Path(named).parent == ROOT / "library", f"names another file: {line!r}"
-        assert len(line) < 600, f"a message of {len(line)} characters: {line[:200]!r}..."
-    assert not caught, "warnings: " + "; ".join(f"{w.category.__name__}: {w.message}" for w in caught[:3])
-    assert peak < MEMORY_LIMIT, f"{peak / 1e9:.2f} GB in one case"
+    def located(line):
+        m = FILE_LINE.match(line)
+        return bool(m) and (m.group(1) in files or Path(m.group(1)).parent == ROOT / "library")
+
+    check_rule(case, located, "not file:line: key: message in a file of the case")

@@ -12,22 +12,17 @@ from __future__ import annotations
 
 import contextlib
 import io
-import os
-import resource
-import signal
-import warnings
 
 import pytest
 
 hypothesis = pytest.importorskip("hypothesis")
-from hypothesis import HealthCheck, given, settings  # noqa: E402
+from fuzz_rules import MESSAGE_MAX, bounded_cli, check_ending, fuzz_cases, fuzz_settings  # noqa: E402
+from hypothesis import given  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 from gearnet.cli import main  # noqa: E402
 
-CASES = int(os.environ.get("GEARNET_FUZZ_CASES", "60"))
-TIME_LIMIT = 10  # s per case
-MEMORY_LIMIT = 1 << 30  # bytes per case
+CASES = fuzz_cases(60)
 OPTIONS = ("--speed", "--harmonics", "--operating", "--loads")
 
 FIXED = """\
@@ -117,19 +112,6 @@ def argv(draw):
     return out
 
 
-def _rss() -> int:
-    with open("/proc/self/statm") as f:
-        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
-
-
-class CaseTimeout(BaseException):
-    """Raised by the alarm in a case that runs too long (no `except Exception` swallows it)."""
-
-
-def _alarm(signum, frame):
-    raise CaseTimeout(f"over {TIME_LIMIT} s")
-
-
 @pytest.fixture(scope="module")
 def files(tmp_path_factory):
     folder = tmp_path_factory.mktemp("fuzz-campbell")
@@ -143,38 +125,16 @@ def files(tmp_path_factory):
     return paths
 
 
-def run_case(path, args):
-    """(exit code, stderr, peak bytes over the start) of `gearnet campbell` in this process."""
-    err = io.StringIO()
-    start_rss = _rss()
-    old = signal.signal(signal.SIGALRM, _alarm)
-    signal.alarm(TIME_LIMIT)
-    try:
-        with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(err):
-            code = main(["campbell", str(path), *args])
-    finally:
-        signal.alarm(0)
-        signal.signal(signal.SIGALRM, old)
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 - start_rss
-    return code, err.getvalue(), peak
-
-
-@settings(max_examples=CASES, derandomize=True, database=None, deadline=None, print_blob=True,
-          suppress_health_check=list(HealthCheck))
+@fuzz_settings(CASES)
 @given(which=st.sampled_from([0, 1]), args=argv())
 def test_campbell_options_are_reported_never_crash(files, which, args):
     path = files[which]
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        code, err, peak = run_case(path, args)
-    assert code in (0, 2), f"exit {code}\n{err}"
-    assert "Traceback" not in err, err
-    errors = [ln for ln in err.splitlines() if "error" in ln]
-    if code == 2:
-        assert len(errors) == 1, err
+    case = bounded_cli("campbell", path, *args)
+    check_ending(case)
+    errors = [ln for ln in case.lines if "error" in ln]
+    if case.code == 2:
+        assert len(errors) == 1, case.err
         assert any(opt in errors[0] for opt in OPTIONS) or str(path) in errors[0], f"not located: {errors[0]!r}"
-        assert len(errors[0]) < 600, errors[0]
+        assert len(errors[0]) < MESSAGE_MAX, errors[0]
     else:
-        assert not errors, err
-    assert not caught, "warnings: " + "; ".join(f"{w.category.__name__}: {w.message}" for w in caught[:3])
-    assert peak < MEMORY_LIMIT, f"{peak / 1e9:.2f} GB in one case"
+        assert not errors, case.err

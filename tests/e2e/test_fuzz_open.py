@@ -21,7 +21,6 @@ a tenth of it (a recording takes a second); derandomized, no example database.
 from __future__ import annotations
 
 import json
-import os
 import resource
 import shutil
 import signal
@@ -35,7 +34,8 @@ import pytest
 
 hypothesis = pytest.importorskip("hypothesis")
 pytest.importorskip("zarr")
-from hypothesis import HealthCheck, given, settings  # noqa: E402
+from fuzz_rules import fuzz_cases, fuzz_settings, pick_from  # noqa: E402
+from hypothesis import given  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 import gearnet  # noqa: E402
@@ -46,7 +46,7 @@ from gearnet.sinks.zarr import ZarrSink  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 MODEL = ROOT / "assemblies" / "helical_pair.yaml"
-CASES = int(os.environ.get("GEARNET_FUZZ_CASES", "150"))
+CASES = fuzz_cases(150)
 TIME_LIMIT = 10  # s per case
 MEMORY_LIMIT = 500 * 2**20  # bytes per case
 MESSAGE_MAX = 400
@@ -245,16 +245,12 @@ def judged_error(exc, path) -> None:
     assert str(path) in text or "channel pattern" in text or text.startswith("no channel"), f"not located: {text!r}"
 
 
-@settings(max_examples=CASES, derandomize=True, database=None, deadline=None, print_blob=True,
-          suppress_health_check=list(HealthCheck))
+@fuzz_settings(CASES)
 @given(kind=st.sampled_from([".npz", ".zarr"]), data=st.data())
 def test_a_damaged_results_file_is_refused_in_one_line_never_read_wrong(run, originals, kind, data):
     op = data.draw(st.sampled_from(NPZ_OPS if kind == ".npz" else ZARR_OPS), label="damage")
     patterns = data.draw(st.sampled_from(PATTERNS), label="channels")
-
-    def draw(n):
-        return data.draw(st.integers(0, max(n - 1, 0)), label="choice")
-
+    draw = pick_from(data)
     with tempfile.TemporaryDirectory(prefix="gearnet-fuzz-open-") as tmp:
         path = Path(tmp) / f"run{kind}"
         if kind == ".npz":
@@ -278,8 +274,7 @@ def test_a_damaged_results_file_is_refused_in_one_line_never_read_wrong(run, ori
 TARGETS = ["good", "older", "missing_folder", "through_a_file", "folder", "long_name", "proc"]
 
 
-@settings(max_examples=max(20, CASES // 10), derandomize=True, database=None, deadline=None, print_blob=True,
-          suppress_health_check=list(HealthCheck))
+@fuzz_settings(max(20, CASES // 10))
 @given(suffix=st.sampled_from(SUFFIXES), target=st.sampled_from(TARGETS))
 def test_an_output_is_written_whole_or_refused_in_one_line(run, suffix, target):
     small = run.samples(0, 50)

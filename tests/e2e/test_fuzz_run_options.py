@@ -17,18 +17,15 @@ from __future__ import annotations
 import contextlib
 import io
 import math
-import os
 import re
-import resource
-import signal
 import tempfile
-import warnings
 from pathlib import Path
 
 import pytest
 
 hypothesis = pytest.importorskip("hypothesis")
-from hypothesis import HealthCheck, event, given, settings  # noqa: E402
+from fuzz_rules import bounded, check_rule, fuzz_cases, fuzz_settings  # noqa: E402
+from hypothesis import event, given  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 import gearnet.cli.run as run_command  # noqa: E402
@@ -38,9 +35,7 @@ from gearnet.run_settings import MAX_STEPS, METHODS, RANGES  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 BASE = ROOT / "assemblies" / "lin_parker_1999.yaml"  # 18 DOFs, no input speed: cheap to load and run
-CASES = int(os.environ.get("GEARNET_FUZZ_CASES", "150"))
-TIME_LIMIT = 10  # s per case
-MEMORY_LIMIT = 1 << 30  # bytes per case
+CASES = fuzz_cases(150)
 CHEAP_SAMPLES, CHEAP_STEPS, CHEAP_T_END = 200, 2000, 5e-3  # an accepted run this small is integrated
 LOCATED = re.compile(r"^([^:\s]+):\d+: (?:[^\s']|'[^']*')+: .+")  # file:line: key: message
 OPTION = re.compile(r"^gearnet run: (?:error|warning): (?:--[a-z-]+|[^:\s]+:\d+: [\w.]+)[: ].+")
@@ -69,21 +64,8 @@ OPTIONS = {k: st.one_of(st.sampled_from(v), st.sampled_from(OPTION_WILD_TOLS if 
 OPTIONS["--method"] = st.sampled_from(list(METHODS))  # argparse refuses other names itself
 
 
-class CaseTimeout(BaseException):
-    """Raised by the alarm inside a case that runs too long (no `except Exception` swallows it)."""
-
-
 class Accepted(BaseException):
     """The settings of an accepted run that is too long to integrate here: the case stops."""
-
-
-def _alarm(signum, frame):
-    raise CaseTimeout(f"over {TIME_LIMIT} s")
-
-
-def _rss() -> int:
-    with open("/proc/self/statm") as f:
-        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
 
 
 def _yaml_value(v) -> str:
@@ -126,7 +108,7 @@ def check_settings(s, options):
 
 
 def run_case(folder: Path, text, options):
-    """(exit code, stderr, settings or None, whether it ran, peak bytes over the start)."""
+    """(the Case, settings or None, whether it ran)."""
     target = folder / "a.yaml"
     target.write_text(text, encoding="utf-8")
     argv = ["run", str(target), "-o", str(folder / "a.npz"), "--quiet", "--no-check-step"]
@@ -143,24 +125,19 @@ def run_case(folder: Path, text, options):
         return s
 
     err = io.StringIO()
-    start_rss = _rss()
-    old = signal.signal(signal.SIGALRM, _alarm)
-    signal.alarm(TIME_LIMIT)
-    code, ran = None, False
+    ran = False
     try:
         run_command._settings = settings_then_maybe_stop
-        with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(err):
+        with bounded() as case, contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(err):
             try:
-                code = main(argv)
+                case.code = main(argv)
                 ran = "settings" in seen
             except Accepted:
-                code = 0
+                case.code = 0
     finally:
         run_command._settings = real
-        signal.alarm(0)
-        signal.signal(signal.SIGALRM, old)
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 - start_rss
-    return code, err.getvalue(), seen.get("settings"), ran, peak
+    case.err = err.getvalue()
+    return case, seen.get("settings"), ran
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -180,29 +157,19 @@ OUTPUTS_BLOCK = st.one_of(st.none(), st.fixed_dictionaries({}, optional={
 OPTION_SET = st.fixed_dictionaries({}, optional=OPTIONS)
 
 
-@settings(max_examples=CASES, derandomize=True, database=None, deadline=None, print_blob=True,
-          suppress_health_check=list(HealthCheck))
+@fuzz_settings(CASES)
 @given(run=RUN_BLOCK, outputs=OUTPUTS_BLOCK, options=OPTION_SET)
 def test_run_options_are_reported_never_crash(run, outputs, options):
     text = case_text(run, outputs)
-    with tempfile.TemporaryDirectory(prefix="gearnet-fuzz-") as tmp, warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        code, err, s, ran, peak = run_case(Path(tmp), text, options)
+    with tempfile.TemporaryDirectory(prefix="gearnet-fuzz-") as tmp:
+        case, s, ran = run_case(Path(tmp), text, options)
         wrote = (Path(tmp) / "a.npz").exists()
-    event(f"exit {code}" + (", integrated" if ran else ""))
-    assert code in (0, 2), f"exit {code}\n{err}"
-    assert "Traceback" not in err, err
-    lines = err.splitlines()
-    assert code == 0 or lines, "exit 2 without a message"
-    for line in lines:
-        assert LOCATED.match(line) or OPTION.match(line), f"not located: {line!r}"
-        assert len(line) < 600, f"a message of {len(line)} characters: {line[:200]!r}..."
-    if code == 0:
+    event(f"exit {case.code}" + (", integrated" if ran else ""))
+    check_rule(case, lambda line: LOCATED.match(line) or OPTION.match(line))
+    if case.code == 0:
         assert s is not None
         check_settings(s, options)
         if run and run.get("dt") is not None and s.dt is None:  # the file's dt, under an adaptive --method
-            assert any("not used" in line for line in lines), "the file's dt was dropped silently"
+            assert any("not used" in line for line in case.lines), "the file's dt was dropped silently"
         if ran:
             assert wrote, "an accepted short run wrote nothing"
-    assert not caught, "warnings: " + "; ".join(f"{w.category.__name__}: {w.message}" for w in caught[:3])
-    assert peak < MEMORY_LIMIT, f"{peak / 1e9:.2f} GB in one case"

@@ -17,18 +17,15 @@ from __future__ import annotations
 
 import contextlib
 import io
-import os
 import re
-import resource
-import signal
-import warnings
 from pathlib import Path
 
 import pytest
 import yaml
 
 hypothesis = pytest.importorskip("hypothesis")
-from hypothesis import HealthCheck, given, settings  # noqa: E402
+from fuzz_rules import FILE_LINE, MEMORY_LIMIT, bounded_cli, check_rule, fuzz_cases, fuzz_settings, tree_paths  # noqa: E402
+from hypothesis import given  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 from gearnet.cli import main  # noqa: E402
@@ -36,10 +33,7 @@ from gearnet.cli import main  # noqa: E402
 ROOT = Path(__file__).resolve().parents[2]
 ASSEMBLIES = [ROOT / "assemblies" / f"{name}.yaml" for name in
               ("helical_pair", "lin_parker_1999", "rotor_ball_bearings", "two_stage_parallel")]
-CASES = max(1, int(os.environ.get("GEARNET_FUZZ_CASES", "150")) * 3 // 4)
-TIME_LIMIT = 10  # s per case
-MEMORY_LIMIT = 1 << 30  # bytes per case
-FILE_LINE = re.compile(r"^([^:]+):\d+: (?:[^\s']|'[^']*')+: .+")  # file:line: key: message
+CASES = max(1, fuzz_cases(150) * 3 // 4)
 SET_LINE = re.compile(r"^--set (\S+?): .+")  # --set KEY: message
 
 BOMB = "[&a0 [lol, lol, lol, lol, lol, lol, lol, lol, lol], " + ", ".join(
@@ -62,16 +56,9 @@ NUMBERS = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(
 KEY_ALPHABET = "abcdefghijklmnopqrstuvwxyz_0123456789."
 
 
-def _paths(node, path=()):
+def _paths(node):
     """Every dotted key path of a plain YAML tree (list items as .N)."""
-    if path:
-        yield ".".join(map(str, path))
-    if isinstance(node, dict):
-        for key, value in node.items():
-            yield from _paths(value, path + (key,))
-    elif isinstance(node, list):
-        for i, value in enumerate(node):
-            yield from _paths(value, path + (i,))
+    return {".".join(map(str, path)) for path, _ in tree_paths(node) if path}
 
 
 KEYS = {p: sorted(set(_paths(yaml.safe_load(p.read_text(encoding="utf-8"))))) for p in ASSEMBLIES}
@@ -122,33 +109,9 @@ VALUES = st.one_of(
 )
 
 
-class CaseTimeout(BaseException):
-    """Raised by the alarm inside a case that runs too long (no `except Exception` swallows it)."""
-
-
-def _alarm(signum, frame):
-    raise CaseTimeout(f"over {TIME_LIMIT} s")
-
-
-def _rss() -> int:
-    with open("/proc/self/statm") as f:
-        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
-
-
 def run_case(source: Path, key: str, value: str):
-    """(exit code, stderr, peak bytes over the start) of `gearnet info SOURCE --set KEY=VALUE`."""
-    err = io.StringIO()
-    start_rss = _rss()
-    old = signal.signal(signal.SIGALRM, _alarm)
-    signal.alarm(TIME_LIMIT)
-    try:
-        with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(err):
-            code = main(["info", str(source), f"--set={key}={value}"])
-    finally:
-        signal.alarm(0)
-        signal.signal(signal.SIGALRM, old)
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 - start_rss
-    return code, err.getvalue(), peak
+    """The Case of `gearnet info SOURCE --set KEY=VALUE`."""
+    return bounded_cli("info", source, f"--set={key}={value}")
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -170,31 +133,20 @@ def _located(line: str, key: str, source: Path) -> bool:
     return bool(m) and (m.group(1) == str(source) or Path(m.group(1)).parent == ROOT / "library")
 
 
-@settings(max_examples=CASES, derandomize=True, database=None, deadline=None, print_blob=True,
-          suppress_health_check=list(HealthCheck))
+@fuzz_settings(CASES)
 @given(data=st.data())
 def test_set_values_are_reported_never_crash(data):
     source = data.draw(st.sampled_from(ASSEMBLIES), label="assembly")
     key = data.draw(set_keys(source), label="key")
     value = data.draw(VALUES, label="value")
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        code, err, peak = run_case(source, key, value)
-    assert code in (0, 2), f"exit {code}\n{err}"
-    assert "Traceback" not in err, err
-    lines = err.splitlines()
-    assert code == 0 or lines, "exit 2 without a message"
-    for line in lines:
-        assert _located(line, key, source), f"not located at --set {key} or in the file: {line!r}"
-        assert len(line) < 600, f"a message of {len(line)} characters: {line[:200]!r}..."
-    assert not caught, "warnings: " + "; ".join(f"{w.category.__name__}: {w.message}" for w in caught[:3])
-    assert peak < MEMORY_LIMIT, f"{peak / 1e9:.2f} GB in one case"
+    case = run_case(source, key, value)
+    check_rule(case, lambda line: _located(line, key, source), f"not located at --set {key} or in the file")
 
 
 @pytest.mark.parametrize("value", [BOMB, "&a [*a]", "!!set {a}", "[" * 2000 + "]" * 2000])
 def test_the_cases_of_issue_15_are_refused_in_one_line(value):
     """The alias bomb (was 3.8 GB), a recursive alias and a tag (were RecursionError, exit 3) and
     nesting deeper than the stack, each with exit 2 and one `--set KEY:` line."""
-    code, err, peak = run_case(ASSEMBLIES[0], "description", value)
-    assert code == 2 and len(err.splitlines()) == 1 and err.startswith("--set description: "), err
-    assert peak < MEMORY_LIMIT
+    case = run_case(ASSEMBLIES[0], "description", value)
+    assert case.code == 2 and len(case.lines) == 1 and case.err.startswith("--set description: "), case.err
+    assert case.peak < MEMORY_LIMIT

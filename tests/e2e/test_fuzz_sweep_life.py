@@ -24,10 +24,7 @@ import copy
 import io
 import json
 import math
-import os
 import re
-import resource
-import signal
 import tempfile
 import warnings
 from pathlib import Path
@@ -38,51 +35,28 @@ import yaml
 hypothesis = pytest.importorskip("hypothesis")
 pytest.importorskip("pyarrow")
 pytest.importorskip("distributed")
-from hypothesis import HealthCheck, given, settings  # noqa: E402
+from fuzz_rules import (  # noqa: E402
+    MESSAGE_MAX,
+    bounded_cli,
+    check_ending,
+    check_lines,
+    fuzz_cases,
+    fuzz_settings,
+    mutate_lines,
+    pick_from,
+)
+from fuzz_rules import parent_of as _parent  # noqa: E402
+from fuzz_rules import tree_paths as _paths  # noqa: E402
+from hypothesis import given  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 from gearnet.cli import main  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
-CASES = max(int(os.environ.get("GEARNET_FUZZ_CASES", "150")) // 5, 10)  # of each test
-TIME_LIMIT = 10  # s per case
-MEMORY_LIMIT = 1 << 30  # bytes per case
+CASES = max(fuzz_cases(150) // 5, 10)  # of each test
 # file:line: key: message; a case's key names it: `case 4 (its label): run`
 LINE = re.compile(r"^([^:]+):\d+: (?:case \d+ \(.*?\): )?(?:[^\s']|'[^']*')+: .+")
 WIND = "loads.rotor_torque.wind.mean"
-
-
-class CaseTimeout(BaseException):
-    """Raised by the alarm inside a case that runs too long."""
-
-
-def _alarm(signum, frame):
-    raise CaseTimeout(f"over {TIME_LIMIT} s")
-
-
-def _rss() -> int:
-    with open("/proc/self/statm") as f:
-        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
-
-
-def run_cli(argv) -> tuple:
-    """(exit code, stdout, stderr, peak bytes over the start) of `gearnet ARGV`, time-limited."""
-    out, err = io.StringIO(), io.StringIO()
-    start = _rss()
-    old = signal.signal(signal.SIGALRM, _alarm)
-    signal.alarm(TIME_LIMIT)
-    try:
-        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-            code = main([str(a) for a in argv])
-    finally:
-        signal.alarm(0)
-        signal.signal(signal.SIGALRM, old)
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 - start
-    return code, out.getvalue(), err.getvalue(), peak
-
-
-def pick_from(data):
-    return lambda n: data.draw(st.integers(0, max(n - 1, 0)), label="choice")
 
 
 # --- sweeps ---------------------------------------------------------------------------------------
@@ -111,25 +85,6 @@ SWEEP_EXTREMES = [
     {"dt": "1e-12 s"}, {"skip": "10 s"}, {"woehler_exponents": [1e-9]}, list(range(30)), "/etc/passwd",
     NOT_YAML, ONE_STRING, "helical_pair", "ren2015_wind_turbine", "../missing.yaml", "/dev/zero", "/proc",
 ]
-TEXT_BOMB = "".join(f"l{i}: &l{i} [{', '.join([f'*l{i - 1}'] * 9)}]\n" for i in range(1, 9))
-TEXT_BOMB = "l0: &l0 [lol, lol, lol, lol, lol, lol, lol, lol, lol]\n" + TEXT_BOMB
-
-
-def _paths(node, path=()):
-    yield path, node
-    if isinstance(node, dict):
-        for key, value in node.items():
-            yield from _paths(value, path + (key,))
-    elif isinstance(node, list):
-        for i, value in enumerate(node):
-            yield from _paths(value, path + (i,))
-
-
-def _parent(tree, path):
-    node = tree
-    for step in path[:-1]:
-        node = node[step]
-    return node
 
 
 def mutate_sweep(tree, op, pick):
@@ -155,22 +110,6 @@ def mutate_sweep(tree, op, pick):
         parent[last] = [value] if pick(2) else {"value": value}
     elif op == "base":
         tree["base"] = copy.deepcopy(SWEEP_EXTREMES[-9 + pick(9)])
-
-
-def mutate_lines(text, op, pick):
-    lines = text.splitlines(keepends=True) or ["\n"]
-    i, j = pick(len(lines)), pick(len(lines))
-    if op == "delete_line":
-        del lines[i]
-    elif op == "duplicate_line":
-        lines.insert(i, lines[i])
-    elif op == "swap_lines":
-        lines[i], lines[j] = lines[j], lines[i]
-    elif op == "cut":
-        lines = lines[:i]
-    elif op == "bomb":
-        lines.insert(0, TEXT_BOMB)
-    return "".join(lines)
 
 
 SWEEP_OPS = st.lists(st.one_of(
@@ -237,32 +176,21 @@ def _sweep_text(source, ops, pick):
     return text
 
 
-@settings(max_examples=CASES, derandomize=True, database=None, deadline=None, print_blob=True,
-          suppress_health_check=list(HealthCheck))
+@fuzz_settings(CASES)
 @given(source=st.sampled_from(SOURCES), ops=SWEEP_OPS, data=st.data())
 def test_mutated_sweeps_are_reported_never_crash(source, ops, data):
     text = _sweep_text(source[1], ops, pick_from(data))
-    with tempfile.TemporaryDirectory(prefix="gearnet-fuzz-sweep-") as tmp, \
-            warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
+    with tempfile.TemporaryDirectory(prefix="gearnet-fuzz-sweep-") as tmp:
         folder = Path(tmp)
         (folder / NOT_YAML).write_text("root:x:0:0:root:/root:/bin/bash\nsecret: hunter2\n")
         (folder / ONE_STRING).write_text("helical_pair\n")
         sweep = folder / "fuzz.yaml"
         sweep.write_text(text, encoding="utf-8")
-        code, out, err, peak = run_cli(["sweep", sweep, "-o", folder / "t.parquet"])
-    assert code in (0, 2), f"exit {code}\n{err}"
-    assert "Traceback" not in err, err
-    assert "root:x" not in err and "hunter2" not in err, f"a file that is not an assembly quoted: {err}"
-    if code == 2:
-        lines = err.splitlines()
-        assert lines, "exit 2 without a message"
-        for line in lines:
-            m = LINE.match(line)
-            assert m or line.startswith(f"gearnet sweep: error: {sweep}: "), f"not located: {line!r}"
-            assert len(line) < 600, f"a message of {len(line)} characters: {line[:200]!r}..."
-    assert not caught, "warnings: " + "; ".join(f"{w.category.__name__}: {w.message}" for w in caught[:3])
-    assert peak < MEMORY_LIMIT, f"{peak / 1e9:.2f} GB in one case"
+        case = bounded_cli("sweep", sweep, "-o", folder / "t.parquet")
+    check_ending(case)
+    assert "root:x" not in case.err and "hunter2" not in case.err, f"a file that is not an assembly quoted: {case.err}"
+    if case.code == 2:
+        check_lines(case.lines, lambda line: LINE.match(line) or line.startswith(f"gearnet sweep: error: {sweep}: "))
 
 
 # --- life ---------------------------------------------------------------------------------------------
@@ -358,8 +286,7 @@ def _life_numbers(node, path=""):
         yield path, node
 
 
-@settings(max_examples=CASES, derandomize=True, database=None, deadline=None, print_blob=True,
-          suppress_health_check=list(HealthCheck))
+@fuzz_settings(CASES)
 @given(ops=LIFE_OPS, options=st.sampled_from(OPTIONS), data=st.data())
 def test_mutated_life_tables_and_options_are_reported_never_crash(ops, options, data):
     from gearnet.sweep.table import write_table
@@ -367,26 +294,23 @@ def test_mutated_life_tables_and_options_are_reported_never_crash(ops, options, 
     rows = good_rows()
     for op in ops:
         mutate_rows(rows, op, pick)
-    with tempfile.TemporaryDirectory(prefix="gearnet-fuzz-life-") as tmp, \
-            warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
+    with tempfile.TemporaryDirectory(prefix="gearnet-fuzz-life-") as tmp:
         table, js = Path(tmp) / "sweep.parquet", Path(tmp) / "life.json"
-        write_table(table, rows, [WIND], [], {"name": "fuzz", "units": {}})
-        code, out, err, peak = run_cli(["life", table, *options, "--json", js])
-        life = json.loads(js.read_text()) if code == 0 else None
-    assert code in (0, 2), f"exit {code}\n{err}"
-    assert "Traceback" not in err, err
-    if code == 2:
-        lines = err.splitlines()
-        assert len(lines) == 1, f"not one line: {err!r}"
+        with warnings.catch_warnings():  # the table itself is written without a warning, too
+            warnings.simplefilter("error")
+            write_table(table, rows, [WIND], [], {"name": "fuzz", "units": {}})
+        case = bounded_cli("life", table, *options, "--json", js)
+        life = json.loads(js.read_text()) if case.code == 0 else None
+    check_ending(case)
+    if case.code == 2:
+        lines = case.lines
+        assert len(lines) == 1, f"not one line: {case.err!r}"
         named = [str(table)] + [o for o in options if o.startswith("--")]
         assert lines[0].startswith("gearnet life: error: ") and any(n in lines[0] for n in named), lines[0]
-        assert len(lines[0]) < 600, lines[0][:200]
+        assert len(lines[0]) < MESSAGE_MAX, lines[0][:200]
     else:
         for path, value in _life_numbers(life):
             assert math.isfinite(value), f"{path} = {value} in a life that exits 0"
             if not path.startswith(".load_duration") or not path.split(".")[-1].startswith("edges"):
                 assert value >= 0, f"{path} = {value} in a life that exits 0"
         assert all(b["L10h"] > 0 for b in life["bearings"]), life["bearings"]
-    assert not caught, "warnings: " + "; ".join(f"{w.category.__name__}: {w.message}" for w in caught[:3])
-    assert peak < MEMORY_LIMIT, f"{peak / 1e9:.2f} GB in one case"

@@ -16,12 +16,8 @@ from __future__ import annotations
 import contextlib
 import io
 import math
-import os
 import re
-import resource
-import signal
 import tempfile
-import warnings
 from pathlib import Path
 
 import numpy as np
@@ -29,17 +25,23 @@ import pytest
 import yaml
 
 hypothesis = pytest.importorskip("hypothesis")
-from hypothesis import HealthCheck, given, settings  # noqa: E402
+from fuzz_rules import (  # noqa: E402
+    FILE_LINE,
+    MESSAGE_MAX,
+    bounded_cli,
+    check_ending,
+    check_lines,
+    fuzz_cases,
+    fuzz_settings,  # noqa: E402
+)
+from hypothesis import given  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 from gearnet.cli import main  # noqa: E402
 from gearnet.input.units import to_si  # noqa: E402
 from gearnet.physics.wind_realisation import time_average  # noqa: E402
 
-CASES = max(int(os.environ.get("GEARNET_FUZZ_CASES", "100")) // 2, 1)  # per surface
-TIME_LIMIT = 10  # s per case
-MEMORY_LIMIT = 1 << 30  # bytes per case
-YAML_LINE = re.compile(r"^([^:]+):\d+: (?:[^\s']|'[^']*')+: .+")  # file:line: key: message
+CASES = max(fuzz_cases(100) // 2, 1)  # per surface
 CLI_LINE = re.compile(r"^gearnet wind: error: (argument )?(--[a-z-]+|-o)\b.+")  # names its option
 
 TEXTS = ["0", "-1", "1e300", "-1e300", "5e-324", "1e-300", "nan", "inf", "-inf", "0.5", "1", "3", "4", "12",
@@ -82,45 +84,6 @@ YAML_VALUE = st.one_of(VALUE, st.sampled_from([None, True, [], {}, [1, 2], {"x":
                                                math.nan, 2 ** 63, "ar", "kaimal", "turbsim", "C"]))
 
 
-class CaseTimeout(BaseException):
-    """Raised by the alarm inside a case that runs too long (no `except Exception` swallows it)."""
-
-
-def _alarm(signum, frame):
-    raise CaseTimeout(f"over {TIME_LIMIT} s")
-
-
-def _rss() -> int:
-    with open("/proc/self/statm") as f:
-        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
-
-
-def _in_process(argv):
-    """(exit code, stderr, peak bytes over the start, warnings) of `gearnet ARGV`, timed."""
-    err = io.StringIO()
-    start_rss = _rss()
-    old = signal.signal(signal.SIGALRM, _alarm)
-    signal.alarm(TIME_LIMIT)
-    try:
-        with warnings.catch_warnings(record=True) as caught, contextlib.redirect_stdout(io.StringIO()), \
-                contextlib.redirect_stderr(err):
-            warnings.simplefilter("always")
-            code = main([str(a) for a in argv])
-    finally:
-        signal.alarm(0)
-        signal.signal(signal.SIGALRM, old)
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 - start_rss
-    return code, err.getvalue(), peak, caught
-
-
-def _common(code, err, peak, caught):
-    assert code in (0, 2), f"exit {code}\n{err}"
-    assert "Traceback" not in err, err
-    assert code == 0 or err.strip(), "exit 2 without a message"
-    assert not caught, "warnings: " + "; ".join(f"{w.category.__name__}: {w.message}" for w in caught[:3])
-    assert peak < MEMORY_LIMIT, f"{peak / 1e9:.2f} GB in one case"
-
-
 def _check_realised(t, v, mean, w0, w1):
     assert np.all(np.isfinite(v)) and v.min() >= 0.0, "a negative or non-finite wind speed"
     assert time_average(t, v, w0, w1) == pytest.approx(mean, rel=1e-9)
@@ -142,8 +105,7 @@ def warm_fits():
                 wind.fit_ar(to_si(dt, "time"), order, v, wind.kaimal_sigma(v), wind.kaimal_length(80.0))
 
 
-@settings(max_examples=CASES, derandomize=True, database=None, deadline=None, print_blob=True,
-          suppress_health_check=list(HealthCheck))
+@fuzz_settings(CASES)
 @given(data=st.data())
 def test_wind_options_are_reported_never_crash(data):
     options = dict(OPTIONS)
@@ -161,14 +123,14 @@ def test_wind_options_are_reported_never_crash(data):
     with tempfile.TemporaryDirectory(prefix="gearnet-fuzz-wind-") as tmp:
         out = Path(tmp) / "wind.csv"
         argv = ["wind", "-o", out] + [a for k, v in options.items() if v is not None for a in (f"{k}={v}",)]
-        code, err, peak, caught = _in_process(argv)
-        _common(code, err, peak, caught)
-        lines = err.splitlines()
-        if code == 2:
+        case = bounded_cli(*argv)
+        check_ending(case)
+        lines = case.lines
+        if case.code == 2:
             message = lines[-1]
             assert CLI_LINE.match(message), f"not `gearnet wind: error: --option: message`: {message!r}"
-            assert all(ln.startswith(("usage:", " ")) for ln in lines[:-1]), err  # argparse's usage block
-            assert len(message) < 600
+            assert all(ln.startswith(("usage:", " ")) for ln in lines[:-1]), case.err  # argparse's usage block
+            assert len(message) < MESSAGE_MAX
             return
         data_ = np.loadtxt(out, delimiter=",", skiprows=1, ndmin=2)
         duration = to_si(options["--duration"], "time")
@@ -177,8 +139,7 @@ def test_wind_options_are_reported_never_crash(data):
         _check_realised(data_[:, 0], data_[:, 1], to_si(options["--mean"], "speed"), w0, w1)
 
 
-@settings(max_examples=CASES, derandomize=True, database=None, deadline=None, print_blob=True,
-          suppress_health_check=list(HealthCheck))
+@fuzz_settings(CASES)
 @given(data=st.data())
 def test_wind_block_is_reported_never_crashes(data):
     import gearnet
@@ -198,13 +159,11 @@ def test_wind_block_is_reported_never_crashes(data):
     with tempfile.TemporaryDirectory(prefix="gearnet-fuzz-wind-") as tmp:
         path = Path(tmp) / "rotor.yaml"
         path.write_text(text, encoding="utf-8")
-        code, err, peak, caught = _in_process(["info", path])
-        _common(code, err, peak, caught)
-        for line in err.splitlines():
-            m = YAML_LINE.match(line)
-            assert m and m.group(1) == str(path), f"not {path}:line: key: message: {line!r}"
-            assert len(line) < 600
-        if code == 0:
+        case = bounded_cli("info", path)
+        check_ending(case)
+        check_lines(case.lines, lambda line: bool(m := FILE_LINE.match(line)) and m.group(1) == str(path),
+                    f"not {path}:line: key: message")
+        if case.code == 0:
             load = gearnet.load(path).spec.loads["rotor_torque"]
             t, v = load.wind()
             _check_realised(t, v, load.mean_speed, *load.window)

@@ -154,33 +154,29 @@ def test_its_channel_is_in_the_recording(run, tmp_path):
     np.testing.assert_array_equal(np.array(values)[:, 0], r.channels["spring.windup"] * 1e6)
 
 
+class Portless:
+    """The members a connector type must have, for a type that is only defined, never loaded."""
+
+    @property
+    def ports(self):
+        return ()
+
+    @classmethod
+    def from_spec(cls, name, spec, errors):
+        return None
+
+
 def test_a_post_pass_without_declarations_fails_when_defined():
     with pytest.raises(TypeError, match="declares no channels"):
-        class Undeclared(Connector):  # noqa: F841
+        class Undeclared(Portless, Connector):  # noqa: F841
             type_name = "TestUndeclared"
             summary = "a connector with a post-pass and no declared channels"
             kernel_block = "coupling"
-
-            @property
-            def ports(self):
-                return ()
-
-            @classmethod
-            def from_spec(cls, name, spec, errors):
-                return None
     with pytest.raises(TypeError, match="kind 'stretchiness'"):
-        class BadKind(Connector):  # noqa: F841
+        class BadKind(Portless, Connector):  # noqa: F841
             type_name = "TestBadKind"
             summary = "a declaration of an unknown kind"
             channels = (ChannelSpec("{name}.x", "m", "stretchiness"),)
-
-            @property
-            def ports(self):
-                return ()
-
-            @classmethod
-            def from_spec(cls, name, spec, errors):
-                return None
     assert "TestUndeclared" not in registry("connector") and "TestBadKind" not in registry("connector")
 
 

@@ -251,7 +251,7 @@ def mutate_rows(rows, op, pick):
             r[column] = ("eight", "1e3", "")[pick(3)]
     elif op == "status":
         rows[i]["status"] = STATUS_EXTREMES[pick(len(STATUS_EXTREMES))]
-    elif op == "ldd":
+    elif op == "ldd" and "main_shaft.LDD" in rows[i]:  # (an earlier "drop" may have taken the column)
         ldd = _json_object(rows[i]["main_shaft.LDD"])  # an earlier mutation may have left it damaged
         key = ("bin_width", "edges", "time", "revolutions")[pick(4)]
         ldd[key] = copy.deepcopy(LDD_EXTREMES[pick(len(LDD_EXTREMES))])

@@ -299,7 +299,7 @@ def make_results(cm, times, Y, status, meta) -> Results:
         for name, (values, dofs) in (part.supports or {}).items():
             support[name], support_dofs[name] = values, list(dofs)
         channels.update(part.channels or {})
-    if len(times):  # a shaft's torque in the direction of power flow (an empty probe needs no static solve)
+    if len(times):  # a shaft's torque in the direction of power flow (a block of no samples needs no static solve)
         support = power_flow.present(cm, support)
     channels.update(load_channels(cm, times, v))
     return Results(time=np.asarray(times), dof_names=list(cm.dof_names), q=q.copy(), v=v.copy(),

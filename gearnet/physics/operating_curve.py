@@ -184,5 +184,5 @@ def high_pass(x, dt: float, tau: float) -> np.ndarray:
     exactly for steps at the samples (a step of height h at sample k gives y_n = h exp(-(n - k) dt / tau))."""
     x = np.asarray(x, float)
     a = math.exp(-dt / tau)
-    from scipy.signal import lfilter  # imported when used: start-up
+    from .linear_filter import lfilter  # scipy.signal's, bit for bit, without its import
     return lfilter([1.0], [1.0, -a], np.diff(x, prepend=x[:1]))

@@ -275,7 +275,7 @@ def generate_wind(mean_speed, duration, dt, turbulence_class="B", intensity=None
     speed and high turbulence it can go negative (gearnet.physics.wind_realisation rescales it to
     its bin and clips it).
     """
-    from scipy import signal  # imported when used: start-up
+    from .linear_filter import lfilter, lfiltic  # scipy.signal's, bit for bit, without its import
     v_mean = _positive("mean_speed", mean_speed)
     dt = _positive("dt", dt)
     duration = _positive("duration", duration)
@@ -306,8 +306,8 @@ def generate_wind(mean_speed, duration, dt, turbulence_class="B", intensity=None
     if m:
         e = rng.standard_normal(m) * math.sqrt(nv_unit)
         a = np.concatenate([[1.0], -phi])
-        zi = signal.lfiltic([1.0], a, x0[::-1])
-        x = np.concatenate([x0, signal.lfilter([1.0], a, e, zi=zi)[0]])
+        zi = lfiltic([1.0], a, x0[::-1])
+        x = np.concatenate([x0, lfilter([1.0], a, e, zi=zi)[0]])
     t = np.arange(n) * dt
     return t, v_mean + sigma * x
 

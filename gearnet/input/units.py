@@ -1,4 +1,5 @@
-"""Conversion of numbers with units ("12 mm", "17 rpm") to SI floats, via pint."""
+"""Conversion of numbers with units ("12 mm", "17 rpm") to SI floats, via pint (a table of the
+common plain units first, `_FAST`, so that most files need no pint registry)."""
 
 from __future__ import annotations
 
@@ -52,6 +53,31 @@ _QUANTITY_RE = re.compile(rf"\s*({_NUMBER})\s*(.*?)\s*")
 _VECTOR_RE = re.compile(r"\s*\[(.*)\]\s*(.*?)\s*")
 
 _registry = None
+
+# (unit as written, quantity) -> its factor to the SI unit of the quantity, for the plain "<number>
+# <unit>" forms the bundled assemblies, library and sweeps write: converted without pint, whose
+# registry takes about a second to build (issue 18). Each factor is the float pint multiplies by
+# (tests/unit/test_units_fast.py compares both paths); any other unit goes to pint.
+_FAST = {
+    **{(u, "length"): f for u, f in (("m", 1.0), ("mm", 1e-3), ("um", 1e-6))},
+    **{(u, "time"): f for u, f in (("s", 1.0), ("ms", 1e-3))},
+    **{(u, "mass"): f for u, f in (("kg", 1.0), ("t", 1e3))},
+    **{(u, "angle"): f for u, f in (("rad", 1.0), ("deg", math.pi / 180))},
+    **{(u, "angular_velocity"): f for u, f in (("rad/s", 1.0), ("rpm", 2 * math.pi / 60))},
+    ("Hz", "frequency"): 1.0,
+    **{(u, "force"): f for u, f in (("N", 1.0), ("kN", 1e3))},
+    **{(u, "torque"): f for u, f in (("N*m", 1.0), ("kN*m", 1e3))},
+    **{(u, "power"): f for u, f in (("W", 1.0), ("kW", 1e3), ("MW", 1e6))},
+    **{(u, "pressure"): f for u, f in (("Pa", 1.0), ("MPa", 1e6), ("GPa", 1e9))},
+    ("m/s", "speed"): 1.0,
+    ("kg/m^3", "density"): 1.0,
+    ("kg*m^2", "inertia"): 1.0,
+    ("N/m", "stiffness"): 1.0,
+    ("N*s/m", "damping"): 1.0,
+    ("N*m/rad", "torsional_stiffness"): 1.0,
+    ("N*m*s/rad", "torsional_damping"): 1.0,
+    ("%", "dimensionless"): 0.01,
+}
 
 MAX_EXPRESSION = 200  # characters of a value with units
 MAX_EXPONENT = 100  # |n| of a power in a unit expression
@@ -193,6 +219,14 @@ def _convert(text, quantity):
 
 
 def _convert_checked(text, quantity):
+    match = _QUANTITY_RE.fullmatch(text)
+    factor = _FAST.get((match.group(2), quantity)) if match else None
+    if factor is not None:
+        return _finite(float(match.group(1)) * factor, text)
+    return _with_pint(text, quantity)
+
+
+def _with_pint(text, quantity):
     match = _QUANTITY_RE.fullmatch(text)
     ureg = _ureg()
     if match and match.group(2):

@@ -11,7 +11,7 @@ from .analysis.modal import Modes, modal_analysis
 from .analysis.simulate import BLOCK_SAMPLES, MAX_OUTPUT_BYTES, check_steps, run_blocks
 from .analysis.static import StaticResult, solve_static, static_loads
 from .analysis.stream import Collect, RunSummary, stream_run
-from .assembly.graph import validate
+from .assembly.graph import build_graph, validate
 from .assembly.kinematics import nominal_speeds
 from .assembly.lower import CompiledModel, lower
 from .assembly.parse import Spec, load_spec
@@ -26,7 +26,7 @@ class Model:
 
     def __init__(self, spec: Spec, errors: list | None = None):
         self.spec = spec
-        self.graph = validate(spec, errors)
+        validate(spec, errors)
         self.speeds = nominal_speeds(spec)
         self.layout = Layout(spec.bodies, self.speeds)
         self.compiled = self._compile_with_loaded_flanks()
@@ -68,6 +68,12 @@ class Model:
             choices = revised
             cm = lower(self.spec, self.layout, choices)
         return cm
+
+    @cached_property
+    def graph(self):
+        """The component graph (networkx.MultiGraph: bodies and the ground as nodes, every connector an
+        edge keyed by its name), built when first asked for (gearnet.assembly.graph)."""
+        return build_graph(self.spec)
 
     # --- naming -------------------------------------------------------------------------------
     @property

@@ -6,7 +6,6 @@ import math
 import time as wallclock
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from ..components.base import Connector
 from ..kernel import dopri
@@ -244,6 +243,7 @@ def check_steps(span, dt, output_dt, width, in_memory=True):
 
 def run_adaptive(cm, y0, t_end, output_dt, method="DOP853", t0=0.0, rtol=1e-8, atol=None):
     """(times, Y, status) from scipy's solve_ivp over the compiled right-hand side."""
+    from scipy.integrate import solve_ivp  # imported when used: start-up (scipy.integrate loads scipy.optimize)
     d = cm.kernel
     n2 = len(y0)
     if atol is None:

@@ -4,15 +4,21 @@ Every problem found is reported at once, each located at the YAML that wrote it.
 """
 from __future__ import annotations
 
-import networkx as nx
+from typing import TYPE_CHECKING
 
 from ..errors import SpecError, SpecErrors
 from ..input.suggest import did_you_mean
 from ..input.units import shown
 from ..layout import GROUND
 
+if TYPE_CHECKING:
+    import networkx as nx
+
 
 def build_graph(spec, connectors=None) -> nx.MultiGraph:
+    """Bodies (and the ground) as nodes, connectors as edges keyed by name (networkx: imported here,
+    for the Rerun schematic and the model info, not for every load)."""
+    import networkx as nx
     g = nx.MultiGraph(name=spec.name)
     g.add_node(GROUND, kind="Ground")
     for name, body in spec.bodies.items():
@@ -35,8 +41,9 @@ def _err(spec, name, key, message):
     return where.error_here(f"{key}: {message}" if key else message)
 
 
-def validate(spec, errors: list | None = None) -> nx.MultiGraph:
-    """The component graph; every problem found (and those in `errors`) raised together."""
+def validate(spec, errors: list | None = None) -> None:
+    """Every problem of the component graph found (and those in `errors`) raised together
+    (SpecErrors); build_graph then joins all the connectors."""
     errors = [] if errors is None else errors
     bodies = spec.bodies
     valid = {}
@@ -70,11 +77,9 @@ def validate(spec, errors: list | None = None) -> nx.MultiGraph:
             errors.append(_err(spec, name, "eccentricity", "unbalance is modelled for bodies in fixed axes only"))
     if spec.input_speed is not None and spec.input_speed[0] not in bodies and spec.input_speed[0] not in spec.failed:
         errors.append(spec.where["<speed>"].error("body", f"unknown body {shown(spec.input_speed[0])!r}"))
-    g = build_graph(spec, valid)
     connected = {p for con in spec.connectors.values() for p in con.ports}  # incl. connectors that failed checks
     for name in bodies:
-        if g.degree(name) == 0 and name not in connected and name not in spec.failed_ports:
+        if name not in connected and name not in spec.failed_ports:
             errors.append(_err(spec, name, None, "body is connected to nothing"))
     if errors:
         raise SpecErrors(errors)
-    return g

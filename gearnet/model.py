@@ -61,9 +61,11 @@ class Model:
         for _ in range(4):
             if not choices:
                 break
-            loads = static_loads(cm, solve_static(cm).q)
+            static = solve_static(cm)
+            loads = static_loads(cm, static.q)
             revised = {n: connectors[n].revised_choice(v, loads) for n, v in choices.items()}
             if revised == choices:
+                self.__dict__["_static"] = static  # the final model's static state: `_static` need not solve again
                 break
             choices = revised
             cm = lower(self.spec, self.layout, choices)

@@ -1,11 +1,17 @@
 """Start-up (issue 18, requirement 1): `gearnet --version` and `gearnet --help` load none of the
-heavy modules; the commands import them when they run. Checked by the modules loaded, never by a
-time (the machine's speed varies), in a fresh interpreter."""
+heavy modules; the commands import them when they run, `gearnet info` only those it computes
+with. Checked by the modules loaded, never by a time (the machine's speed varies), in a fresh
+interpreter."""
 from __future__ import annotations
 
 import json
 import subprocess
 import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
 
 # may not load at start-up: each takes 0.2-3 s to import on this machine (python -X importtime)
 HEAVY = ("numpy", "numba", "llvmlite", "scipy", "pint", "networkx", "yaml", "rerun", "pandas", "pyarrow", "zarr",
@@ -39,3 +45,58 @@ def test_the_package_names_its_api_when_first_used():
     import gearnet
     assert gearnet.open is gearnet.open_results and callable(gearnet.load)
     assert {"Model", "load", "Results", "open_results"} <= set(dir(gearnet))
+
+
+def imported(code: str) -> dict:
+    """{module: its cumulative import time, us, or None} of the modules `python -X importtime -c
+    code` loads beyond those of a bare interpreter: sys.modules at the end (importlib.import_module's
+    imports are not in importtime's table; a failed import, as the standard library's try of
+    Jython's `org`, is in the table only), the table's time where it has one (for the messages)."""
+    def run(source):
+        script = f"{source}\nimport sys, json\nprint(json.dumps(sorted(sys.modules)))"
+        done = subprocess.run([sys.executable, "-X", "importtime", "-c", script], capture_output=True, text=True,
+                              check=True, cwd=ROOT)
+        table = {}
+        for line in done.stderr.splitlines():
+            if line.startswith("import time:") and line.split("|")[1].strip().isdigit():
+                table[line.split("|")[-1].strip()] = int(line.split("|")[1])
+        return {m: table.get(m) for m in json.loads(done.stdout.splitlines()[-1])}
+    bare = run("pass")
+    return {m: t for m, t in run(code).items() if m not in bare}
+
+
+def _over(modules: dict, names) -> list:
+    """(module, us) of the modules that are, or are inside, one of `names`."""
+    return sorted((m, t) for m, t in modules.items() if any(m == n or m.startswith(n + ".") for n in names))
+
+
+def test_import_time_of_the_command_line_is_the_standard_library_and_gearnet():
+    """The start-up budget: `import gearnet.cli` (all of --version and --help) imports no package
+    from outside the standard library: none of HEAVY, nor any other."""
+    modules = imported("import gearnet.cli")
+    assert "gearnet.cli" in modules
+    outside = {m.split(".")[0] for m in modules} - set(sys.stdlib_module_names) - {"gearnet"}
+    assert _over(modules, sorted(outside)) == []
+
+
+# What `gearnet info` may never load (measured: python -X importtime): the unit registry (the bundled
+# files' units are in gearnet.input.units._FAST), the graph library (Model.graph is built when asked
+# for), the outputs' libraries and scipy.signal (its import alone took 1.4 s: the wind's filters are
+# gearnet.physics.linear_filter).
+INFO_NEVER = ("pint", "networkx", "rerun", "pandas", "pyarrow", "zarr", "numcodecs", "dask", "distributed",
+              "matplotlib", "scipy.signal", "scipy.stats")
+# What it needs for what it prints: the static solve (numpy, scipy.linalg, the compiled kernel's
+# numba), the YAML; and per file: the AR wind's Kaimal autocovariance (scipy.integrate.quad) and the
+# ball bearings' Hertz contact (scipy.optimize.brentq, scipy.special) for the Ren et al. gearbox, not
+# for the NREL 5 MW one (Kaimal wind, roller bearings).
+INFO_NEEDS = ("numpy", "numba", "scipy.linalg", "yaml")
+
+
+@pytest.mark.parametrize("path, needs, never", [
+    ("ren2015_wind_turbine", ("scipy.integrate", "scipy.optimize", "scipy.special"), ()),
+    ("assemblies/nrel5mw_reference_gearbox.yaml", (), ("scipy.integrate", "scipy.optimize")),
+])
+def test_info_loads_only_what_it_computes_with(path, needs, never):
+    modules = imported(f"from gearnet.cli import main\nmain(['info', {path!r}])")
+    assert set(INFO_NEEDS + needs) <= set(modules)  # the command ran (and the budget below means something)
+    assert _over(modules, INFO_NEVER + never) == []

@@ -55,9 +55,10 @@ _VECTOR_RE = re.compile(r"\s*\[(.*)\]\s*(.*?)\s*")
 _registry = None
 
 # (unit as written, quantity) -> its factor to the SI unit of the quantity, for the plain "<number>
-# <unit>" forms the bundled assemblies, library and sweeps write: converted without pint, whose
-# registry takes about a second to build (issue 18). Each factor is the float pint multiplies by
-# (tests/unit/test_units_fast.py compares both paths); any other unit goes to pint.
+# <unit>" forms the bundled assemblies and library parts write (and a few more prefixes of the same
+# units): converted without pint, whose registry takes about a second to build (issue 18). Each
+# factor is the float pint multiplies by (tests/unit/test_units_fast.py compares both paths bit
+# for bit); any other unit, and any expression, goes to pint.
 _FAST = {
     **{(u, "length"): f for u, f in (("m", 1.0), ("mm", 1e-3), ("um", 1e-6))},
     **{(u, "time"): f for u, f in (("s", 1.0), ("ms", 1e-3))},

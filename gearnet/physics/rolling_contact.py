@@ -43,6 +43,7 @@ Sources
 """
 from __future__ import annotations
 
+import functools
 import math
 from typing import NamedTuple
 
@@ -168,6 +169,7 @@ def hertz_ball_details(D, d_m, f_i, f_o, alpha0=0.0, E=E_STEEL, nu=NU_STEEL):
     return BallBearingHertz(inner, outer, series_constant(inner.K, outer.K, N_BALL))
 
 
+@functools.lru_cache(maxsize=256)  # a bearing's constant is asked for at every contact evaluation
 def hertz_constant_ball(D, d_m, f_i, f_o, alpha0=0.0, E=E_STEEL, nu=NU_STEEL):
     """K_c (N/m^1.5) of a ball between both raceways: Q = K_c (delta_i + delta_o)^(3/2).
 

@@ -2,7 +2,8 @@
 
 numba keys each cached function on its own source file only, so a cached function that inlines
 code from another kernel file would go stale when that file changes. The kernel's cache is
-therefore dropped whenever any kernel source differs from the one it was compiled from.
+therefore dropped whenever any kernel source (gearnet.kernel.batch's too) differs from the one it
+was compiled from.
 """
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ import hashlib
 from pathlib import Path
 
 _HERE = Path(__file__).resolve().parent
-_SOURCES = sorted(p.name for p in _HERE.glob("*.py"))
+_SOURCES = sorted(p.relative_to(_HERE).as_posix() for p in [*_HERE.glob("*.py"), *_HERE.glob("batch/*.py")])
 
 
 def _drop_stale_cache() -> None:
@@ -20,8 +21,9 @@ def _drop_stale_cache() -> None:
     try:
         if stamp.is_file() and stamp.read_text() == digest:
             return
-        for f in list(cache.glob("*.nbi")) + list(cache.glob("*.nbc")):
-            f.unlink(missing_ok=True)
+        for pattern in ("__pycache__/*.nb[ic]", "batch/__pycache__/*.nb[ic]"):
+            for f in _HERE.glob(pattern):
+                f.unlink(missing_ok=True)
         cache.mkdir(exist_ok=True)
         stamp.write_text(digest)
     except OSError:  # a read-only install: numba falls back to its user cache dir

@@ -24,9 +24,14 @@ from gearnet.analysis.simulate import divergence_limits
 from gearnet.kernel.batch import BatchMismatch, rk4_batch_chunk, stack_kernel_data
 from gearnet.kernel.rk4 import NOT_FINITE, OK, RUNAWAY, rk4_chunk
 
-# The batched kernel evaluates the same formulas as the scalar one, lane by lane, so that each lane
-# is the scalar run to the last bit.
-LANE_RTOL = 0.0
+# The batched kernel evaluates the scalar kernel's formulas in the same order, lane by lane, but both
+# force sums are compiled with reassociation allowed (gearnet.kernel.rhs.FASTMATH): the compiler sums
+# a stiffness row or a bearing's elements in an order of its choosing, not the same in the scalar
+# code (vectorised along the row) and the batched one (vectorised across the lanes). One force
+# evaluation differs by round-off (measured up to 2e-14 of the largest force: the beam model's CSR
+# rows, the five-row bearings' sums), which 120 steps grow to about 1e-12 of a state entry's range;
+# the bound leaves a factor of 1000 for that growth and none for a wrong term.
+LANE_RTOL = 1e-9
 STEPS = 120  # per model: a few mesh periods of the fastest mesh at the models' own steps
 DECIMATION = 7  # output every 7 steps: chunks of 50 and 70 steps do not end on output samples
 CHUNKS = (50, 70)
@@ -127,10 +132,9 @@ def batch_run(bd, y0, dt, limit, n_out, status=None):
 
 
 def assert_lane_equal(got, want, scale):
-    if LANE_RTOL == 0.0:
-        np.testing.assert_array_equal(got, want)
-    else:
-        np.testing.assert_array_less(np.abs(got - want), LANE_RTOL * scale + 1e-300)
+    """|got - want| <= LANE_RTOL * scale, entry by entry (scale: the entry's range over the run)."""
+    err = np.abs(got - want)
+    assert np.all(err <= LANE_RTOL * scale), f"worst {np.max(err / np.where(scale > 0, scale, 1.0)):.3g} of its range"
 
 
 def test_stacked_data_has_the_cases_as_last_axis(case):
@@ -172,8 +176,8 @@ def test_batch_equals_the_single_runs(case):
 
 def test_a_diverging_lane_stops_alone(case):
     """Lane 1's masses are made absurd (1e-12 of its own): its run is not finite or runs away; it gets
-    that status and offending index, its state is frozen (later samples repeat it), and the other
-    lanes are still their single runs."""
+    that status and offending index at the single run's sample, its state is frozen there (later
+    samples repeat it), and the other lanes are still their single runs."""
     name, models, kernels, dt, y0, limit = case
     kernels = list(kernels)
     k1 = kernels[1]
@@ -184,9 +188,10 @@ def test_a_diverging_lane_stops_alone(case):
     ys, outs, counts, st, worst = single_run(kernels[1], y0[:, 1], dt, limit[:, 1], n_out)
     assert st in (NOT_FINITE, RUNAWAY) and counts < count
     assert status[1] == st and bad[1] == worst
-    np.testing.assert_array_equal(out[:counts, :, 1], outs[:counts])
-    np.testing.assert_array_equal(y[:, 1], ys)
-    np.testing.assert_array_equal(out[counts:count, :, 1], np.broadcast_to(ys, (count - counts, ys.size)))
+    # the diverging run's values are not compared: its growth (to 1e280 by the first sample)
+    # amplifies the round-off of LANE_RTOL without bound
+    np.testing.assert_array_equal(out[counts - 1, :, 1], y[:, 1])  # frozen at the offending sample
+    np.testing.assert_array_equal(out[counts:count, :, 1], np.broadcast_to(y[:, 1], (count - counts, ys.size)))
     for b in (0, 2):
         ys, outs, counts, st, _ = single_run(kernels[b], y0[:, b], dt, limit[:, b], n_out)
         assert status[b] == OK and bad[b] == -1 and st == OK
@@ -240,3 +245,18 @@ def test_models_of_different_structure_are_refused():
     with pytest.raises(BatchMismatch) as e:
         stack_kernel_data([a, b])
     assert e.value.array_name == "mesh_slices"
+
+
+def test_every_block_has_its_batched_twin_in_the_generated_forces():
+    """Each module of gearnet.kernel.schema.BLOCKS has a module of the same name in gearnet.kernel.batch
+    with an `apply`, and the batched forces (generated from BLOCKS) call every one, in BLOCKS order."""
+    import importlib
+
+    from gearnet.kernel.batch import rhs as brhs
+    from gearnet.kernel.schema import BLOCKS
+    names = [b.__name__.rsplit(".", 1)[1] for b in BLOCKS]
+    for name in names:
+        twin = importlib.import_module(f"gearnet.kernel.batch.{name}")
+        assert callable(getattr(twin, "apply", None)), name
+    calls = [line.split("# ")[1] for line in brhs.FORCES_SOURCE.splitlines() if "_block_" in line]
+    assert calls == [f"gearnet.kernel.batch.{name}" for name in names]

@@ -15,18 +15,18 @@ import numba as nb
 from ..laws import dead_band, in_contact
 from ..mesh import RECT_DOUBLE, RECT_SHARP, RECT_SINGLE, RECT_SWITCH, TWO_PI
 
-DELTA, DDELTA, K, TAU, PHI, DPHI, F, FZ = range(8)  # rows of tmp
+R_DELTA, R_DDELTA, R_K, R_TAU, R_PHI, R_DPHI, R_F, R_FZ = range(8)  # rows of tmp
 NTMP = 8
 
 
 @nb.njit(cache=True, inline="always", _nrt=False)
 def mesh_state(d, m, t, q, v, tmp):
-    """tmp[DELTA], tmp[DDELTA], tmp[K] = delta, delta', k(t) of mesh m in every lane (tmp[TAU]: tau)."""
+    """tmp[R_DELTA], tmp[R_DDELTA], tmp[R_K] = delta, delta', k(t) of mesh m in every lane (tmp[R_TAU]: tau)."""
     B = q.shape[1]
-    delta = tmp[DELTA]
-    ddelta = tmp[DDELTA]
-    k = tmp[K]
-    tau = tmp[TAU]
+    delta = tmp[R_DELTA]
+    ddelta = tmp[R_DDELTA]
+    k = tmp[R_K]
+    tau = tmp[R_TAU]
     for b in range(B):
         delta[b] = 0.0
         ddelta[b] = 0.0
@@ -79,14 +79,14 @@ def _any_nonzero(x):
 
 @nb.njit(cache=True, inline="always", _nrt=False)
 def mesh_total(d, m, q, v, tmp):
-    """tmp[F], tmp[FZ] = the force of mesh m (its single row, or the sum of its slices) and the
-    slices' moment sum z_s F_s (0 for a single row), from tmp[DELTA], tmp[DDELTA], tmp[K]."""
+    """tmp[R_F], tmp[R_FZ] = the force of mesh m (its single row, or the sum of its slices) and the
+    slices' moment sum z_s F_s (0 for a single row), from tmp[R_DELTA], tmp[R_DDELTA], tmp[R_K]."""
     B = q.shape[1]
-    delta = tmp[DELTA]
-    ddelta = tmp[DDELTA]
-    k = tmp[K]
-    F = tmp[F]
-    Fz = tmp[FZ]
+    delta = tmp[R_DELTA]
+    ddelta = tmp[R_DDELTA]
+    k = tmp[R_K]
+    F = tmp[R_F]
+    Fz = tmp[R_FZ]
     ns = d.mesh_slices[m] if m < d.mesh_slices.shape[0] else 1
     if ns <= 1:
         for b in range(B):
@@ -96,8 +96,8 @@ def mesh_total(d, m, q, v, tmp):
             F[b] = Fb if in_contact(x, bl) != 0.0 else 0.0
             Fz[b] = 0.0
         return
-    phi = tmp[PHI]
-    dphi = tmp[DPHI]
+    phi = tmp[R_PHI]
+    dphi = tmp[R_DPHI]
     for b in range(B):
         phi[b] = 0.0
         dphi[b] = 0.0
@@ -124,8 +124,8 @@ def mesh_total(d, m, q, v, tmp):
 @nb.njit(cache=True, inline="always", _nrt=False)
 def apply(t, q, v, d, f, tmp):
     B = q.shape[1]
-    F = tmp[F]
-    Fz = tmp[FZ]
+    F = tmp[R_F]
+    Fz = tmp[R_FZ]
     for m in range(d.mesh_k.shape[0]):
         mesh_state(d, m, t, q, v, tmp)
         mesh_total(d, m, q, v, tmp)

@@ -56,12 +56,3 @@ def stack_kernel_data(kernels) -> BatchData:
         out[name] = stacked
     return BatchData(n=int(first.n), lanes=len(kernels), **out)
 
-
-def lane(bd: BatchData, b: int):
-    """The KernelData of lane b (copies; for tests and the lane-by-lane reference)."""
-    from ..schema import KernelData
-    fields = {}
-    for name, decl in ARRAYS.items():
-        a = getattr(bd, name)
-        fields[name] = np.ascontiguousarray(a if decl.dtype == "i8" else a[..., b])
-    return KernelData(n=bd.n, **fields)

@@ -98,41 +98,8 @@ def contact_force3(br, d, tmp):
     any_general = n_radial < B
     any_radial = n_radial > 0
     for _j in range(Z):
-        for b in range(B):
-            Kc = p_[br, RB_KC, b]
-            n = p_[br, RB_N, b]
-            cl = p_[br, RB_CLEARANCE, b]
-            cb = c[b]
-            sb = s[b]
-            fj = 0.0
-            if any_radial:
-                dd = x[b] * cb + y[b] * sb - cl
-                fj = power_law(Kc, max(dd, 0.0), n, mode_r if mode_r != LAW_MIXED else law_mode(n, True))
-                fj = fj if dd > 0.0 else 0.0
-            gxs = 0.0
-            gzs = 0.0
-            if any_general:
-                A = p_[br, RB_A, b]
-                Aca = p_[br, RB_ACA, b]
-                Asa = p_[br, RB_ASA, b]
-                Bc = A + cl
-                q0 = 2.0 * A * cl + cl * cl
-                zb = z[b]
-                r = x[b] * cb + y[b] * sb
-                mode = mode_g if mode_g != LAW_MIXED else law_mode(n, False)
-                gxs, gzs = _element(r, Aca, Asa + zb, 2.0 * Asa * zb + zb * zb, q0, Bc, Kc, n, mode)
-                if two_rows:
-                    gx2, gz2 = _element(r, Aca, -Asa + zb, -2.0 * Asa * zb + zb * zb, q0, Bc, Kc, n, mode)
-                    gxs += gx2
-                    gzs += gz2
-            use_r = radial[b] != 0.0
-            live = clear[b] == 0.0
-            # the radial law's f_j or the general law's sum over the rows, selected before the
-            # products so that they fuse with the sums as the scalar kernel's do
-            g = (fj if use_r else gxs) if live else 0.0
-            sx[b] += g * cb
-            sy[b] += g * sb
-            sz[b] += (0.0 if use_r else gzs) if live else 0.0
+        if _loaded_lanes(br, d, tmp, two_rows) > 0:  # else it adds zeros: skipped
+            _add_element(br, d, tmp, two_rows, any_radial, any_general, mode_r, mode_g)
         for b in range(B):
             cd = p_[br, RB_CD, b]
             sd = p_[br, RB_SD, b]
@@ -143,6 +110,78 @@ def contact_force3(br, d, tmp):
         sx[b] = -sx[b]
         sy[b] = -sy[b]
         sz[b] = -sz[b]
+
+
+@nb.njit(cache=True, inline="always", _nrt=False)
+def _loaded_lanes(br, d, tmp, two_rows):
+    """The number of lanes in which the element at (tmp[R_C], tmp[R_S]) of three-row bearing br is
+    loaded (the scalar kernel's tests, before any square root)."""
+    B = tmp.shape[1]
+    p_ = d.rb_par
+    x, y, z = tmp[R_X], tmp[R_Y], tmp[R_Z]
+    c, s = tmp[R_C], tmp[R_S]
+    clear, radial = tmp[R_CLEAR], tmp[R_RADIAL]
+    count = 0
+    for b in range(B):
+        cl = p_[br, RB_CLEARANCE, b]
+        A = p_[br, RB_A, b]
+        Aca = p_[br, RB_ACA, b]
+        Asa = p_[br, RB_ASA, b]
+        q0 = 2.0 * A * cl + cl * cl
+        zb = z[b]
+        r = x[b] * c[b] + y[b] * s[b]
+        rad = r - cl > 0.0
+        gen = 2.0 * Aca * r + r * r + (2.0 * Asa * zb + zb * zb) > q0 or \
+            (two_rows and 2.0 * Aca * r + r * r + (-2.0 * Asa * zb + zb * zb) > q0)
+        loaded = (rad if radial[b] != 0.0 else gen) and clear[b] == 0.0
+        count += 1 if loaded else 0
+    return count
+
+
+@nb.njit(cache=True, inline="always", _nrt=False)
+def _add_element(br, d, tmp, two_rows, any_radial, any_general, mode_r, mode_g):
+    """tmp[R_FX .. R_FZ] += the element at (tmp[R_C], tmp[R_S]) of three-row bearing br, every lane."""
+    B = tmp.shape[1]
+    p_ = d.rb_par
+    x, y, z = tmp[R_X], tmp[R_Y], tmp[R_Z]
+    c, s = tmp[R_C], tmp[R_S]
+    sx, sy, sz = tmp[R_FX], tmp[R_FY], tmp[R_FZ]
+    clear, radial = tmp[R_CLEAR], tmp[R_RADIAL]
+    for b in range(B):
+        Kc = p_[br, RB_KC, b]
+        n = p_[br, RB_N, b]
+        cl = p_[br, RB_CLEARANCE, b]
+        cb = c[b]
+        sb = s[b]
+        fj = 0.0
+        if any_radial:
+            dd = x[b] * cb + y[b] * sb - cl
+            fj = power_law(Kc, max(dd, 0.0), n, mode_r if mode_r != LAW_MIXED else law_mode(n, True))
+            fj = fj if dd > 0.0 else 0.0
+        gxs = 0.0
+        gzs = 0.0
+        if any_general:
+            A = p_[br, RB_A, b]
+            Aca = p_[br, RB_ACA, b]
+            Asa = p_[br, RB_ASA, b]
+            Bc = A + cl
+            q0 = 2.0 * A * cl + cl * cl
+            zb = z[b]
+            r = x[b] * cb + y[b] * sb
+            mode = mode_g if mode_g != LAW_MIXED else law_mode(n, False)
+            gxs, gzs = _element(r, Aca, Asa + zb, 2.0 * Asa * zb + zb * zb, q0, Bc, Kc, n, mode)
+            if two_rows:
+                gx2, gz2 = _element(r, Aca, -Asa + zb, -2.0 * Asa * zb + zb * zb, q0, Bc, Kc, n, mode)
+                gxs += gx2
+                gzs += gz2
+        use_r = radial[b] != 0.0
+        live = clear[b] == 0.0
+        # the radial law's f_j or the general law's sum over the rows, selected before the
+        # products so that they fuse with the sums as the scalar kernel's do
+        g = (fj if use_r else gxs) if live else 0.0
+        sx[b] += g * cb
+        sy[b] += g * sb
+        sz[b] += (0.0 if use_r else gzs) if live else 0.0
 
 
 @nb.njit(cache=True, inline="always", _nrt=False)

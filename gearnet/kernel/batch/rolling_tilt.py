@@ -32,6 +32,27 @@ R_X, R_Y, R_Z, R_RX, R_RY, R_C, R_S, R_FX, R_FY, R_FZ, R_MX, R_MY = range(12)
 
 
 @nb.njit(cache=True, inline="always", _nrt=False)
+def _loaded_lanes(br, k, d, tmp, axial):
+    """The number of lanes in which contact k at (tmp[R_C], tmp[R_S]) of bearing br is loaded."""
+    B = tmp.shape[1]
+    rb_par = d.rb_par
+    x, y, z, rx, ry = tmp[R_X], tmp[R_Y], tmp[R_Z], tmp[R_RX], tmp[R_RY]
+    c, s = tmp[R_C], tmp[R_S]
+    count = 0
+    for b in range(B):
+        cl = rb_par[br, _CL, b]
+        A = rb_par[br, _A, b]
+        a = d.rb_contact[k, RC_AXIAL, b]
+        R = d.rb_contact[k, RC_RADIUS, b]
+        dr = (x[b] + a * ry[b]) * c[b] + (y[b] - a * rx[b]) * s[b]
+        dz = z[b] + R * (rx[b] * s[b] - ry[b] * c[b]) if axial else 0.0
+        asa = d.rb_contact[k, RC_SIGN, b] * rb_par[br, _ASA, b]
+        p = 2.0 * (rb_par[br, _ACA, b] * dr + asa * dz) + dr * dr + dz * dz
+        count += 1 if p > 2.0 * A * cl + cl * cl else 0
+    return count
+
+
+@nb.njit(cache=True, inline="always", _nrt=False)
 def contact_force5(br, d, tmp):
     """tmp[R_FX .. R_MY] = (Fx, Fy, Fz, Mx, My) on the inner ring of five-row bearing br in every lane,
     at the displacements and tilts tmp[R_X .. R_RY], element 0 at the angle (tmp[R_C], tmp[R_S])
@@ -55,6 +76,8 @@ def contact_force5(br, d, tmp):
     mode = uniform_law(rb_par[br, _N], True)
     for _j in range(Z):
         for k in range(k0, k1):
+            if _loaded_lanes(br, k, d, tmp, axial) == 0:
+                continue  # not loaded in any lane: it adds zeros
             for b in range(B):
                 Kc = rb_par[br, _KC, b]
                 cl = rb_par[br, _CL, b]

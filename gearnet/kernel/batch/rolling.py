@@ -32,7 +32,7 @@ from ..rolling import (
     RB_Z,
 )
 from ..rolling_tilt import RB_TILT
-from .rolling_law import LAW_MIXED, law_mode, power_law, uniform_law
+from .rolling_law import LAW_15, LAW_109, LAW_MIXED, LAW_POW, law_mode, power_law, uniform_law
 from .rolling_tilt import R_C, R_FX, R_FY, R_FZ, R_MX, R_MY, R_RX, R_RY, R_S, R_X, R_Y, R_Z, contact_force5
 
 R_C0, R_S0, R_V, R_CLEAR, R_RADIAL = range(12, 17)  # rows of tmp past rolling_tilt's
@@ -98,7 +98,13 @@ def contact_force3(br, d, tmp):
     any_general = n_radial < B
     any_radial = n_radial > 0
     for _j in range(Z):
-        if _loaded_lanes(br, d, tmp, two_rows) > 0:  # else it adds zeros: skipped
+        if _loaded_lanes(br, d, tmp, two_rows) == 0:
+            pass  # no lane loads it: it adds zeros
+        elif mode_r == LAW_15 and mode_g == LAW_15:  # constant laws: the loop specialised, no call left in it
+            _add_element(br, d, tmp, two_rows, any_radial, any_general, LAW_15, LAW_15)
+        elif mode_r == LAW_109 and mode_g == LAW_POW:
+            _add_element(br, d, tmp, two_rows, any_radial, any_general, LAW_109, LAW_POW)
+        else:
             _add_element(br, d, tmp, two_rows, any_radial, any_general, mode_r, mode_g)
         for b in range(B):
             cd = p_[br, RB_CD, b]

@@ -136,7 +136,7 @@ def _first_step(d, y, t, f0, atol, rtol, order, y1, f1):
     return min(100 * h0, h1)
 
 
-@nb.njit(cache=True, _nrt=False)
+@nb.njit(cache=True, _nrt=False, nogil=True)
 def dopri_chunk(d, y, state, stats, A, b, e, c, P, atol, rtol, t0, out_dt, n_out, t_stop, h_max,
                 out_y, out_count, max_steps, limit, work):
     """Advance y with error control until the output buffer out_y is full, the last output sample

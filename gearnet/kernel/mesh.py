@@ -226,7 +226,7 @@ def face_load_series(times, Y, d, factor):
                 factor[i, m] = top * ns / total
 
 
-@nb.njit(cache=True, _nrt=False)
+@nb.njit(cache=True, _nrt=False, nogil=True)
 def mesh_channels_series(times, Y, d, force, deflection):
     """mesh_channels at every output sample: Y (samples, 2n) -> force, deflection (samples, meshes)."""
     n = d.n

@@ -29,7 +29,7 @@ def _check(y, limit):
     return worst
 
 
-@nb.njit(cache=True, _nrt=False)
+@nb.njit(cache=True, _nrt=False, nogil=True)
 def rk4_chunk(d, y, t0, dt, n_steps, decimation, step0, out_y, out_count, limit, work):
     """Advance y = [q, v] by n_steps steps of dt, from step step0 of a run that started at t0;
     store y every `decimation` steps (counted from the run's start) into out_y[out_count:], while

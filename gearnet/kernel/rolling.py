@@ -256,7 +256,7 @@ def apply(t, q, v, d, f):
             f[d.rb_row_dof[b, ROW_Z, k]] += Fz * d.rb_row_w[b, ROW_Z, k]
 
 
-@nb.njit(cache=True, _nrt=False)
+@nb.njit(cache=True, _nrt=False, nogil=True)
 def rolling_channels_series(times, Y, d, out):
     """Per sample and rolling bearing: force and moments on the inner race (Fx, Fy, Fz, Mx, My,
     contact + damping, in the bodies' frame; Mx = My = 0 for a three-row bearing) and the number of

@@ -207,7 +207,7 @@ class Model:
         select = self.output_selection(channels, info)
         if select is not None:
             meta["channels"] = select.names
-        return stream_run(self.compiled, info, meta, blocks, sinks, select)
+        return stream_run(self.compiled, info, meta, blocks, sinks, select, background=not in_memory)
 
     def output_names(self, patterns) -> list:
         """The channel names `patterns` select, leaving out those that match nothing (a sweep's

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..kernel.laws import apart_fraction
+from ..output.background import OutputThread
 from ..output.results import Results
 from ..output.sink import Chunks, Sink, raise_output_error
 from .simulate import make_results
@@ -31,6 +32,7 @@ class RunSummary:
     wall: float  # s of integration, post-pass and writing
     meta: dict = field(default_factory=dict)
     closed: list = field(default_factory=list)  # what each sink's close returned (paths; Collect: the Results)
+    split: dict = field(default_factory=dict)  # CPU s of each part (stream_run): integration, post-pass, write, close
 
     @property
     def simulated(self) -> float:
@@ -83,44 +85,90 @@ class Collect(Sink):
         self.chunks = Chunks()
 
 
-def stream_run(cm, info, meta, blocks, sinks, select=None) -> RunSummary:
+def stream_run(cm, info, meta, blocks, sinks, select=None, background=True) -> RunSummary:
     """Integrate through `blocks` (an iterable of (times, Y) with a `status` once exhausted:
     gearnet.analysis.simulate.RK4Blocks) into every sink: open, a chunk per block, close. `select`
     (Results chunk -> Results) cuts a chunk to the output channels. On any exception every sink is
-    aborted and the error raised. meta["mesh_contact"] of the summary: ContactTally's figures."""
+    aborted and the error raised. meta["mesh_contact"] of the summary: ContactTally's figures.
+
+    background: each block's post-pass, tally and writes run on one output thread per run
+    (gearnet.output.background), a copy of the block queued while the integrator goes on; False
+    (an in-memory run, one block): in this thread, without the copy. The summary's `split` holds the
+    CPU seconds of each part, in the thread that ran it: integration, post-pass (with the tally and the cut
+    to the output channels), each sink's writes and close (a sink's own threads not counted)."""
     started = wallclock.perf_counter()
-    tally = ContactTally(cm.kernel.mesh_backlash)
-    opened, closed, samples, t_first, t_last, mesh_names = [], [], 0, 0.0, 0.0, []
+    feed = _Feed(cm, info, meta, select, len(sinks))
+    opened, closed, worker = [], [], None
     sink = None  # the sink being called: an OSError of its write names its path
     try:
         for sink in sinks:
             sink.open(info, meta)
             opened.append(sink)
         sink = None
-        for times, Y in blocks:
-            chunk = make_results(cm, times, Y, "ok", meta)
-            chunk.info = info
-            mesh_names = chunk.mesh_names
-            tally.add(chunk.mesh_dte)
-            if select is not None:
-                chunk = select(chunk)
-            if len(times):
-                t_first = float(times[0]) if samples == 0 else t_first
-                t_last = float(times[-1])
-                samples += len(times)
-            for sink in opened:
-                sink.write(chunk)
-            sink = None
+        feed.sinks = opened
+        worker = OutputThread(feed.handle) if background else None
+        source = iter(blocks)
+        while True:
+            cpu = wallclock.thread_time()
+            block = next(source, None)
+            feed.split["integration"] += wallclock.thread_time() - cpu
+            if block is None:
+                break
+            if worker is None:
+                feed.handle(block)
+            else:  # the integrator reuses its block: the thread gets a copy
+                worker.put((block[0], np.array(block[1])))
+        if worker is not None:
+            worker.finish()
         status = getattr(blocks, "status", "ok")
-        summary_meta = dict(meta, mesh_contact=tally.result(mesh_names))
+        summary_meta = dict(meta, mesh_contact=feed.tally.result(feed.mesh_names))
         if getattr(blocks, "stats", None) is not None:  # an error-controlled run: steps, rejected, h min/max
             summary_meta["integrator"] = dict(blocks.stats)
-        for sink in opened:
+        for i, sink in enumerate(opened):
+            cpu = wallclock.thread_time()
             closed.append(sink.close(status))
+            feed.split["close"][i] = wallclock.thread_time() - cpu
     except BaseException as exc:
+        if worker is not None:
+            worker.stop()  # no write still running while the sinks abort
         for other in opened[len(closed):]:  # a sink that closed keeps its file
             other.abort()
-        if sink is not None:
-            raise_output_error(sink, exc)
+        failed = feed.writing if feed.writing is not None else sink
+        if failed is not None:
+            raise_output_error(failed, exc)
         raise
-    return RunSummary(status, samples, t_first, t_last, wallclock.perf_counter() - started, summary_meta, closed)
+    return RunSummary(status, feed.samples, feed.t_first, feed.t_last, wallclock.perf_counter() - started,
+                      summary_meta, closed, feed.split)
+
+
+class _Feed:
+    """What each block becomes (on the output thread): its Results chunk (the post-pass), the
+    contact tally, the cut to the output channels, a write to every sink; the run's counts."""
+
+    def __init__(self, cm, info, meta, select, n_sinks):
+        self.cm, self.info, self.meta, self.select = cm, info, meta, select
+        self.tally = ContactTally(cm.kernel.mesh_backlash)
+        self.sinks, self.writing = [], None  # writing: the sink being written (its errors name its path)
+        self.samples, self.t_first, self.t_last, self.mesh_names = 0, 0.0, 0.0, []
+        self.split = {"integration": 0.0, "post-pass": 0.0, "write": [0.0] * n_sinks, "close": [0.0] * n_sinks}
+
+    def handle(self, block) -> None:
+        times, Y = block
+        cpu = wallclock.thread_time()
+        chunk = make_results(self.cm, times, Y, "ok", self.meta)
+        chunk.info = self.info
+        self.mesh_names = chunk.mesh_names
+        self.tally.add(chunk.mesh_dte)
+        if self.select is not None:
+            chunk = self.select(chunk)
+        if len(times):
+            self.t_first = float(times[0]) if self.samples == 0 else self.t_first
+            self.t_last = float(times[-1])
+            self.samples += len(times)
+        self.split["post-pass"] += wallclock.thread_time() - cpu
+        for i, sink in enumerate(self.sinks):
+            self.writing = sink
+            cpu = wallclock.thread_time()
+            sink.write(chunk)
+            self.split["write"][i] += wallclock.thread_time() - cpu
+        self.writing = None

@@ -46,6 +46,9 @@ OUTPUT_PARAMS = {
                           "the velocities)"),
     "interval": Param("time", None, check=within(1e-9, 100, "s"),
                       doc="sample interval of the outputs (the same setting as run.output_dt)"),
+    "precision": Param(kind="choice", default="float64", choices=("float64", "float32"),
+                       doc="of the samples a .zarr store holds: float32 halves its size (about 7 digits); "
+                           "the time stays float64"),
 }
 OPTION_PARAMS = {
     "gravity": Param(kind="bool", default=True),
@@ -322,7 +325,7 @@ def _read_outputs(spec, outputs, run_map, errors):
     """The `outputs` section: channel patterns (checked against the model's channels once it is
     built, gearnet.model) and the sample interval, which is run.output_dt by another name."""
     values = read_params(outputs, OUTPUT_PARAMS, errors)
-    spec.outputs = {"channels": values.get("channels"),
+    spec.outputs = {"channels": values.get("channels"), "precision": values.get("precision") or "float64",
                     "where": outputs.where("channels") if "channels" in outputs else None}
     if values.get("interval") is not None:
         if "output_dt" in run_map:

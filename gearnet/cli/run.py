@@ -101,6 +101,17 @@ def _output_sink(args):
     return sink
 
 
+def _precision(con, sink, precision) -> None:
+    """The assembly's outputs.precision to the sink of -o: a .zarr store's; other outputs are
+    float64 (said once when float32 was asked for)."""
+    if sink is None or precision == "float64":
+        return
+    if hasattr(sink, "precision"):
+        sink.precision = precision
+    else:
+        con.warn(f"outputs.precision {precision}: for .zarr stores; -o {sink.path.name} is written in float64")
+
+
 def _settings(args, m):
     """The run's settings (gearnet.run_settings): the options, else the assembly's `run:` section,
     else the defaults; UsageError naming a bad option."""
@@ -163,6 +174,7 @@ def run(args):
         m.output_selection(channels)
     except KeyError as exc:
         raise UsageError(f"--channels: {exc.args[0]}") from None
+    _precision(con, sink, m.spec.outputs.get("precision") or "float64")
     stages.static_solve(con, m)
     compile_time = stages.compile_kernels(con, m)
     if args.method == "rk4" and not args.no_check_step:

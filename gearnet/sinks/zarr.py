@@ -7,8 +7,9 @@
 Layout (Zarr format 3): one 1-D float64 array per channel of the run's catalogue, gearnet.output.channels
 (`time`, `<dof>`, `<dof>.velocity` when recorded, `<mesh>.force`, `<mesh>.dte`, `<connector>.Fx`,
 `.T`, `loads.<name>`, `wind.speed`, ...), each with `dimension_names: ["time"]` and the attributes `units` (SI) and
-`long_name`, compressed by zstd (zarr's default codec) with zstd's checksum, so that a damaged chunk
-is an error and not other numbers, in chunks of one block (below), every chunk written (also one
+`long_name` (float32 with `precision="float32"`, the assembly's outputs.precision: half the size, the
+samples rounded to 7 digits; `time` stays float64), compressed by Blosc (lz4, byte shuffle) with a
+CRC-32C checksum (compressors()), so that a damaged chunk is an error and not other numbers, in chunks of one block (below), every chunk written (also one
 all NaN), so that a missing chunk file is a damaged store (gearnet.sinks.zarr_read). The root's
 attributes: `complete` (false until close), `status` ("running", then the run's status: "ok" or
 why it stopped), `model_info` (the ModelInfo as JSON), `meta` (the run's metadata as JSON),
@@ -47,6 +48,7 @@ store of a running process on this machine is being written to is refused.
 from __future__ import annotations
 
 import asyncio
+import dataclasses
 import json
 import os
 import socket
@@ -59,7 +61,8 @@ import numpy as np
 
 try:
     import zarr.api.asynchronous as zarr_async
-    from zarr.codecs import ZstdCodec
+    from zarr.codecs import BloscCodec, Crc32cCodec
+    from zarr.core.group import ConsolidatedMetadata
     from zarr.storage import LocalStore
 except ImportError as exc:  # the optional extra
     raise ImportError(f"install gearnet[store] for .zarr output ({exc})") from None
@@ -73,18 +76,32 @@ from ..version import __version__
 
 FORMAT = 3
 DIMENSION = TIME
-BLOCK_BYTES = 16 * 2**20
+BLOCK_BYTES = 64 * 2**20
 FLUSH_SECONDS = 10.0
 MIN_CHUNK, MAX_CHUNK = 256, 2**20  # samples per chunk (and block)
+PRECISIONS = ("float64", "float32")  # of the stored samples; the time channel is float64 always
+
+
+def compressors() -> list:
+    """Each chunk's codecs: Blosc (lz4, level 5, byte shuffle), then a CRC-32C of the compressed
+    bytes, so that a damaged chunk is an error and not other numbers. Chosen by measurement
+    (1 s of the bundled gearbox's 121 channels, numcodecs on one core): zstd level 3 (zarr's default,
+    used before) 0.050 CPU s per simulated s, 14.6 MB; zstd 1: 0.042 s, 14.6 MB; Blosc zstd 1 with
+    shuffle 0.059 s, 12.6 MB; Blosc lz4 5 with shuffle 0.018 s, 12.7 MB (levels 1 and 9: 0.016 and
+    0.020 s, 12.8 and 12.6 MB); without shuffle 0.009 s but 15.8 MB. float32: lz4 5 0.007 s, 5.7 MB."""
+    return [BloscCodec(cname="lz4", clevel=5, shuffle="shuffle"), Crc32cCodec()]
 
 
 class ZarrSink(Sink):
     suffix = ".zarr"
     store = True
 
-    def __init__(self, path, block_bytes: int = BLOCK_BYTES, flush_seconds: float = FLUSH_SECONDS, **options):
+    def __init__(self, path, block_bytes: int = BLOCK_BYTES, flush_seconds: float = FLUSH_SECONDS,
+                 precision: str = "float64", **options):
         super().__init__(path, **options)
-        self.block_bytes, self.flush_seconds = int(block_bytes), float(flush_seconds)
+        if precision not in PRECISIONS:
+            raise ValueError(f"zarr sink: precision must be one of {', '.join(PRECISIONS)}, got {precision!r}")
+        self.block_bytes, self.flush_seconds, self.precision = int(block_bytes), float(flush_seconds), precision
         self.group = None  # the open store; None before open and after close or abort
         self.older = None  # where an older file or store at the path waits for close
 
@@ -196,10 +213,9 @@ class ZarrSink(Sink):
 
         async def create():
             return await _all(*(self.group.create_array(
-                c.name, shape=(0,), dtype="float64", chunks=(samples,), fill_value=np.nan,
-                config={"write_empty_chunks": True},  # every chunk a file: a missing one is a damaged store
-                # zarr's default, with a checksum: a bad chunk is an error
-                compressors=[ZstdCodec(level=0, checksum=True)],
+                c.name, shape=(0,), dtype="float64" if c.name == TIME else self.precision, chunks=(samples,),
+                fill_value=np.nan, config={"write_empty_chunks": True},  # every chunk a file: a missing one is damage
+                compressors=compressors(),
                 dimension_names=[DIMENSION], attributes={"units": c.unit, "long_name": long_name(c, self.info)})
                 for c in channels))
 
@@ -220,7 +236,7 @@ class ZarrSink(Sink):
             await _all(*(a.setitem(region, self.buffer[i, :self.filled]) for i, a in enumerate(self.arrays)))
 
         _run(store())
-        self._consolidate()
+        self._consolidate_held()
         self.stored = self.filled
         self.last_store = clock.monotonic()
         if self.filled == self.buffer.shape[1]:
@@ -230,6 +246,15 @@ class ZarrSink(Sink):
         with warnings.catch_warnings():  # "not part of the Zarr format 3 specification" (yet)
             warnings.filterwarnings("ignore", message="Consolidated metadata", category=UserWarning)
             self.group = _run(zarr_async.consolidate_metadata(self.group.store))
+
+    def _consolidate_held(self) -> None:
+        """The consolidated metadata of the arrays as this sink holds them (what zarr's
+        consolidate_metadata would read back from each array's file), written into the root."""
+        members = {a.basename: a.metadata for a in self.arrays}
+        metadata = dataclasses.replace(self.group.metadata, consolidated_metadata=ConsolidatedMetadata(metadata=members))
+        group = dataclasses.replace(self.group, metadata=metadata)
+        _run(group._save_metadata())
+        self.group = group
 
     def _put_older_back(self) -> None:
         if self.older is not None and not self.path.exists():

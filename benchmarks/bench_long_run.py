@@ -1,7 +1,7 @@
 """Long runs: what each output costs beside the run (issue 18), and peak memory (issue 9). Prints
 figures; asserts nothing.
 
-    python benchmarks/bench_long_run.py [--t-end 3 6] [-o none zarr npz parquet rrd] [--float32]
+    python benchmarks/bench_long_run.py [--t-end 3 6] [-o none analyses zarr npz parquet rrd] [--repeat N] [--float32]
     python benchmarks/bench_long_run.py --memory [--t-end 20 600] [-o rrd] [--channels PATTERN ...]
 
 Cost (the default): the bundled gearbox (assemblies/ren2015_wind_turbine.yaml: rk4 at dt 1e-5 s,
@@ -19,7 +19,9 @@ thread), so a run's cost is a cost per simulated second, the same at any length,
 sinks' close costs once (a recording's detail window, spectra and blueprint; a file's move into
 place). The table shows the two: `ratio/s` is the streamed part's wall time with the output over
 the same without (per simulated second: compare it between the lengths), `close s` the close, and
-`600 s` the ratio of a 600 s case, (600 x streamed + close) / (600 x streamed without). `cpu/s`
+`600 s` the ratio of a 600 s case, (600 x streamed + close) / (600 x streamed without); with
+--repeat, each output's runs alternate with the runs without, and the medians of the ratios are
+shown (this machine is shared: one run's wall time varies by tens of per cent). `cpu/s`
 is the process's CPU seconds per simulated second (the output's own threads included): the cost
 on a machine with no free core. The split is CPU seconds per simulated second in the thread that
 ran each part (RunSummary.split): integration, post-pass, each streamed analysis, writing.
@@ -144,6 +146,12 @@ def cost_once(model, kind, t_end, channels, folder, float32) -> dict:
     return row
 
 
+def median_row(rows) -> dict:
+    """The repetition with the median ratio (its other figures with it)."""
+    rows = sorted(rows, key=lambda r: r["ratio"])
+    return rows[len(rows) // 2]
+
+
 def cost(args) -> int:
     import gearnet
     from gearnet.output.selection import run_channels
@@ -155,18 +163,23 @@ def cost(args) -> int:
     with tempfile.TemporaryDirectory(prefix="gearnet-bench-") as tmp:
         for kind in kinds:  # the first call of each sink's code, and the kernels from the cache, not timed
             cost_once(model, kind, 0.2, channels, Path(tmp), args.float32)
-        rows = [cost_once(model, kind, t_end, channels, Path(tmp), args.float32)
-                for t_end in args.t_end for kind in kinds]
+        runs = [[cost_once(model, kind, t_end, channels, Path(tmp), args.float32) for kind in kinds]
+                for t_end in args.t_end for _ in range(args.repeat)]  # each repetition's runs side by side
+    for rep in runs:
+        none = next((r for r in rep if r["kind"] == "none"), None)
+        for r in rep:
+            r["ratio"] = r["streamed"] / none["streamed"] if none else float("nan")
+            r["cpu_ratio"] = r["cpu"] / none["cpu"] if none else float("nan")
+            r["est"] = ((r["streamed"] + r["fixed"] * r["t_end"] / LONG_CASE) / none["streamed"] if none
+                        else float("nan"))
+    rows = [median_row([r for rep in runs for r in rep if r["kind"] == kind and r["t_end"] == t_end])
+            for t_end in args.t_end for kind in kinds]
     print(f"\n{'output':>9} {'t_end s':>8} {'wall s':>7} {'close s':>8} {'ratio/s':>8} {'cpu/s':>6} "
-          f"{'cpu ratio':>9} {'600 s':>6} {'MB/s':>6}  status")
-    base = {r["t_end"]: r for r in rows if r["kind"] == "none"}
+          f"{'cpu ratio':>9} {'600 s':>6} {'MB/s':>6}  status"
+          + (f"  (medians of {args.repeat})" if args.repeat > 1 else ""))
     for r in rows:
-        b = base.get(r["t_end"])
-        ratio = r["streamed"] / b["streamed"] if b else float("nan")
-        est = (LONG_CASE * r["streamed"] / r["t_end"] + r["fixed"]) / (LONG_CASE * b["streamed"] / r["t_end"]) \
-            if b else float("nan")
-        print(f"{r['kind']:>9} {r['t_end']:8g} {r['wall']:7.1f} {r['fixed']:8.2f} {ratio:8.3f} "
-              f"{r['cpu'] / r['t_end']:6.2f} {r['cpu'] / b['cpu'] if b else float('nan'):9.3f} {est:6.3f} "
+        print(f"{r['kind']:>9} {r['t_end']:8g} {r['wall']:7.1f} {r['fixed']:8.2f} {r['ratio']:8.3f} "
+              f"{r['cpu'] / r['t_end']:6.2f} {r['cpu_ratio']:9.3f} {r['est']:6.3f} "
               f"{r['size_mb'] / r['t_end']:6.1f}  {r['status']}")
     print("\nsplit, CPU s per simulated s in the thread that ran it (% of the integration):")
     for r in (r for r in rows if r["split"]):  # (a gearnet before RunSummary.split has none)
@@ -232,6 +245,7 @@ def main(argv=None) -> int:
                     help="run lengths, s (default: 3 6; --memory: 20 600)")
     ap.add_argument("-o", "--output", nargs="+", default=None,
                     help=f"outputs: {', '.join(OUTPUTS)} (default: all; --memory: one suffix, rrd)")
+    ap.add_argument("--repeat", type=int, default=1, help="runs of each output per length, side by side (medians)")
     ap.add_argument("--float32", action="store_true", help="the .zarr store in float32 (outputs.precision)")
     ap.add_argument("--memory", action="store_true", help="peak memory of `gearnet run` per --t-end, one process each")
     ap.add_argument("--channels", action="append", default=None, help="--memory: as gearnet run --channels")

@@ -135,9 +135,10 @@ class _Accumulator:
         Fr, Fa = self.loads(chunk)
         P = equivalent_load(Fr[keep], Fa[keep], self.factors, self.rating.get("static_load_rating"))
         rev = np.abs(self.relative_speed(chunk)[keep]) * dt / (2 * math.pi)
-        self.weighted += float(np.sum((P / self.C) ** self.p * rev))
+        damage = (P / self.C) ** self.p * rev
+        self.weighted += float(np.sum(damage))
         self.revolutions += float(np.sum(rev))
-        self.bins.add(P, rev)
+        self.bins.add(P, rev, damage)
 
     def result(self, duration, design_hours) -> BearingLife:
         turned = self.revolutions > 0

@@ -87,12 +87,13 @@ class DamageBins:
         self.damage = np.zeros(N_BINS)
         self.revolutions = np.zeros(N_BINS)
 
-    def add(self, P, rev) -> None:
+    def add(self, P, rev, damage=None) -> None:
+        """damage: (P/C)^p rev per sample when the caller has it (the bearing's sum: not computed twice)."""
         ratio = np.asarray(P, dtype=float) / self.c
         with np.errstate(divide="ignore"):
             index = np.floor((np.log10(ratio) - LOG_MIN) / BIN_DECADE)
         index = np.clip(np.nan_to_num(index, nan=0.0, neginf=0.0), 0, N_BINS - 1).astype(np.int64)
-        self.damage += np.bincount(index, ratio ** self.p * rev, N_BINS)
+        self.damage += np.bincount(index, ratio ** self.p * rev if damage is None else damage, N_BINS)
         self.revolutions += np.bincount(index, rev, N_BINS)
 
 

@@ -301,12 +301,13 @@ def make_results(cm, times, Y, status, meta) -> Results:
     mesh_names, force, dte = [], np.zeros((len(times), 0)), np.zeros((len(times), 0))
     support, support_dofs, channels = {}, {}, {}
     for name, (B, Kb, Cb) in cm.supports.items():
-        support[name] = -(q @ B.T) @ Kb.T - (v @ B.T) @ Cb.T
+        qB, vB = q @ B.T, v @ B.T  # the connector's relative motion, once for its force and its channels
+        support[name] = -qB @ Kb.T - vB @ Cb.T
         support_dofs[name] = list(cm.support_dofs[name])
         con = cm.linear.get(name)
         if con is not None and (type(con).derived_channels is not Connector.derived_channels
                                 or any(s.field == "channels" for s in con.channel_specs())):
-            own = con.derived_channels(q @ B.T, v @ B.T)
+            own = con.derived_channels(qB, vB)
             check_made(con.type_name, [con], supports={name: support_dofs[name]}, channels=own)
             channels.update(own)
     for group in cm.groups.values():

@@ -1,7 +1,8 @@
 """A run streamed into sinks: blocks of states from the integrator become chunks of Results (the
 post-pass channels of each block: mesh forces, transmission errors, bearing and shaft loads, load
-torques, wind), cut to the selected output channels, and go to every sink as they are computed.
-Memory is one block, whatever the run's length.
+torques, wind), cut to the selected output channels, and go to every sink as they are computed:
+on one output thread per run (gearnet.output.background), beside the integration of the next
+blocks. Memory is a few blocks, whatever the run's length.
 
     summary = stream_run(cm, info, meta, blocks, [sink])      # RunSummary: status, samples, times
 

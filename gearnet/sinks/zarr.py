@@ -9,7 +9,8 @@ Layout (Zarr format 3): one 1-D float64 array per channel of the run's catalogue
 `.T`, `loads.<name>`, `wind.speed`, ...), each with `dimension_names: ["time"]` and the attributes `units` (SI) and
 `long_name` (float32 with `precision="float32"`, the assembly's outputs.precision: half the size, the
 samples rounded to 7 digits; `time` stays float64), compressed by Blosc (lz4, byte shuffle) with a
-CRC-32C checksum (compressors()), so that a damaged chunk is an error and not other numbers, in chunks of one block (below), every chunk written (also one
+CRC-32C checksum (compressors()), so that a damaged chunk is an error and not other numbers, in
+chunks of one block (below), every chunk written (also one
 all NaN), so that a missing chunk file is a damaged store (gearnet.sinks.zarr_read). The root's
 attributes: `complete` (false until close), `status` ("running", then the run's status: "ok" or
 why it stopped), `model_info` (the ModelInfo as JSON), `meta` (the run's metadata as JSON),
@@ -76,7 +77,7 @@ from ..version import __version__
 
 FORMAT = 3
 DIMENSION = TIME
-BLOCK_BYTES = 64 * 2**20
+BLOCK_BYTES = 16 * 2**20
 FLUSH_SECONDS = 10.0
 MIN_CHUNK, MAX_CHUNK = 256, 2**20  # samples per chunk (and block)
 PRECISIONS = ("float64", "float32")  # of the stored samples; the time channel is float64 always
@@ -251,7 +252,8 @@ class ZarrSink(Sink):
         """The consolidated metadata of the arrays as this sink holds them (what zarr's
         consolidate_metadata would read back from each array's file), written into the root."""
         members = {a.basename: a.metadata for a in self.arrays}
-        metadata = dataclasses.replace(self.group.metadata, consolidated_metadata=ConsolidatedMetadata(metadata=members))
+        consolidated = ConsolidatedMetadata(metadata=members)
+        metadata = dataclasses.replace(self.group.metadata, consolidated_metadata=consolidated)
         group = dataclasses.replace(self.group, metadata=metadata)
         _run(group._save_metadata())
         self.group = group

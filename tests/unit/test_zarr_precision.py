@@ -15,9 +15,10 @@ import pytest
 
 zarr = pytest.importorskip("zarr")
 
+from conftest import run_cli  # noqa: E402
+
 import gearnet  # noqa: E402
 from gearnet.sinks.zarr import ZarrSink  # noqa: E402
-from conftest import run_cli  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 THREE_STAGE = ROOT / "assemblies" / "three_stage_linear.yaml"

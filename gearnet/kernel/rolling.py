@@ -265,14 +265,20 @@ def rolling_channels_series(times, Y, d, out):
     for s in range(times.shape[0]):
         q = Y[s, :n]
         v = Y[s, n:]
+        c0 = 1.0
+        s0 = 0.0
         for b in range(d.rb_int.shape[0]):
-            ang = cage_angle(d.rb_par, b, times[s])
+            if b == 0 or d.rb_par[b, RB_CAGE_SPEED] != d.rb_par[b - 1, RB_CAGE_SPEED] \
+                    or d.rb_par[b, RB_CAGE_PHASE] != d.rb_par[b - 1, RB_CAGE_PHASE]:
+                ang = cage_angle(d.rb_par, b, times[s])  # a new cage: bearings of one cage share it, as in apply
+                c0 = math.cos(ang)
+                s0 = math.sin(ang)
             if d.rb_int[b, RB_TILT] == 1:
-                Fx, Fy, Fz, Mx, My, nl = bearing_force5(d, b, q, v, math.cos(ang), math.sin(ang))
+                Fx, Fy, Fz, Mx, My, nl = bearing_force5(d, b, q, v, c0, s0)
                 out[s, b, 3] = Mx
                 out[s, b, 4] = My
             else:
-                Fx, Fy, Fz, nl = bearing_force(d, b, q, v, math.cos(ang), math.sin(ang))
+                Fx, Fy, Fz, nl = bearing_force(d, b, q, v, c0, s0)
             out[s, b, 0] = Fx
             out[s, b, 1] = Fy
             out[s, b, 2] = Fz

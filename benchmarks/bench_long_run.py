@@ -12,7 +12,8 @@ process through Model.stream as `gearnet run -o run.<suffix>` streams it, with t
 streamed beside it ("analyses": the .rrd sink's fatigue (DEL), bearing life (L10) and Welch
 accumulators as sinks of their own), then once per output. The .rrd sink is made to take its
 long-run path (short_max_samples lowered), the path of every run over 20 s and so of a 600 s case,
-with the envelope bins of a 600 s case (max_bins scaled to the length: bins of 120 samples).
+with the envelope bins of a 600 s case (max_bins scaled to the length: bins of 120 samples). The
+design loads and spectra see the whole run (a 600 s case skips its first second, spectrum_skip).
 
 Writing is per block (gearnet.analysis.stream: a block's post-pass and writes on one output
 thread), so a run's cost is a cost per simulated second, the same at any length, plus what the
@@ -49,6 +50,7 @@ ASSEMBLY = ROOT / "assemblies" / "ren2015_wind_turbine.yaml"
 WIND_SERIES = 120.0  # s of the assembly's own wind series
 LONG_CASE = 600.0  # s: the case whose channels and ratio the cost mode reports
 OUTPUTS = ("none", "analyses", "zarr", "npz", "parquet", "rrd")
+ANALYSED_FROM = 0.0  # s: the design loads and spectra see the whole run, as they see 599 s of a 600 s case
 
 
 def size_mb(path: Path) -> float:
@@ -114,17 +116,16 @@ def sinks_of(kind, model, folder: Path, t_end: float, float32: bool):
         return [], []
     if kind == "analyses":
         from gearnet.analysis.case_loads import design_load_sinks
-        from gearnet.analysis.window import startup_skip
         from gearnet.output.model_info import ModelInfo
-        skip = startup_skip(model.spec.run.get("spectrum_skip"), 0.0, t_end)[0]
-        design = design_load_sinks(ModelInfo.from_model(model), skip)
-        return [type(s).__name__.replace("Sink", "") for s in design] + ["Welch"], [*design, Welch(skip)]
+        design = design_load_sinks(ModelInfo.from_model(model), ANALYSED_FROM)
+        return [type(s).__name__.replace("Sink", "") for s in design] + ["Welch"], [*design, Welch(ANALYSED_FROM)]
     from gearnet.sinks import sink_for
     path = folder / f"run.{kind}"
     options = {}
     if kind == "rrd":  # the long-run path, with the envelope bins of a 600 s run (long_run.MAX_BINS over 600 s)
         from gearnet.sinks.rrd.long_run import MAX_BINS
-        options = {"short_max_samples": 1000, "max_bins": max(1, round(MAX_BINS * t_end / LONG_CASE))}
+        options = {"short_max_samples": 1000, "max_bins": max(1, round(MAX_BINS * t_end / LONG_CASE)),
+                   "spectra_skip": ANALYSED_FROM}
     if float32 and kind == "zarr":
         options["precision"] = "float32"
     return [kind], [Timed(sink_for(path, **options))]

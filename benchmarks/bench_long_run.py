@@ -158,7 +158,7 @@ def cost(args) -> int:
     from gearnet.output.selection import run_channels
     model = gearnet.load(ASSEMBLY)
     channels = run_channels(None, model.spec.outputs, LONG_CASE)
-    kinds = [k for k in OUTPUTS if k in args.output] or list(OUTPUTS)
+    kinds = [k for k in OUTPUTS if k in (args.output or OUTPUTS)]
     print(f"{ASSEMBLY.name}: rk4 dt 1e-5 s, output every 5e-5 s, the channels of a {LONG_CASE:g} s run "
           f"({' '.join(channels)}), in this process" + (", .zarr in float32" if args.float32 else ""))
     with tempfile.TemporaryDirectory(prefix="gearnet-bench-") as tmp:

@@ -65,6 +65,8 @@ def _reduce(t, x, k) -> Bins:
     b = t.size // k
     xb = x.reshape(b, k, -1)
     finite = np.isfinite(xb)
+    if finite.all():  # the usual case: the reductions of the samples themselves, without the masked copies
+        return Bins(t.reshape(b, k).mean(axis=1), xb.min(axis=1), xb.sum(axis=1) / k, xb.max(axis=1))
     count = finite.sum(axis=1)
     with np.errstate(invalid="ignore", divide="ignore"):
         lo = np.where(finite, xb, np.inf).min(axis=1)

@@ -24,7 +24,8 @@ Format 3, not 2: xarray (2025+, with zarr 3) reads the dimension from format 3's
 every exact zero read back as NaN.
 
 Streaming: the samples of `write()` are copied into a buffer of one block (about `block_bytes`
-over all channels, 16 MiB by default) that goes to the store when it is full, aligned with the
+over all channels; by default 16 MiB, or CHUNK_SAMPLES samples where that is more, up to 64 MiB)
+that goes to the store when it is full, aligned with the
 store's chunks, or when `flush_seconds` (10 s) have passed since the last write to the store.
 After each such write the store's metadata are consolidated into its root (one atomic file
 write; zarr writes every file atomically), so that a reader of the consolidated metadata, as
@@ -78,6 +79,14 @@ from ..version import __version__
 FORMAT = 3
 DIMENSION = TIME
 BLOCK_BYTES = 16 * 2**20
+# With the default block, a chunk holds at least CHUNK_SAMPLES samples (within MAX_BLOCK_BYTES): zarr's
+# cost is per array and block stored (the array's metadata and its chunk's file: 3 to 4 ms of CPU
+# each here, whatever the chunk's size), so the 121 channels of the bundled gearbox in 16 MiB blocks
+# (17,331 samples, 0.87 simulated s) cost about 0.5 CPU s per simulated s (a run's CPU 1.26 times
+# the same run's without output); chunks of 65,536 samples (3.3 s, a 61 MiB block) store a
+# quarter as often.
+CHUNK_SAMPLES = 2**16
+MAX_BLOCK_BYTES = 64 * 2**20
 FLUSH_SECONDS = 10.0
 MIN_CHUNK, MAX_CHUNK = 256, 2**20  # samples per chunk (and block)
 PRECISIONS = ("float64", "float32")  # of the stored samples; the time channel is float64 always
@@ -97,12 +106,13 @@ class ZarrSink(Sink):
     suffix = ".zarr"
     store = True
 
-    def __init__(self, path, block_bytes: int = BLOCK_BYTES, flush_seconds: float = FLUSH_SECONDS,
+    def __init__(self, path, block_bytes: int | None = None, flush_seconds: float = FLUSH_SECONDS,
                  precision: str = "float64", **options):
         super().__init__(path, **options)
         if precision not in PRECISIONS:
             raise ValueError(f"zarr sink: precision must be one of {', '.join(PRECISIONS)}, got {precision!r}")
-        self.block_bytes, self.flush_seconds, self.precision = int(block_bytes), float(flush_seconds), precision
+        self.block_bytes = None if block_bytes is None else int(block_bytes)  # None: the default block
+        self.flush_seconds, self.precision = float(flush_seconds), precision
         self.group = None  # the open store; None before open and after close or abort
         self.older = None  # where an older file or store at the path waits for close
 
@@ -209,7 +219,12 @@ class ZarrSink(Sink):
         if self.only is not None:
             keep = {*self.only, TIME}
             channels = tuple(c for c in channels if c.name in keep)
-        samples = max(MIN_CHUNK, min(MAX_CHUNK, self.block_bytes // (8 * len(channels))))
+        row = 8 * len(channels)  # bytes of one sample of every channel
+        if self.block_bytes is None:
+            samples = max(BLOCK_BYTES // row, min(CHUNK_SAMPLES, MAX_BLOCK_BYTES // row))
+        else:
+            samples = self.block_bytes // row
+        samples = max(MIN_CHUNK, min(MAX_CHUNK, samples))
         self.buffer = np.empty((len(channels), samples))
 
         async def create():

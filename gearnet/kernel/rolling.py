@@ -256,7 +256,7 @@ def apply(t, q, v, d, f):
             f[d.rb_row_dof[b, ROW_Z, k]] += Fz * d.rb_row_w[b, ROW_Z, k]
 
 
-@nb.njit(cache=True, _nrt=False)
+@nb.njit(cache=True, _nrt=False, nogil=True)
 def rolling_channels_series(times, Y, d, out):
     """Per sample and rolling bearing: force and moments on the inner race (Fx, Fy, Fz, Mx, My,
     contact + damping, in the bodies' frame; Mx = My = 0 for a three-row bearing) and the number of
@@ -265,14 +265,20 @@ def rolling_channels_series(times, Y, d, out):
     for s in range(times.shape[0]):
         q = Y[s, :n]
         v = Y[s, n:]
+        c0 = 1.0
+        s0 = 0.0
         for b in range(d.rb_int.shape[0]):
-            ang = cage_angle(d.rb_par, b, times[s])
+            if b == 0 or d.rb_par[b, RB_CAGE_SPEED] != d.rb_par[b - 1, RB_CAGE_SPEED] \
+                    or d.rb_par[b, RB_CAGE_PHASE] != d.rb_par[b - 1, RB_CAGE_PHASE]:
+                ang = cage_angle(d.rb_par, b, times[s])  # a new cage: bearings of one cage share it, as in apply
+                c0 = math.cos(ang)
+                s0 = math.sin(ang)
             if d.rb_int[b, RB_TILT] == 1:
-                Fx, Fy, Fz, Mx, My, nl = bearing_force5(d, b, q, v, math.cos(ang), math.sin(ang))
+                Fx, Fy, Fz, Mx, My, nl = bearing_force5(d, b, q, v, c0, s0)
                 out[s, b, 3] = Mx
                 out[s, b, 4] = My
             else:
-                Fx, Fy, Fz, nl = bearing_force(d, b, q, v, math.cos(ang), math.sin(ang))
+                Fx, Fy, Fz, nl = bearing_force(d, b, q, v, c0, s0)
             out[s, b, 0] = Fx
             out[s, b, 1] = Fy
             out[s, b, 2] = Fz

@@ -16,6 +16,7 @@ import scipy.linalg
 
 from ..components.load_laws import LAWS
 from ..kernel.rhs import forces
+from ..kernel.schema import kernel_data
 from . import power_flow
 
 RIGID_TOL = 1e-12  # of the largest eigenvalue of M^-1/2 K M^-1/2 (omega^2)
@@ -43,11 +44,14 @@ class StaticResult:
 def mean_kernel(cm):
     """The kernel data at mean conditions (each connector type's `mean_arrays`, each load at its
     static torque: loads_at_rest). Evaluated at t = 0: loads, gravity in turning frames and the cage
-    angles as at the start of a run, so that a run from this state starts without a transient."""
+    angles as at the start of a run, so that a run from this state starts without a transient.
+    Its arrays are read-only like the run's (kernel_data), so that the compiled right-hand side
+    serves both with one specialisation instead of compiling a second one for writable arrays."""
     d = cm.kernel
     for group in cm.groups.values():
         d = d._replace(**group.cls.mean_arrays(d))
-    return d._replace(**loads_at_rest(cm, d))
+    d = d._replace(**loads_at_rest(cm, d))
+    return kernel_data(d.n, {name: a for name, a in d._asdict().items() if name != "n"})
 
 
 def loads_at_rest(cm, d) -> dict:

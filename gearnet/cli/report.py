@@ -88,7 +88,7 @@ def run(args):
         except RunSettingsError as exc:
             raise UsageError(str(exc)) from None
         stages.static_solve(con, m)
-        stages.compile_kernels(con, m)
+        stages.compile_kernels(con, m, settings.method)
         results, _ = stages.simulate(con, m, settings)
     with con.stage("report analysis"):
         report = build_report(m, results, design_years=years)

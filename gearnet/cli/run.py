@@ -164,7 +164,7 @@ def run(args):
     except KeyError as exc:
         raise UsageError(f"--channels: {exc.args[0]}") from None
     stages.static_solve(con, m)
-    compile_time = stages.compile_kernels(con, m)
+    compile_time = stages.compile_kernels(con, m, args.method)
     if args.method == "rk4" and not args.no_check_step:
         check = step_check(con, m, t_end, dt, output_dt, args.check_step)
         if args.check_step:

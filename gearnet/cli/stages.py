@@ -74,14 +74,15 @@ def announce_compiles(con: Console):
         event.unregister("numba:compile", listener)
 
 
-def compile_kernels(con: Console, model) -> float:
-    """Warm the compiled kernels up (compile, or load numba's cache) with a 10-sample run of each
-    compiled loop, whatever the run's own settings (its length or step); seconds."""
-    from ..run_settings import WARM_UP, resolve_run_settings
+def compile_kernels(con: Console, model, method=None) -> float:
+    """Warm the compiled kernels up (compile, or load numba's cache) with a 10-sample run of the
+    compiled loop that runs `method` (None: of each loop), whatever the run's own settings (its
+    length or step); seconds."""
+    from ..run_settings import resolve_run_settings, warm_up_runs
     start = time.perf_counter()
     with con.stage("compile", shown=False):
-        for method, given in WARM_UP.items():
-            model.simulate(settings=resolve_run_settings(None, {**given, "method": method}))
+        for warm, given in warm_up_runs(method).items():
+            model.simulate(settings=resolve_run_settings(None, {**given, "method": warm}))
     took = time.perf_counter() - start
     con.detail(f"kernels ready in {seconds(took)} (compiled by numba on first use, then cached in "
                f"gearnet/kernel/__pycache__)")

@@ -1,4 +1,4 @@
-"""Command line: `gearnet info|modes|campbell|run|report|wind|schema`, one module per command.
+"""Command line: `gearnet info|modes|campbell|run|report|wind|schema|warmup`, one module per command.
 
 Each command module adds its own subparser (`add_parser(sub, common)`, `common` the parent parser
 of the options every command takes) and runs it (`run(args)`); the commands import the model,
@@ -28,6 +28,7 @@ from . import (
     run,
     schema,
     sweep,  # gearnet sweep (gearnet.sweep)
+    warmup,
     wind,
 )
 from .common import UsageError
@@ -36,7 +37,7 @@ from .console import NORMAL, QUIET, VERBOSE, Console
 COMMANDS = (info, modes, campbell, run, report, wind, schema)
 EXIT_OK, EXIT_DIVERGED, EXIT_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
 MAX_MESSAGE = 400  # characters of an internal error's message on its one line
-COMMANDS += (sweep, life)
+COMMANDS += (sweep, life, warmup)
 
 __all__ = ["UsageError", "build_parser", "main"]
 

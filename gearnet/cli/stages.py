@@ -17,10 +17,16 @@ from contextlib import contextmanager
 
 from .console import Console, seconds
 
-# Measured: a cold `gearnet run assemblies/ren2015_wind_turbine.yaml --t-end 0.01` (numba cache
-# removed) took 66 s wall, 38 s CPU (load 14 s + compile 48 s) on a 2-core AMD EPYC machine with
-# a load average of 3.5 (numba 0.68, 2026-12).
-COMPILE_MESSAGE = "compiling kernels, first run only, about a minute (longer on a busy machine)"
+# Measured: the CPU seconds of each numba compile of a cold `gearnet run
+# assemblies/ren2015_wind_turbine.yaml` (rk4, NUMBA_CACHE_DIR empty) on a 2-core AMD EPYC machine at
+# a load average of 4.5 (numba 0.68, 2026-12-24): forces 21.1 (at the load's static solve),
+# rolling_channels_series 9.6, rk4_chunk 8.0, mesh_channels_series 4.6, the rainflow counting 0.7,
+# the rest 0.6: 44.6 s of one core (its wall time 2.2 times that on the busy machine). A dopri5 run
+# compiles dopri_chunk instead of rk4_chunk (about 14 s). `gearnet warmup` prints each kernel's
+# time where it runs. The message states the figure; it never depends on this machine's speed.
+COMPILE_SECONDS = 45
+COMPILE_MESSAGE = (f"compiling kernels, first run only, about {COMPILE_SECONDS} s of one core "
+                   "(longer on a busy machine; `gearnet warmup` compiles them ahead)")
 
 
 def console_of(args) -> Console:

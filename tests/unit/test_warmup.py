@@ -61,3 +61,27 @@ def test_warmup_of_a_missing_file_is_a_usage_error(capsys, tmp_path):
     code, out, err = run_cli(capsys, "warmup", tmp_path / "none.yaml")
     assert code == 2 and out == "" and "none.yaml" in err and "Traceback" not in err
 
+
+
+def test_a_stale_kernel_cache_is_dropped_in_numba_cache_dir_too(monkeypatch, tmp_path):
+    """numba caches in NUMBA_CACHE_DIR when it is set: the stale-cache check must look there too,
+    in the folder numba's own locator names for gearnet/kernel."""
+    from numba.core import caching, config
+
+    import gearnet.kernel as kernel
+    from gearnet.kernel.rk4 import rk4_chunk
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path))
+    monkeypatch.setattr(config, "CACHE_DIR", str(tmp_path))
+    locator = getattr(caching, "UserProvidedCacheLocator", None) or caching._UserProvidedCacheLocator
+    numbas = locator(rk4_chunk.py_func, rk4_chunk.py_func.__code__.co_filename).get_cache_path()
+    folder = kernel._cache_folders()[-1]
+    assert str(folder) == numbas
+    folder.mkdir(parents=True)
+    (folder / "gearnet_kernel.sha256").write_text("an older source")
+    (folder / "rhs.forces-1.py311.nbi").write_bytes(b"stale")
+    kernel._drop_stale_cache()
+    assert not (folder / "rhs.forces-1.py311.nbi").exists()
+    assert (folder / "gearnet_kernel.sha256").read_text() != "an older source"
+    (folder / "rhs.forces-1.py311.nbi").write_bytes(b"current")
+    kernel._drop_stale_cache()  # the same sources: kept
+    assert (folder / "rhs.forces-1.py311.nbi").exists()

@@ -39,16 +39,6 @@ RANGES = {  # (lowest, highest, unit) of every number
 }
 WARM_UP = {"rk4": dict(t_end=1e-4, dt=1e-5, output_dt=1e-5), "dopri5": dict(t_end=1e-4, output_dt=1e-5)}  # s: a
 # 10-sample run of each compiled loop, which compiles its kernels (or loads numba's cache)
-
-
-def warm_up_runs(method: str | None = None) -> dict:
-    """{method: WARM_UP settings} of the warm-up runs that compile the loop which runs `method` (the
-    pair's loop serves dopri5 and tsit5 alike; a scipy method has none): a run compiles only what
-    it uses. None: every compiled loop."""
-    if method is None:
-        return dict(WARM_UP)
-    loop = METHODS[method].loop
-    return {name: given for name, given in WARM_UP.items() if METHODS[name].loop == loop}
 KEYS = ("t_end", "dt", "output_dt", "method", "rtol", "atol")
 
 
@@ -82,6 +72,16 @@ METHODS = {m.name: m for m in (
 
 
 FIXED_STEP = next(m.name for m in METHODS.values() if m.takes_dt)  # the method a message offers for a step dt
+
+
+def warm_up_runs(method: str | None = None) -> dict:
+    """{method: WARM_UP settings} of the warm-up runs that compile the loop which runs `method` (the
+    pair's loop serves dopri5 and tsit5 alike; a scipy method has none): a run compiles only what
+    it uses. None: every compiled loop."""
+    if method is None:
+        return dict(WARM_UP)
+    loop = METHODS[method].loop
+    return {name: given for name, given in WARM_UP.items() if METHODS[name].loop == loop}
 
 
 class RunSettingsError(ValueError):

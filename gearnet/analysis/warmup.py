@@ -46,7 +46,7 @@ def compile_timings():
 def warm_up(model) -> None:
     """Compile (or load from the cache) what runs of `model` use: the static solve, a 10-sample run
     of each compiled loop with its post-pass (gearnet.run_settings.WARM_UP), the right-hand side
-    the scipy methods call, and the streamed rainflow counting of a recording's fatigue loads."""
+    the scipy methods call, and the rainflow counting (_warm_rainflow)."""
     from ..kernel.rhs import state_derivative
     model.static()
     for method, given in warm_up_runs().items():
@@ -57,6 +57,9 @@ def warm_up(model) -> None:
 
 
 def _warm_rainflow() -> None:
-    from ..physics.rainflow import StreamingRainflow, TurningPoints
+    """The turning points and the streamed counting of a recording's fatigue loads, and the
+    four-point counting of the residue rule "repeated" (gearnet.physics.rainflow)."""
+    from ..physics.rainflow import StreamingRainflow, TurningPoints, rainflow_of_reversals
     points = TurningPoints().add(np.sin(np.linspace(0.0, 20.0, 200)))
     StreamingRainflow([3.0]).add(points)
+    rainflow_of_reversals(points, "repeated")

@@ -74,6 +74,16 @@ METHODS = {m.name: m for m in (
 FIXED_STEP = next(m.name for m in METHODS.values() if m.takes_dt)  # the method a message offers for a step dt
 
 
+def warm_up_runs(method: str | None = None) -> dict:
+    """{method: WARM_UP settings} of the warm-up runs that compile the loop which runs `method` (the
+    pair's loop serves dopri5 and tsit5 alike; a scipy method has none): a run compiles only what
+    it uses. None: every compiled loop."""
+    if method is None:
+        return dict(WARM_UP)
+    loop = METHODS[method].loop
+    return {name: given for name, given in WARM_UP.items() if METHODS[name].loop == loop}
+
+
 class RunSettingsError(ValueError):
     """A run setting out of range or not taken by the method, named by its option or argument."""
 

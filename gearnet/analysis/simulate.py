@@ -103,10 +103,14 @@ class RK4Blocks:
         return self.t0 + np.arange(first, first + count) * self.decimation * self.dt
 
     def _diverged(self, code, bad, sample):
-        names = self.cm.dof_names
-        what = "is not finite" if code == NOT_FINITE else "ran away (beyond 1 m or 1e4 rad)"
-        return (f"diverged at t = {self.t0 + sample * self.decimation * self.dt:.6g} s: {names[bad % len(names)]}"
-                f"{'' if bad < len(names) else ' velocity'} {what}")
+        return diverged_message(self.cm.dof_names, self.t0 + sample * self.decimation * self.dt, code, bad)
+
+
+def diverged_message(names, t, code, bad) -> str:
+    """The status of a run that stopped at time t: the state entry `bad` (of [q, v]) not finite or
+    beyond its limit (divergence_limits), as the kernel's status `code` says."""
+    what = "is not finite" if code == NOT_FINITE else "ran away (beyond 1 m or 1e4 rad)"
+    return f"diverged at t = {t:.6g} s: {names[bad % len(names)]}{'' if bad < len(names) else ' velocity'} {what}"
 
 
 TABLEAUS = {"dopri5": dopri.dormand_prince, "tsit5": dopri.tsitouras5}  # the compiled error-controlled methods

@@ -1,5 +1,6 @@
-"""`gearnet sweep SWEEP.yaml [--scheduler ADDRESS] [--workers N] [-o TABLE.parquet] [--strict]`: run
-the cases of a sweep file on Dask distributed (a local cluster by default) and write their table.
+"""`gearnet sweep SWEEP.yaml [--scheduler ADDRESS] [--workers N] [--batch N] [-o TABLE.parquet] [--strict]`:
+run the cases of a sweep file on Dask distributed (a local cluster by default) and write their table;
+rk4 cases of the same run settings are integrated in batches (gearnet.sweep.batch).
 
 Exit codes: 0 the sweep ran: every case is a row, those that diverged or failed say why (their
 count is printed; with --strict, 1 when there are any); 2 a problem in the sweep file or a case's
@@ -19,12 +20,27 @@ def add_parser(sub, common):
                         "cluster")
     s.add_argument("--workers", type=int, default=None, metavar="N",
                    help="worker processes of the local cluster (default: one per core)")
+    s.add_argument("--batch", type=_batch, default=None, metavar="N",
+                   help="integrate at most N cases together (rk4 cases of the same run settings; 1: every case "
+                        "alone; default: the sweep file's batch:, else 8, gearnet.sweep.batch.DEFAULT_BATCH)")
     s.add_argument("-o", "--output", default=None, metavar="TABLE",
                    help="the table (Parquet; default <sweep stem>.parquet in the current folder); cases already "
                         "in it are skipped")
     s.add_argument("--strict", action="store_true",
                    help="exit 1 when a case diverged or failed (default: 0, their count printed)")
     s.set_defaults(func=run)
+
+
+def _batch(text: str) -> int:
+    """--batch N: a whole number of cases, at least 1."""
+    import argparse
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number of cases, got {text!r}") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1 (1: every case alone), got {n}")
+    return n
 
 
 def run(args):
@@ -37,7 +53,8 @@ def run(args):
         raise UsageError(f"-o {args.output}: the table is a Parquet file (.parquet)")
     try:
         from ..sweep.run import run_sweep
-        outcome = run_sweep(args.file, output=args.output, scheduler=args.scheduler, workers=args.workers)
+        outcome = run_sweep(args.file, output=args.output, scheduler=args.scheduler, workers=args.workers,
+                            batch=args.batch)
     except MissingDependency as exc:
         raise UsageError(str(exc)) from None
     t = outcome.totals

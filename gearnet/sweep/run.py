@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..files import check_target, output_error
+from .batch import DEFAULT_BATCH, describe, form_batches
 from .case import resolve_cases, value_columns
 from .deps import require
 from .progress import Progress
@@ -61,9 +62,11 @@ class SweepOutcome:
         return open_sweep(self.table)
 
 
-def run_sweep(sweep, output=None, scheduler=None, workers=None, stream=None, tty=None) -> SweepOutcome:
+def run_sweep(sweep, output=None, scheduler=None, workers=None, stream=None, tty=None, batch=None) -> SweepOutcome:
     """Run the cases of a sweep file (or SweepSpec) not yet in its table; the table is `output`,
-    default `<sweep file stem>.parquet` in the current folder."""
+    default `<sweep file stem>.parquet` in the current folder. `batch`: at most this many cases
+    integrated together (gearnet.sweep.batch; default the sweep file's `batch:`, else DEFAULT_BATCH;
+    1: every case alone)."""
     require("distributed", "pandas", "pyarrow")
     start = time.perf_counter()
     stream = sys.stderr if stream is None else stream
@@ -106,12 +109,17 @@ def run_sweep(sweep, output=None, scheduler=None, workers=None, stream=None, tty
                 stores.mkdir(exist_ok=True)
             except OSError as exc:  # before any case runs
                 raise output_error(stores, exc) from None
+        size = batch_size(batch, spec)
         t = time.perf_counter()
-        with _client(scheduler, workers, pending, spec) as (client, where):
+        with _client(scheduler, workers, pending, spec, stream, size) as (client, where, threads):
             seconds["cluster"] = time.perf_counter() - t
             stream.write(f"sweep {spec.name}: {len(pending)} cases to run on {where}\n")
+            batches = form_batches(pending, size, threads)
+            for line in describe(batches, size):
+                stream.write(line + "\n")
+            stream.flush()
             t = time.perf_counter()
-            _collect(client, spec, pending, rows, units, values, stores, counts, save, stream, tty)
+            _collect(client, spec, batches, rows, units, values, stores, counts, save, stream, tty)
             seconds["cases"] = time.perf_counter() - t
     else:
         save()  # the rows done before, with this sweep's case numbers and labels
@@ -120,19 +128,24 @@ def run_sweep(sweep, output=None, scheduler=None, workers=None, stream=None, tty
     return SweepOutcome(table, len(cases), skipped, len(pending), counts, totals, where, seconds)
 
 
-def _collect(client, spec, pending, rows, units, values, stores, counts, save, stream, tty):
-    """Submit one task per case and write each row as it arrives."""
+def _collect(client, spec, batches, rows, units, values, stores, counts, save, stream, tty):
+    """Submit one task per batch (a case alone: run_case) and write each row as it arrives."""
     from distributed import as_completed
 
+    from .batch import run_batch
     from .task import run_case
     token = uuid.uuid4().hex[:8]
     futures = {}
-    for c in pending:
-        store = str(stores / f"case{c.index:03d}-{c.hash[:8]}.zarr") if c.store else None
-        f = client.submit(run_case, c.payload(spec, store), key=f"gearnet-case{c.index}-{c.hash[:10]}-{token}",
-                          retries=0)
-        futures[f] = c
-    progress = Progress(len(pending), stream, tty)
+    for cases in batches:
+        payloads = [c.payload(spec, str(stores / f"case{c.index:03d}-{c.hash[:8]}.zarr") if c.store else None)
+                    for c in cases]
+        c = cases[0]
+        key = f"gearnet-case{c.index}-{c.hash[:10]}-{token}" if len(cases) == 1 else \
+            f"gearnet-batch{c.index}-{len(cases)}-{c.hash[:10]}-{token}"
+        f = client.submit(run_case, payloads[0], key=key, retries=0) if len(cases) == 1 else \
+            client.submit(run_batch, payloads, key=key, retries=0)
+        futures[f] = cases
+    progress = Progress(sum(len(b) for b in batches), stream, tty)
     ac = as_completed(futures)
     keys = {f.key for f in futures}
     polled = saved = took = 0.0
@@ -141,17 +154,17 @@ def _collect(client, spec, pending, rows, units, values, stores, counts, save, s
         while not ac.is_empty():
             if ac.has_ready():
                 for f in ac.next_batch(block=False):
-                    row = _row(f, futures[f])
-                    own = row.pop("_units", None)
-                    unmatched = row.pop("_unmatched", [])
-                    if own is not None and not checked:
-                        _say_unmatched(unmatched, row, stream)
-                        checked = True
-                    units.update(own or {})
-                    rows[row["hash"]] = {**row, **_case_columns(futures[f], values)}
-                    counts[row["status"]] += 1
-                    unsaved += 1
-                    progress.finished(row)
+                    for case, row in zip(futures[f], _rows(f, futures[f])):
+                        own = row.pop("_units", None)
+                        unmatched = row.pop("_unmatched", [])
+                        if own is not None and not checked:
+                            _say_unmatched(unmatched, row, stream)
+                            checked = True
+                        units.update(own or {})
+                        rows[row["hash"]] = {**row, **_case_columns(case, values)}
+                        counts[row["status"]] += 1
+                        unsaved += 1
+                        progress.finished(row)
                     f.release()
             else:
                 if progress.tty and time.perf_counter() - polled > 0.5:
@@ -182,20 +195,23 @@ def _assumed(base) -> list:
         return []
 
 
-def _row(future, case) -> dict:
-    """The task's row; a task that never returned (its workers died) is a failed row."""
+def _rows(future, cases) -> list:
+    """The task's rows, one per case (a batch's task returns a list); a task that never returned
+    (its workers died) is a failed row for each of its cases."""
     if future.status == "finished":
-        row = future.result()
+        result = future.result()
+        got = result if isinstance(result, list) else [result]
     else:
         try:
             exc = future.exception()
             why = f"{type(exc).__name__}: {' '.join(str(exc).split())}"
         except Exception as err:  # noqa: BLE001 - cancelled, or the scheduler lost it
             why = f"{type(err).__name__}: {err}"
-        row = {"case": case.index, "label": case.label, "hash": case.hash, "status": "failed",
-               "error": f"the task did not complete ({why})", **case.run}
-    row["status"] = row.get("status") if row.get("status") in ("ok", "diverged", "failed") else "failed"
-    return row
+        got = [{"case": c.index, "label": c.label, "hash": c.hash, "status": "failed",
+                "error": f"the task did not complete ({why})", **c.run} for c in cases]
+    for row in got:
+        row["status"] = row.get("status") if row.get("status") in ("ok", "diverged", "failed") else "failed"
+    return got
 
 
 def _say_unmatched(hints, row, stream) -> None:
@@ -221,11 +237,17 @@ def _running(client, keys) -> int:
 
 class _client:
     """A Client on the given scheduler, or on a local cluster of `workers` processes (one thread
-    each); (client, description) inside the `with`."""
+    each); (client, description, worker threads) inside the `with`. Says each step on `stream`:
+    the kernels loaded, the cluster starting, each worker up."""
 
-    def __init__(self, scheduler, workers, pending, spec):
+    def __init__(self, scheduler, workers, pending, spec, stream, batch=1):
         self.scheduler, self.workers, self.pending, self.spec = scheduler, workers, pending, spec
+        self.stream, self.batch = stream, batch
         self.cluster = self.client = None
+
+    def _say(self, line):
+        self.stream.write(line + "\n")
+        self.stream.flush()
 
     def __enter__(self):
         import logging
@@ -235,18 +257,24 @@ class _client:
         self._dask_scheduler = dask.config.get("scheduler", None)
         if self.scheduler:
             target = str(self.scheduler)
+            self._say(f"connecting to the Dask scheduler {target}")
             if Path(target).is_file():
                 self.client = Client(scheduler_file=target, timeout="30s")
             else:
                 self.client = Client(target, timeout="30s")
             n = sum(w.get("nthreads", 1) for w in self.client.scheduler_info().get("workers", {}).values())
-            return self.client, f"the cluster at {self.client.scheduler.address} ({n} worker threads)"
+            return self.client, f"the cluster at {self.client.scheduler.address} ({n} worker threads)", n
         n = self.workers or available_cores()
-        _warm_here(self.spec, self.pending[0])  # compile the kernels once, for every worker's cache
-        self.cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
+        self._say("loading the kernels in this process (compiled on a first run), for every worker's cache")
+        _warm_here(self.spec, self.pending[0], self.batch > 1)  # compiled once here, not by every worker at once
+        self._say(f"starting a local cluster of {n} worker process{'es' if n > 1 else ''} (Dask)")
+        self.cluster = LocalCluster(n_workers=0, threads_per_worker=1, processes=True, dashboard_address=":0",
                                     silence_logs=logging.ERROR)
         self.client = Client(self.cluster)
-        return self.client, f"a local cluster of {n} worker process{'es' if n > 1 else ''}"
+        self._say(f"scheduler up at {self.cluster.scheduler_address}")
+        self.cluster.scale(n)
+        _await_workers(self.client, n, self._say)
+        return self.client, f"a local cluster of {n} worker process{'es' if n > 1 else ''}", n
 
     def __exit__(self, *exc):
         import dask
@@ -259,6 +287,35 @@ class _client:
         return False
 
 
+WORKER_START_LIMIT = 600.0  # s: a local worker not up by then has failed to start
+
+
+def _await_workers(client, n, say) -> None:
+    """Wait for the local cluster's n workers, saying each one as it comes up."""
+    seen: list = []
+    deadline = time.monotonic() + WORKER_START_LIMIT
+    while len(seen) < n:
+        for address in client.scheduler_info(n_workers=-1).get("workers", {}):
+            if address not in seen:
+                seen.append(address)
+                say(f"worker {len(seen)} of {n} up ({address})")
+        if len(seen) < n:
+            if time.monotonic() > deadline:
+                raise RuntimeError(f"{n - len(seen)} of the local cluster's {n} workers did not start in "
+                                   f"{WORKER_START_LIMIT:.0f} s")
+            time.sleep(0.05)
+
+
+def batch_size(batch, spec) -> int:
+    """The sweep's cases per batch, at most: `batch` (the --batch option), else the sweep file's
+    `batch:`, else DEFAULT_BATCH."""
+    if batch is not None:
+        if isinstance(batch, bool) or not isinstance(batch, int) or batch < 1:
+            raise ValueError(f"batch must be a whole number of cases, at least 1, got {batch!r}")
+        return batch
+    return spec.batch if getattr(spec, "batch", None) else DEFAULT_BATCH
+
+
 def available_cores() -> int:
     try:
         return len(os.sched_getaffinity(0))
@@ -266,12 +323,16 @@ def available_cores() -> int:
         return os.cpu_count() or 1
 
 
-def _warm_here(spec, case) -> None:
-    """Build the first case's model and take ten steps in this process: a cold kernel cache is
-    compiled once here, not by every worker at the same time."""
+def _warm_here(spec, case, batched=False) -> None:
+    """Build the first case's model and take ten steps in this process (and of the batched kernel,
+    `batched`): a cold kernel cache is compiled once here, not by every worker at the same time."""
+    from .batch import warm_batch
     from .task import _warm, load_case_model
     try:
-        _warm(load_case_model(case.payload(spec, None)))
+        model = load_case_model(case.payload(spec, None))
+        _warm(model)
+        if batched:
+            warm_batch(model)
     except Exception:  # noqa: BLE001 - the case fails on its worker too, and its row says why
         pass
 

@@ -17,6 +17,7 @@ cases, run settings, outputs and the analysed window. Read into a SweepSpec, eve
     run: {t_end: 600 s, dt: 1e-5 s, output_dt: 1e-3 s, method: rk4}
     outputs: {store: false, channels: ["*.theta", "mesh*.force", "wind.speed"]}
     analysis: {skip: 60 s, woehler_exponents: [3, 10]}   # the start-up left out; the DELs' S-N slopes
+    batch: 8                                   # cases integrated together, at most (rk4; 1: each alone)
 
 The cases are the grid's points followed by the listed ones. Later overrides win: `set`, then the
 grid point, then the case's own keys. A case's run settings are its `run:`, else the sweep's `run:`,
@@ -40,7 +41,7 @@ from ..input.yamlio import TOP as TOP_OF_FILE
 from ..input.yamlio import LocatedList, LocatedMap, load_yaml, parse_yaml, read_input_file
 from ..run_settings import METHODS
 
-TOP = ("name", "description", "base", "set", "grid", "cases", "run", "outputs", "analysis")
+TOP = ("name", "description", "base", "set", "grid", "cases", "run", "outputs", "analysis", "batch")
 RUN = {  # the ranges of an assembly's run section (gearnet.assembly.parse.RUN_PARAMS)
     "t_end": Param("time", None, check=RUN_PARAMS["t_end"].check),
     "dt": Param("time", None, check=RUN_PARAMS["dt"].check, doc="rk4 step"),
@@ -88,6 +89,7 @@ class SweepSpec:
     base_text: str
     cases: list  # CaseSpec
     varied: list  # the keys that vary, in the order they first appear
+    batch: int | None = None  # cases integrated together, at most (gearnet.sweep.batch; None: the default)
 
 
 def load_sweep(path) -> SweepSpec:
@@ -109,6 +111,7 @@ def load_sweep(path) -> SweepSpec:
               for k, v in m.items()]
     points = _grid(_map(doc, "grid", errors), errors, Path(base).parent if base else None)
     listed = _cases(doc, errors)
+    batch = _batch(doc, errors)
     if errors:
         raise SpecErrors(errors)
     varied = list(dict.fromkeys([o.key for o in (points[0] if points else [])] +
@@ -127,7 +130,19 @@ def load_sweep(path) -> SweepSpec:
         cases.append(CaseSpec(0, "base", common, {}, dict(run), dict(outputs), dict(analysis), doc.where("base")))
     name = doc.get("name", Path(file).stem)
     return SweepSpec(name=str(name), file=file, description=str(doc.get("description", "") or ""), base=base,
-                     base_text=base_text, cases=cases, varied=varied)
+                     base_text=base_text, cases=cases, varied=varied, batch=batch)
+
+
+def _batch(doc, errors) -> int | None:
+    """The sweep file's `batch:` (cases integrated together, at most): a whole number, at least 1."""
+    value = doc.get("batch")
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+        errors.append(doc.error("batch", f"expected a whole number of cases, at least 1 (1: every case alone), "
+                                         f"got {shown(str(value), 60)!r}"))
+        return None
+    return value
 
 
 def _base(doc, file, errors):

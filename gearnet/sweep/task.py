@@ -23,52 +23,81 @@ STATUSES = ("ok", "diverged", "failed")
 
 def run_case(payload: dict) -> dict:
     started = time.perf_counter()
-    row = {"case": payload["index"], "label": payload["label"], "hash": payload["hash"], "status": "failed",
-           "error": "", "worker": f"{socket.gethostname()}:{os.getpid()}", "gearnet_version": __version__,
-           **{k: payload["run"][k] for k in ("t_end", "dt", "output_dt", "method")}}
+    row = case_row(payload)
     try:
         _simulate(payload, row)
     except Exception as exc:  # noqa: BLE001 - the row says why; the other cases go on
-        row["status"] = "failed"
-        row["error"] = _one_line(exc)
-        row["traceback"] = traceback.format_exc()[-4000:]
+        failed(row, exc)
     row["total_time"] = time.perf_counter() - started
     row["finished"] = datetime.now(timezone.utc).isoformat(timespec="seconds")
     return row
 
 
+def case_row(payload: dict) -> dict:
+    """A case's row before it runs: failed until it has run."""
+    return {"case": payload["index"], "label": payload["label"], "hash": payload["hash"], "status": "failed",
+            "error": "", "worker": f"{socket.gethostname()}:{os.getpid()}", "gearnet_version": __version__,
+            **{k: payload["run"][k] for k in ("t_end", "dt", "output_dt", "method")}}
+
+
+def failed(row: dict, exc: BaseException) -> None:
+    """The row of a case that raised (inside an except clause: the traceback is the current one)."""
+    row["status"] = "failed"
+    row["error"] = _one_line(exc)
+    row["traceback"] = "".join(traceback.format_exception(type(exc), exc, exc.__traceback__))[-4000:]
+
+
 def _simulate(p: dict, row: dict) -> None:
     """The case's run streamed into its statistics (and its store): memory one block of samples."""
-    from ..analysis.case_loads import design_load_sinks, row_columns
-    from ..analysis.gear_inputs import rating_columns
+    from ..run_settings import resolve_run_settings
+    case = prepare_case(p, row)
+    t, cpu = time.perf_counter(), time.process_time()
+    settings = resolve_run_settings(None, p["run"])
+    summary = case.model.stream(p["run"]["t_end"], case.sinks, channels=None, settings=settings)
+    finish_case(case, summary, row, time.perf_counter() - t, time.process_time() - cpu)
+
+
+class PreparedCase:
+    """A case's model and the sinks its run streams into: its statistics, design loads and store."""
+
+    def __init__(self, model, sinks, design, store):
+        self.model, self.sinks, self.design, self.store = model, sinks, design, store
+
+
+def prepare_case(p: dict, row: dict) -> PreparedCase:
+    """Load the case's model (and the kernels, once per process) and make its sinks; the row gets
+    load_time, warmup_time and skip."""
+    from ..analysis.case_loads import design_load_sinks
     from ..analysis.window import startup_skip
     from ..output.model_info import ModelInfo
-    from ..run_settings import resolve_run_settings
     from .channels import WindowStats
     t = time.perf_counter()
     model = load_case_model(p)
     row["load_time"] = time.perf_counter() - t
-    run = p["run"]
     row["warmup_time"] = _warm(model)
-    skip, _ = startup_skip(p["skip"], 0.0, run["t_end"])
+    skip, _ = startup_skip(p["skip"], 0.0, p["run"]["t_end"])
     row["skip"] = skip
     design = design_load_sinks(ModelInfo.from_model(model), skip, p.get("exponents"))  # fatigue, bearing life
     sinks = [WindowStats(skip, p["channels"]), *design]
     store = _store_sink(p.get("store"), row, model.output_selection(model.output_names(p["channels"])))
     if store is not None:
         sinks.append(store)
-    t, cpu = time.perf_counter(), time.process_time()
-    summary = model.stream(run["t_end"], sinks, channels=None, settings=resolve_run_settings(None, run))
-    wall, cpu = time.perf_counter() - t, time.process_time() - cpu
+    return PreparedCase(model, sinks, design, store)
+
+
+def finish_case(case: PreparedCase, summary, row: dict, wall: float, cpu: float) -> None:
+    """The row of a case's run (its RunSummary): timings, statistics, design loads, status."""
+    from ..analysis.case_loads import row_columns
+    from ..analysis.gear_inputs import rating_columns
     row.update(wall_time=wall, cpu_time=cpu, simulated_time=summary.simulated,
                rtf=summary.simulated / wall if wall > 0 else float("nan"))
-    if store is not None:
-        row["store"], row["store_error"] = store.outcome()
+    if case.store is not None:
+        row["store"], row["store_error"] = case.store.outcome()
     if summary.status == "ok":
         columns, units, n, unmatched = summary.closed[0]
         row.update(columns)
-        loads, loads_units = row_columns(*summary.closed[1:1 + len(design)])
-        gears, gears_units = rating_columns(model)  # what gearnet life rates the gears with (ISO 6336)
+        loads, loads_units = row_columns(*summary.closed[1:1 + len(case.design)])
+        gears, gears_units = rating_columns(case.model)  # what gearnet life rates the gears with (ISO 6336)
         loads_units = {**loads_units, **gears_units}
         row.update(loads)
         row.update(gears)

@@ -87,7 +87,7 @@ def test_errors_are_located_in_the_sweep_file(tmp_path):
     lines = str(exc.value).splitlines()
     f = str(path)
     assert f"{f}:2: grd: unknown key (did you mean 'grid'?); a sweep has name, description, base, set, grid, cases, " \
-           f"run, outputs, analysis" in lines
+           f"run, outputs, analysis, batch" in lines
     assert f"{f}:8: run.t_end: must be positive" in lines
     assert any(line.startswith(f"{f}:8: run.method: euler is not one of dopri5, tsit5, rk4") for line in lines)
     assert any(line.startswith(f"{f}:9: outputs.channels: expected a list of name patterns") for line in lines)

@@ -1,0 +1,139 @@
+"""`gearnet sweep` in batches (issue 18, requirements 5, 6 and 8): a small sweep of the helical pair
+run batched and one case a task gives the same table, bit for bit (the batched kernel's lanes take
+the single kernel's arithmetic); the case that diverges in a batch is its own row and the others
+complete; a case of another structure (a sliced mesh) or another method runs apart; the sweep says
+what it does in order from the start; bad --batch values and `batch:` keys are located errors."""
+from __future__ import annotations
+
+import io
+import types
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+import gearnet
+from gearnet.sweep.batch import DEFAULT_BATCH, describe, form_batches
+from gearnet.sweep.run import run_sweep
+
+ROOT = Path(__file__).resolve().parents[2]
+# what differs between two runs of one case: where and how fast it ran
+MACHINE = {"wall_time", "cpu_time", "rtf", "worker", "load_time", "warmup_time", "total_time", "finished", "traceback"}
+SWEEP = f"""\
+name: pair_batches
+base: {ROOT / 'assemblies' / 'helical_pair.yaml'}
+set: {{run.method: rk4, run.dt: 2e-5 s}}          # the assembly's run: below the error-controlled case's
+grid:
+  loads.input.value: [40 kN*m, 50 kN*m, 60 kN*m]
+  connectors.mesh34.damping_ratio: [0.05, 0.08]
+cases:
+  - label: light gear 4 (diverges at this step)
+    bodies.gear4.mass: 0.2 kg
+  - label: sliced mesh (another structure)
+    connectors.mesh34.slices: 3
+  - label: error-controlled
+    run: {{method: dopri5}}
+run: {{t_end: 4 ms, output_dt: 4e-5 s}}
+outputs: {{channels: ["*.theta", "*.force", "*.F[xyz]", "loads.*"]}}
+analysis: {{skip: 1 ms}}
+"""
+
+
+@pytest.fixture(autouse=True, scope="module")
+def _dask_config_restored():
+    import dask
+    before = dask.config.get("scheduler", None)
+    yield
+    dask.config.set(scheduler=before)
+
+
+@pytest.fixture(scope="module")
+def sweep_file(tmp_path_factory):
+    path = tmp_path_factory.mktemp("batches") / "pair.yaml"
+    path.write_text(SWEEP)
+    return path
+
+
+@pytest.fixture(scope="module")
+def batched(sweep_file):
+    said = io.StringIO()
+    outcome = run_sweep(sweep_file, output=sweep_file.with_name("batched.parquet"), workers=1, stream=said, tty=False,
+                        batch=4)
+    return outcome, said.getvalue()
+
+
+def comparable(df):
+    return df[[c for c in df.columns if c not in MACHINE]].reset_index(drop=True)
+
+
+def test_batched_and_unbatched_tables_are_the_same(batched, sweep_file):
+    outcome, _ = batched
+    alone = run_sweep(sweep_file, output=sweep_file.with_name("alone.parquet"), workers=1, stream=io.StringIO(),
+                      batch=1)
+    a, b = outcome.frame(), alone.frame()
+    assert list(a.columns) == list(b.columns)
+    pd.testing.assert_frame_equal(comparable(a), comparable(b), check_exact=True)
+    assert list(a["status"]) == ["ok"] * 6 + ["diverged", "ok", "ok"]
+    bad = a.iloc[6]
+    assert bad["error"] == "diverged at t = 0.00036 s: gear4.y ran away (beyond 1 m or 1e4 rad)"
+    assert bad["label"] == "light gear 4 (diverges at this step)"
+    ok = a[a["status"] == "ok"]
+    assert (ok["error"] == "").all() and ok["mesh34.force.mean"].notna().all() and (ok["wall_time"] > 0).all()
+    # the mesh force grows with the input torque: the rows are their own cases' (not another lane's)
+    assert (a.iloc[:6].groupby("loads.input.value")["mesh34.force.mean"].mean().diff().dropna() > 0).all()
+
+
+def test_the_sweep_says_what_it_does_in_order(batched):
+    outcome, said = batched
+    lines = said.splitlines()
+    order = ["loading the kernels in this process", "starting a local cluster of 1 worker process (Dask)",
+             "scheduler up at tcp://", "worker 1 of 1 up (tcp://",
+             "sweep pair_batches: 9 cases to run on a local cluster of 1 worker process",
+             "queued: 8 cases in 2 batches of 4 (the batched rk4 kernel, at most 4 cases a batch: --batch)",
+             "queued: 1 case one by one: method dopri5 (batches are rk4 only)", "[1/9] case "]
+    at = [next((i for i, line in enumerate(lines) if line.startswith(text)), None) for text in order]
+    assert None not in at, (order[at.index(None)], lines)
+    assert at == sorted(at), lines
+    assert sum(line.startswith("[") for line in lines) == 9 and outcome.counts == {"ok": 8, "diverged": 1, "failed": 0}
+
+
+def case(index, method="rk4", dt=2e-5):
+    return types.SimpleNamespace(index=index, run={"t_end": 1.0, "dt": dt, "output_dt": 1e-3, "method": method})
+
+
+def test_batches_group_cases_of_the_same_run_settings_as_evenly_as_the_workers_allow():
+    cases = [case(i) for i in range(6)] + [case(6, dt=1e-5), case(7, method="dopri5", dt=None)]
+    sizes = lambda batches: [[c.index for c in b] for b in batches]  # noqa: E731
+    assert sizes(form_batches(cases, 8, workers=2)) == [[0, 1, 2], [3, 4, 5], [6], [7]]
+    assert sizes(form_batches(cases, 8, workers=1)) == [[0, 1, 2, 3, 4, 5], [6], [7]]
+    assert sizes(form_batches(cases, 4, workers=1)) == [[0, 1, 2], [3, 4, 5], [6], [7]]
+    assert sizes(form_batches(cases, 1, workers=2)) == [[i] for i in range(8)]
+    assert describe(form_batches(cases, 1, workers=2), 1)[-1] == "queued: 7 cases one by one (--batch 1)"
+    assert DEFAULT_BATCH > 1
+
+
+@pytest.mark.parametrize("value, why", [("0", "must be at least 1 (1: every case alone), got 0"),
+                                        ("-3", "must be at least 1 (1: every case alone), got -3"),
+                                        ("2.5", "expected a whole number of cases, got '2.5'")])
+def test_a_bad_batch_option_is_a_usage_error(value, why, sweep_file, capsys):
+    from conftest import run_cli
+    code, out, err = run_cli(capsys, "sweep", sweep_file, "--batch", value, "-o", sweep_file.with_name("no.parquet"))
+    assert code == 2 and out == ""
+    assert err.strip().splitlines()[-1] == f"gearnet sweep: error: argument --batch: {why}"
+    assert not sweep_file.with_name("no.parquet").exists()
+
+
+@pytest.mark.parametrize("value", ["four", "2.5", "0", "true", "[4]"])
+def test_a_bad_batch_key_is_located_in_the_sweep_file(value, sweep_file, tmp_path, capsys):
+    from conftest import run_cli
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(SWEEP + f"batch: {value}\n")
+    line = len(SWEEP.splitlines()) + 1
+    code, out, err = run_cli(capsys, "sweep", bad, "-o", tmp_path / "t.parquet")
+    assert code == 2 and out == ""
+    assert err.startswith(f"{bad}:{line}: batch: expected a whole number of cases, at least 1 (1: every case alone), "
+                          f"got "), err
+    assert len(err.splitlines()) == 1 and not (tmp_path / "t.parquet").exists()
+    good = tmp_path / "good.yaml"
+    good.write_text(SWEEP + "batch: 3\n")
+    assert gearnet.sweep.load_sweep(good).batch == 3

@@ -67,10 +67,11 @@ def largest_difference(a, b):
     """(relative difference, column, case) of the statistic that differs most between two tables of
     the same cases, and the number of numbers compared."""
     import numpy as np
+    from pandas.api.types import is_bool_dtype, is_numeric_dtype
     worst, compared = (0.0, "", None), 0
-    columns = [c for c in b.columns if c not in MACHINE and np.issubdtype(b[c].dtype, np.number)]
+    columns = [c for c in b.columns if c not in MACHINE and is_numeric_dtype(b[c]) and not is_bool_dtype(b[c])]
     for c in columns:
-        x, y = a[c].to_numpy(float), b[c].to_numpy(float)
+        x, y = a[c].to_numpy(float, na_value=np.nan), b[c].to_numpy(float, na_value=np.nan)
         both = np.isfinite(x) & np.isfinite(y)
         compared += int(both.sum())
         rel = np.abs(x - y)[both] / np.maximum(np.abs(y[both]), 1e-300)

@@ -79,7 +79,7 @@ def prepare_case(p: dict, row: dict) -> PreparedCase:
     row["skip"] = skip
     design = design_load_sinks(ModelInfo.from_model(model), skip, p.get("exponents"))  # fatigue, bearing life
     sinks = [WindowStats(skip, p["channels"]), *design]
-    store = _store_sink(p.get("store"), row, model.output_selection(model.output_names(p["channels"])))
+    store = _store_sink(p.get("store"), row, model, p["channels"])
     if store is not None:
         sinks.append(store)
     return PreparedCase(model, sinks, design, store)
@@ -154,9 +154,10 @@ def zarr_sink_missing() -> str:
     return ""
 
 
-def _store_sink(path, row, selection):
-    """The case's store of the selected channels as a sink that never stops the run (StoreSink),
-    or None (no store asked for; no .zarr sink: the reason in the row)."""
+def _store_sink(path, row, model, channels):
+    """The case's store of the channels matching `channels` as a sink that never stops the run
+    (StoreSink), or None (no store asked for; no .zarr sink: the reason in the row). The selection
+    is made only for a store (matching the patterns takes a good part of a second on a large model)."""
     if not path:
         return None
     missing = zarr_sink_missing()
@@ -165,7 +166,7 @@ def _store_sink(path, row, selection):
         return None
     from ..output.selection import SelectedSink
     from ..sinks import sink_for
-    return StoreSink(SelectedSink(sink_for(path), selection))
+    return StoreSink(SelectedSink(sink_for(path), model.output_selection(model.output_names(channels))))
 
 
 class StoreSink:

@@ -21,6 +21,13 @@ from ..input.overrides import plain
 from ..kernel.rk4 import OK
 from .simulate import BLOCK_SAMPLES, check_steps, divergence_limits, diverged_message
 
+# A batch is padded to a multiple of this many lanes with frozen copies of its first case: the
+# batched kernel's vector loop takes 4 doubles at a time (AVX2) and its remainder loop rounds as the
+# scalar one, so that padded every case takes the vector loop and its result is the same bit for
+# bit in any batch (a sweep's table does not depend on how its cases were batched, or restarted).
+LANE_PAD = 4
+PADDING = 99  # the status of a padding lane: not OK, so never advanced
+
 
 class BatchRK4Blocks:
     """Fixed-step RK4 of B cases (their compiled models `cms`, start states `y0s`) from t0 to t_end,
@@ -35,10 +42,13 @@ class BatchRK4Blocks:
         if not cms or len(cms) != len(y0s):
             raise ValueError(f"a batch needs one start state per case, at least one ({len(cms)} models, "
                              f"{len(y0s)} start states)")
-        self.data = stack_kernel_data([cm.kernel for cm in cms])
+        stack_kernel_data([cm.kernel for cm in cms])  # BatchMismatch before the padding lanes hide which case
+        self.padded = -(-len(cms) // LANE_PAD) * LANE_PAD
+        self.data = stack_kernel_data([cm.kernel for cm in cms] + [cms[0].kernel] * (self.padded - len(cms)))
         width = 2 * self.data.n
-        self.y = np.ascontiguousarray(np.stack([np.asarray(y, dtype=float) for y in y0s], axis=1))
-        if self.y.shape != (width, len(cms)):
+        y = [np.asarray(y, dtype=float) for y in y0s]
+        self.y = np.ascontiguousarray(np.stack(y + [y[0]] * (self.padded - len(cms)), axis=1))
+        if self.y.shape != (width, self.padded):
             raise ValueError(f"start states of {self.y.shape[0]} values, the models have {width}")
         check_steps(t_end - t0, dt, output_dt or dt, width * len(cms), in_memory=False)
         self.cms, self.t0, self.dt, self.progress = cms, float(t0), float(dt), progress
@@ -53,15 +63,16 @@ class BatchRK4Blocks:
 
     def __iter__(self):
         from ..kernel.batch import rk4_batch_chunk
-        dt, dec, B = self.dt, self.decimation, self.lanes
+        dt, dec, B, P = self.dt, self.decimation, self.lanes, self.padded
         width = self.y.shape[0]
         rows = min(self.block_samples, self.n_samples)
-        out = np.empty((rows, width, B))
-        work = np.zeros((5, width, B))
-        limit = np.ascontiguousarray(np.stack([divergence_limits(cm, self.y[:, b]) for b, cm in enumerate(self.cms)],
-                                              axis=1))
-        code, bad = np.zeros(B, dtype=np.int64), np.full(B, -1, dtype=np.int64)
-        live = np.ones(B, dtype=bool)
+        out = np.empty((rows, width, P))
+        work = np.zeros((5, width, P))
+        limits = [divergence_limits(cm, self.y[:, b]) for b, cm in enumerate(self.cms)]
+        limit = np.ascontiguousarray(np.stack(limits + [limits[0]] * (P - B), axis=1))
+        code, bad = np.zeros(P, dtype=np.int64), np.full(P, -1, dtype=np.int64)
+        code[B:] = PADDING  # never advanced: computed beside the others and masked
+        live = np.arange(P) < B
         out[0], count, first, done = self.y, 1, 0, 0  # as RK4Blocks: first is the run's sample index of out[0]
         last_step = (self.n_samples - 1) * dec
         stretch = max(dec, min(rows * dec, (self.n_steps // 200) // dec * dec))

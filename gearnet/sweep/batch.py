@@ -1,7 +1,7 @@
 """Batches of a sweep: cases with the same run settings (method rk4) run as one Dask task, integrated
 together by the batched kernel (gearnet.analysis.simulate_batch), each case still its own row.
 
-    batches = form_batches(pending, size=8, workers=2)   # lists of cases: one task each
+    batches = form_batches(pending, size=8)               # lists of cases: one task each
     rows = run_batch([c.payload(spec, store) for c in batch])   # on a worker: a row per case, in order
 
 The driver groups by run settings only (building every case's model there would cost seconds a
@@ -31,10 +31,12 @@ def batch_key(case) -> str | None:
     return json.dumps(case.run, sort_keys=True, default=str)
 
 
-def form_batches(cases, size: int, workers: int = 1) -> list:
-    """The cases as batches (lists, in case order; a case alone is a batch of one): at most `size`
-    cases a batch, cases of one run settings together, and as many batches of a group as keep the
-    `workers` busy (6 cases, size 8, 2 workers: two batches of 3)."""
+def form_batches(cases, size: int) -> list:
+    """The cases as batches (lists, in case order; a case alone is a batch of one): cases of one
+    run settings together, at most `size` a batch, the batches of a group as even as can be (10
+    cases, size 8: two of 5). Not the cluster's size: a case's lane arithmetic depends on its batch
+    (the kernel's vector and remainder loops round differently), and a sweep gives the same table
+    on any cluster."""
     groups: dict = {}
     alone = []
     for c in cases:
@@ -46,7 +48,7 @@ def form_batches(cases, size: int, workers: int = 1) -> list:
     batches = []
     for members in groups.values():
         n = len(members)
-        k = min(n, math.ceil(math.ceil(n / size) / max(workers, 1)) * max(workers, 1))
+        k = math.ceil(n / size)
         sizes = [n // k + (1 if i < n % k else 0) for i in range(k)]
         at = 0
         for s in sizes:

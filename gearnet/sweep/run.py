@@ -111,10 +111,10 @@ def run_sweep(sweep, output=None, scheduler=None, workers=None, stream=None, tty
                 raise output_error(stores, exc) from None
         size = batch_size(batch, spec)
         t = time.perf_counter()
-        with _client(scheduler, workers, pending, spec, stream, size) as (client, where, threads):
+        with _client(scheduler, workers, pending, spec, stream, size) as (client, where):
             seconds["cluster"] = time.perf_counter() - t
             stream.write(f"sweep {spec.name}: {len(pending)} cases to run on {where}\n")
-            batches = form_batches(pending, size, threads)
+            batches = form_batches(pending, size)
             for line in describe(batches, size):
                 stream.write(line + "\n")
             stream.flush()
@@ -237,7 +237,7 @@ def _running(client, keys) -> int:
 
 class _client:
     """A Client on the given scheduler, or on a local cluster of `workers` processes (one thread
-    each); (client, description, worker threads) inside the `with`. Says each step on `stream`:
+    each); (client, description) inside the `with`. Says each step on `stream`:
     the kernels loaded, the cluster starting, each worker up."""
 
     def __init__(self, scheduler, workers, pending, spec, stream, batch=1):
@@ -263,7 +263,7 @@ class _client:
             else:
                 self.client = Client(target, timeout="30s")
             n = sum(w.get("nthreads", 1) for w in self.client.scheduler_info().get("workers", {}).values())
-            return self.client, f"the cluster at {self.client.scheduler.address} ({n} worker threads)", n
+            return self.client, f"the cluster at {self.client.scheduler.address} ({n} worker threads)"
         n = self.workers or available_cores()
         self._say("loading the kernels in this process (compiled on a first run), for every worker's cache")
         _warm_here(self.spec, self.pending[0], self.batch > 1)  # compiled once here, not by every worker at once
@@ -274,7 +274,7 @@ class _client:
         self._say(f"scheduler up at {self.cluster.scheduler_address}")
         self.cluster.scale(n)
         _await_workers(self.client, n, self._say)
-        return self.client, f"a local cluster of {n} worker process{'es' if n > 1 else ''}", n
+        return self.client, f"a local cluster of {n} worker process{'es' if n > 1 else ''}"
 
     def __exit__(self, *exc):
         import dask

@@ -1,6 +1,6 @@
 """`gearnet sweep` in batches (issue 18, requirements 5, 6 and 8): a small sweep of the helical pair
-run batched and one case a task gives the same table, bit for bit (the batched kernel's lanes take
-the single kernel's arithmetic); the case that diverges in a batch is its own row and the others
+run batched and one case a task gives the same table (to the rounding of the batched kernel's
+sums); the case that diverges in a batch is its own row and the others
 complete; a case of another structure (a sliced mesh) or another method runs apart; the sweep says
 what it does in order from the start; bad --batch values and `batch:` keys are located errors."""
 from __future__ import annotations
@@ -9,6 +9,7 @@ import io
 import types
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -62,8 +63,49 @@ def batched(sweep_file):
     return outcome, said.getvalue()
 
 
+# Of a column's largest value: the rounding of the batched kernel's reassociated sums (the states
+# agree to ~1e-13 of their range, tests/unit/test_simulate_batch.py), with room for the statistics.
+ROUNDING = 1e-9
+
+
 def comparable(df):
     return df[[c for c in df.columns if c not in MACHINE]].reset_index(drop=True)
+
+
+def assert_same_table(a, b):
+    """The same columns and rows: text equal, numbers within ROUNDING of their column's scale."""
+    from pandas.api.types import is_bool_dtype, is_numeric_dtype
+    assert list(a.columns) == list(b.columns) and len(a) == len(b)
+    for c in b.columns:
+        if is_numeric_dtype(b[c]) and not is_bool_dtype(b[c]):
+            x, y = a[c].to_numpy(float, na_value=np.nan), b[c].to_numpy(float, na_value=np.nan)
+            assert (np.isnan(x) == np.isnan(y)).all(), c
+            scale = np.nanmax(np.abs(y)) if not np.isnan(y).all() else 0.0
+            assert (np.nan_to_num(np.abs(x - y)) <= ROUNDING * scale).all(), (c, x, y)
+        else:
+            for x, y in zip(a[c], b[c]):
+                assert same_text(x, y), (c, x, y)
+
+
+def same_text(x, y) -> bool:
+    """Equal text; JSON text (a rainflow matrix's cells) equal to ROUNDING of each number."""
+    if x == y or (pd.isna(x) and pd.isna(y)):
+        return True
+    import json
+    try:
+        return _close(json.loads(x), json.loads(y))
+    except (TypeError, ValueError):
+        return False
+
+
+def _close(x, y) -> bool:
+    if isinstance(x, dict) and isinstance(y, dict):
+        return x.keys() == y.keys() and all(_close(x[k], y[k]) for k in x)
+    if isinstance(x, list) and isinstance(y, list):
+        return len(x) == len(y) and all(_close(u, v) for u, v in zip(x, y))
+    if isinstance(x, (int, float)) and isinstance(y, (int, float)):
+        return abs(x - y) <= ROUNDING * max(abs(x), abs(y))
+    return x == y
 
 
 def test_batched_and_unbatched_tables_are_the_same(batched, sweep_file):
@@ -72,7 +114,7 @@ def test_batched_and_unbatched_tables_are_the_same(batched, sweep_file):
                       batch=1)
     a, b = outcome.frame(), alone.frame()
     assert list(a.columns) == list(b.columns)
-    pd.testing.assert_frame_equal(comparable(a), comparable(b), check_exact=True)
+    assert_same_table(comparable(a), comparable(b))
     assert list(a["status"]) == ["ok"] * 6 + ["diverged", "ok", "ok"]
     bad = a.iloc[6]
     assert bad["error"] == "diverged at t = 0.00036 s: gear4.y ran away (beyond 1 m or 1e4 rad)"
@@ -101,14 +143,18 @@ def case(index, method="rk4", dt=2e-5):
     return types.SimpleNamespace(index=index, run={"t_end": 1.0, "dt": dt, "output_dt": 1e-3, "method": method})
 
 
-def test_batches_group_cases_of_the_same_run_settings_as_evenly_as_the_workers_allow():
-    cases = [case(i) for i in range(6)] + [case(6, dt=1e-5), case(7, method="dopri5", dt=None)]
+def test_batches_group_cases_of_the_same_run_settings_evenly():
+    cases = [case(i) for i in range(6)] + [case(6, dt=1e-5), case(7, method="dopri5", dt=None)] + \
+        [case(i) for i in range(8, 12)]
     sizes = lambda batches: [[c.index for c in b] for b in batches]  # noqa: E731
-    assert sizes(form_batches(cases, 8, workers=2)) == [[0, 1, 2], [3, 4, 5], [6], [7]]
-    assert sizes(form_batches(cases, 8, workers=1)) == [[0, 1, 2, 3, 4, 5], [6], [7]]
-    assert sizes(form_batches(cases, 4, workers=1)) == [[0, 1, 2], [3, 4, 5], [6], [7]]
-    assert sizes(form_batches(cases, 1, workers=2)) == [[i] for i in range(8)]
-    assert describe(form_batches(cases, 1, workers=2), 1)[-1] == "queued: 7 cases one by one (--batch 1)"
+    assert sizes(form_batches(cases, 8)) == [[0, 1, 2, 3, 4], [5, 8, 9, 10, 11], [6], [7]]
+    assert sizes(form_batches(cases, 4)) == [[0, 1, 2, 3], [4, 5, 8], [6], [7], [9, 10, 11]]
+    assert sizes(form_batches(cases, 1)) == [[i] for i in range(12)]
+    assert describe(form_batches(cases, 4), 4) == [
+        "queued: 10 cases in 3 batches of 3 or 4 (the batched rk4 kernel, at most 4 cases a batch: --batch)",
+        "queued: 1 case one by one: method dopri5 (batches are rk4 only)",
+        "queued: 1 case one by one (no other case has the same run settings)"]
+    assert describe(form_batches(cases, 1), 1)[-1] == "queued: 11 cases one by one (--batch 1)"
     assert DEFAULT_BATCH > 1
 
 

@@ -1,7 +1,9 @@
 """The Python driver of a batch (gearnet.analysis.simulate_batch, issue 18 requirements 6 and 8):
-B cases integrated together give each case the blocks, results and status of its single run, bit
-for bit (the batched kernel's lanes take the single kernel's arithmetic); a lane that diverges or
-whose sink fails ends alone; models that cannot share a kernel are refused naming the key."""
+B cases integrated together give each case the blocks, results and status of its single run (to
+rounding: the batched kernel sums a state's forces in another order than the single one; padded to
+whole vectors, a case is bit-equal in batches of any size); a
+lane that diverges or whose sink fails ends alone; models that cannot share a kernel are refused
+naming the key."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -22,6 +24,10 @@ DT, OUTPUT_DT = 2e-5, 4e-5
 # gear 4 at 0.2 kg: its bearing's mode is beyond rk4's stability limit at DT, so the case runs away
 # at 0.36 ms (sample 9 of OUTPUT_DT), in the third block of 4 samples
 UNSTABLE = ["bodies.gear4.mass=0.2 kg"]
+# Of an entry's range over the run: the rounding of the batched kernel's reassociated sums (1e-13
+# measured over 50 ms of these cases) with room for its growth, far below rk4's own error (its
+# step error at DT is ~1e-6 of the motion here, tests/equivalence/test_integrators.py).
+ROUNDING = 1e-9
 
 
 def pair(*overrides):
@@ -49,13 +55,29 @@ def test_each_lane_gets_the_blocks_and_status_of_its_single_run(models):
     for b, model in enumerate(models):
         expected, status = single_blocks(model, t_end, rows)
         assert batch.status[b] == status
-        assert len(lanes[b]) == len(expected)
+        assert [len(t) for t, _ in lanes[b]] == [len(t) for t, _ in expected]  # the same chunking
+        span = np.ptp(np.concatenate([Y for _, Y in expected]), axis=0)
         for (t, Y), (t1, Y1) in zip(lanes[b], expected):
-            assert np.array_equal(t, t1) and np.array_equal(Y, Y1)  # bit-equal: the same arithmetic
+            assert np.array_equal(t, t1)
+            assert (np.abs(Y - Y1) <= ROUNDING * span).all()
     assert batch.status[2] == "diverged at t = 0.00036 s: gear4.y ran away (beyond 1 m or 1e4 rad)"
     assert [s for i, s in enumerate(batch.status) if i != 2] == ["ok"] * 3
     assert [len(t) for t, _ in lanes[2]] == [4, 4, 2]  # the start and nine samples, the last the offending one
     assert sum(len(t) for t, _ in lanes[0]) == 51
+    for others in ([], [3], [3, 1, 2, 1, 3]):  # in batches of 1, 2 and 6: bit for bit the same (LANE_PAD)
+        chosen = [models[0]] + [models[k] for k in others]
+        again = BatchRK4Blocks([m.compiled for m in chosen], [m.initial_state() for m in chosen], t_end, DT,
+                               OUTPUT_DT, block_samples=rows)
+        first = [Y.copy() for blocks in again for b, (_, Y) in blocks.items() if b == 0]
+        assert len(first) == len(lanes[0]) and all(np.array_equal(Y, Y1) for Y, (_, Y1) in zip(first, lanes[0]))
+
+
+def close(got, want):
+    """Equal within ROUNDING of each column's range over the run (NaN where the other is NaN)."""
+    got, want = np.asarray(got, dtype=float), np.asarray(want, dtype=float)
+    assert got.shape == want.shape and (np.isnan(got) == np.isnan(want)).all()
+    span = np.nanmax(want, axis=0) - np.nanmin(want, axis=0) if want.size else 0.0
+    assert (np.nan_to_num(np.abs(got - want)) <= ROUNDING * span).all()
 
 
 def test_the_streamed_results_equal_the_single_runs_and_a_failing_lane_ends_alone(models):
@@ -72,13 +94,14 @@ def test_the_streamed_results_equal_the_single_runs_and_a_failing_lane_ends_alon
         alone = models[b].stream(settings.t_end, [Collect()], channels=None, settings=settings, block_samples=8)
         got, want = out[b].closed[0], alone.closed[0]
         assert out[b].status == alone.status and out[b].samples == alone.samples
-        assert np.array_equal(got.time, want.time) and np.array_equal(got.q, want.q)
-        assert np.array_equal(got.mesh_force, want.mesh_force)
-        assert got.channels.keys() == want.channels.keys()
+        assert np.array_equal(got.time, want.time)
+        close(got.q, want.q)
+        close(got.mesh_force, want.mesh_force)
+        assert got.channels.keys() == want.channels.keys() and got.support_force.keys() == want.support_force.keys()
         for name in want.channels:
-            assert np.array_equal(got.channels[name], want.channels[name], equal_nan=True), name
+            close(got.channels[name], want.channels[name])
         for name in want.support_force:
-            assert np.array_equal(got.support_force[name], want.support_force[name]), name
+            close(got.support_force[name], want.support_force[name])
     assert out[2].status.startswith("diverged at t = 0.00036 s") and out[0].status == out[1].status == "ok"
 
 

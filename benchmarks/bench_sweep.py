@@ -64,8 +64,8 @@ def one(client, address, sweep, batch, workers, out_dir, tag):
 
 
 def largest_difference(a, b):
-    """(relative difference, column, case) of the statistic that differs most between two tables of
-    the same cases, and the number of numbers compared."""
+    """(difference relative to its column's largest value, column, case) of the statistic that
+    differs most between two tables of the same cases, and the number of numbers compared."""
     import numpy as np
     from pandas.api.types import is_bool_dtype, is_numeric_dtype
     worst, compared = (0.0, "", None), 0
@@ -74,7 +74,8 @@ def largest_difference(a, b):
         x, y = a[c].to_numpy(float, na_value=np.nan), b[c].to_numpy(float, na_value=np.nan)
         both = np.isfinite(x) & np.isfinite(y)
         compared += int(both.sum())
-        rel = np.abs(x - y)[both] / np.maximum(np.abs(y[both]), 1e-300)
+        scale = np.abs(y[both]).max() if both.any() else 0.0
+        rel = np.abs(x - y)[both] / max(scale, 1e-300)  # of the column's scale: a mean near 0 is not 1e-13 of itself
         if rel.size and rel.max() > worst[0]:
             worst = (float(rel.max()), c, int(a["case"].to_numpy()[both][rel.argmax()]))
     return worst, compared
@@ -117,7 +118,7 @@ def main(argv=None):
             diff = "-"
         else:
             (rel, column, case), n = largest_difference(r["frame"], base["frame"])
-            diff = f"{rel:.3g} relative ({column}, case {case}; {n} numbers compared)" if column else \
+            diff = f"{rel:.3g} of its column's scale ({column}, case {case}; {n} numbers compared)" if column else \
                 f"0 ({n} numbers compared: bit-equal)"
         print(f"{b:5d} {r['per_core_hour']:12.0f} {r['per_core_hour'] / base['per_core_hour']:6.2f} "
               f"{r['seconds']:10.1f} {r['load']:5.1f} {diff}")

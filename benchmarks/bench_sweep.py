@@ -64,18 +64,32 @@ def one(client, address, sweep, batch, workers, out_dir, tag):
 
 
 def largest_difference(a, b):
-    """(difference relative to its column's largest value, column, case) of the statistic that
-    differs most between two tables of the same cases, and the number of numbers compared."""
+    """(difference relative to the largest value of its unit in the table, column, case) of the
+    statistic that differs most between two tables of the same cases, and the number of numbers
+    compared. Of its unit's scale, not its own: a DOF that carries no load (a carrier's axial
+    velocity of 1e-20 m/s) has statistics that are rounding noise, whose difference is noise too."""
     import numpy as np
     from pandas.api.types import is_bool_dtype, is_numeric_dtype
-    worst, compared = (0.0, "", None), 0
+    units = b.attrs.get("gearnet", {}).get("units", {})
     columns = [c for c in b.columns if c not in MACHINE and is_numeric_dtype(b[c]) and not is_bool_dtype(b[c])]
+
+    def unit(c):
+        return units.get(c, units.get(c.rsplit(".", 1)[0], f"column {c}"))
+
+    def values(df, c):
+        return df[c].to_numpy(float, na_value=np.nan)
+
+    scale = {}
     for c in columns:
-        x, y = a[c].to_numpy(float, na_value=np.nan), b[c].to_numpy(float, na_value=np.nan)
+        y = np.abs(values(b, c))
+        if np.isfinite(y).any():
+            scale[unit(c)] = max(scale.get(unit(c), 0.0), float(np.nanmax(y[np.isfinite(y)])))
+    worst, compared = (0.0, "", None), 0
+    for c in columns:
+        x, y = values(a, c), values(b, c)
         both = np.isfinite(x) & np.isfinite(y)
         compared += int(both.sum())
-        scale = np.abs(y[both]).max() if both.any() else 0.0
-        rel = np.abs(x - y)[both] / max(scale, 1e-300)  # of the column's scale: a mean near 0 is not 1e-13 of itself
+        rel = np.abs(x - y)[both] / max(scale.get(unit(c), 0.0), 1e-300)
         if rel.size and rel.max() > worst[0]:
             worst = (float(rel.max()), c, int(a["case"].to_numpy()[both][rel.argmax()]))
     return worst, compared
@@ -118,7 +132,7 @@ def main(argv=None):
             diff = "-"
         else:
             (rel, column, case), n = largest_difference(r["frame"], base["frame"])
-            diff = f"{rel:.3g} of its column's scale ({column}, case {case}; {n} numbers compared)" if column else \
+            diff = f"{rel:.3g} of its unit's scale ({column}, case {case}; {n} numbers compared)" if column else \
                 f"0 ({n} numbers compared: bit-equal)"
         print(f"{b:5d} {r['per_core_hour']:12.0f} {r['per_core_hour'] / base['per_core_hour']:6.2f} "
               f"{r['seconds']:10.1f} {r['load']:5.1f} {diff}")

@@ -17,8 +17,11 @@ import math
 import time
 from datetime import datetime, timezone
 
-# Cases per batch, at most. Measured with benchmarks/bench_sweep.py on the DLC smoke sweep (6 cases,
-# 2 workers): see docs/sweeps.md#batches for the figures that chose it.
+# Cases per batch, at most. benchmarks/bench_sweep.py --batch 8 16 --seeds 8 (the NREL 5 MW DLC smoke
+# sweep with 24 cases of 1.5 s, one worker, best of 2 alternated; 2026-12-24, this 2-core AVX2
+# machine, load 3.6-3.9): cases per core-hour 2145 alone, 3797 (1.77x) at 8, 3298 (1.54x) at 16; the
+# kernel alone (CPU s per case, BatchRK4Blocks against RK4Blocks): 0.84x at 4 lanes, 1.7x at 8,
+# 2.3x at 16. 8 measured best for the sweep, and keeps twice the batches of 16 for the workers.
 DEFAULT_BATCH = 8
 BATCHED_METHODS = ("rk4",)  # one step size for every lane: the fixed-step method
 

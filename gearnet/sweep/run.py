@@ -1,4 +1,5 @@
-"""Run a sweep on Dask distributed: one task per case, the rows collected as they complete.
+"""Run a sweep on Dask distributed: one task per batch of cases (gearnet.sweep.batch; a case alone
+is a task of its own), a row per case, the rows collected as they complete.
 
     from gearnet.sweep import run_sweep
     outcome = run_sweep("sweeps/ren2015_smoke.yaml")                        # a local cluster
@@ -147,7 +148,7 @@ def _collect(client, spec, batches, rows, units, values, stores, counts, save, s
         futures[f] = cases
     progress = Progress(sum(len(b) for b in batches), stream, tty)
     ac = as_completed(futures)
-    keys = {f.key for f in futures}
+    keys = {f.key: len(cases) for f, cases in futures.items()}  # the cases of each task
     polled = saved = took = 0.0
     unsaved, checked = 0, False
     try:
@@ -232,7 +233,7 @@ def _running(client, keys) -> int:
         processing = client.processing()
     except Exception:  # noqa: BLE001 - the count is cosmetic
         return 0
-    return sum(1 for tasks in processing.values() for k in tasks if k in keys)
+    return sum(keys.get(k, 0) for tasks in processing.values() for k in tasks)
 
 
 class _client:

@@ -120,7 +120,7 @@ def run_sweep(sweep, output=None, scheduler=None, workers=None, stream=None, tty
                 stream.write(line + "\n")
             stream.flush()
             t = time.perf_counter()
-            _collect(client, spec, batches, rows, units, values, stores, counts, save, stream, tty)
+            _collect(client, spec, pending, rows, units, values, stores, counts, save, stream, tty, batches)
             seconds["cases"] = time.perf_counter() - t
     else:
         save()  # the rows done before, with this sweep's case numbers and labels
@@ -129,8 +129,9 @@ def run_sweep(sweep, output=None, scheduler=None, workers=None, stream=None, tty
     return SweepOutcome(table, len(cases), skipped, len(pending), counts, totals, where, seconds)
 
 
-def _collect(client, spec, batches, rows, units, values, stores, counts, save, stream, tty):
-    """Submit one task per batch (a case alone: run_case) and write each row as it arrives."""
+def _collect(client, spec, pending, rows, units, values, stores, counts, save, stream, tty, batches):
+    """Submit one task per batch of the pending cases (a case alone: run_case) and write each row as
+    it arrives."""
     from distributed import as_completed
 
     from .batch import run_batch
@@ -146,7 +147,7 @@ def _collect(client, spec, batches, rows, units, values, stores, counts, save, s
         f = client.submit(run_case, payloads[0], key=key, retries=0) if len(cases) == 1 else \
             client.submit(run_batch, payloads, key=key, retries=0)
         futures[f] = cases
-    progress = Progress(sum(len(b) for b in batches), stream, tty)
+    progress = Progress(len(pending), stream, tty)
     ac = as_completed(futures)
     keys = {f.key: len(cases) for f, cases in futures.items()}  # the cases of each task
     polled = saved = took = 0.0

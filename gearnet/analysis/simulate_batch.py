@@ -19,7 +19,7 @@ import numpy as np
 
 from ..input.overrides import plain
 from ..kernel.rk4 import OK
-from .simulate import BLOCK_SAMPLES, check_steps, divergence_limits, diverged_message
+from .simulate import BLOCK_SAMPLES, check_steps, diverged_message, divergence_limits
 
 # A batch is padded to a multiple of this many lanes with frozen copies of its first case: the
 # batched kernel's vector loop takes 4 doubles at a time (AVX2) and its remainder loop rounds as the
@@ -115,8 +115,8 @@ class BatchRK4Blocks:
         with np.errstate(invalid="ignore"):
             beyond = ~np.isfinite(Y).all(axis=1) | (np.abs(Y) / limit[:, b] > 1.0).any(axis=1)
         end = before + int(np.argmax(beyond)) + 1 if beyond.any() else count
-        self.status[b] = diverged_message(self.cms[b].dof_names, self.t0 + (first + end - 1) * self.decimation * self.dt,
-                                          int(code[b]), int(bad[b]))
+        t = self.t0 + (first + end - 1) * self.decimation * self.dt
+        self.status[b] = diverged_message(self.cms[b].dof_names, t, int(code[b]), int(bad[b]))
         return self._times(first, end), np.ascontiguousarray(out[:end, :, b])
 
 

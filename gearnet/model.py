@@ -190,13 +190,14 @@ class Model:
 
     def stream(self, t_end, sinks, dt=None, output_dt=None, method=None, initial="static", y0=None,
                progress=None, rtol=None, atol=None, channels="outputs", in_memory=False,
-               block_samples=BLOCK_SAMPLES, settings=None, blocks=None) -> RunSummary:
+               block_samples=BLOCK_SAMPLES, settings=None, blocks=None, info=None) -> RunSummary:
         """Integrate as `simulate` does, writing the output to `sinks` (gearnet.output.sink.Sink) block
         by block as it is computed: memory does not grow with t_end (rk4, dopri5, tsit5; a scipy
         method's output is held whole). channels: patterns, None for all, or "outputs": the assembly's outputs section
         and the defaults by run length (gearnet.output.selection.run_channels). Returns the RunSummary
         (status, samples, what each sink's close returned). `blocks`: the run's blocks integrated
-        elsewhere (a lane of a batch: gearnet.analysis.simulate_batch), y0 then unused."""
+        elsewhere (a lane of a batch: gearnet.analysis.simulate_batch), y0 then unused. `info`: this
+        model's ModelInfo.from_model made already (a sweep's case has it: its modal analysis once)."""
         if settings is None:
             s = self.run_settings(t_end, dt, output_dt, method, rtol, atol)
         elif any(v is not None for v in (dt, output_dt, method, rtol, atol)) or t_end not in (None, settings.t_end):
@@ -213,7 +214,7 @@ class Model:
         meta = {"model": self.name, "file": self.spec.file, "method": s.method, "dt": s.dt, "output_dt": s.output_dt,
                 **({"rtol": s.rtol, "atol": s.atol} if s.entry.adaptive else {}),
                 "t0": 0.0, "t_end": s.t_end, "characteristic_frequencies": self.characteristic_frequencies()}
-        info = ModelInfo.from_model(self)
+        info = ModelInfo.from_model(self) if info is None else info
         select = self.output_selection(channels, info)
         if select is not None:
             meta["channels"] = select.names

@@ -258,12 +258,13 @@ class _LaneFeed:
 
 
 def stream_batch(models, sinks, settings, progress=None, block_samples=BLOCK_SAMPLES, channels="outputs",
-                 labels=None) -> list:
+                 labels=None, infos=None) -> list:
     """Integrate `models` (gearnet.Model, one structure) together with resolved rk4 `settings`
     (gearnet.run_settings.RunSettings, shared) from their static equilibria, each into its own
     sinks as Model.stream writes a single run (channels as there). Per case, in order: its
     RunSummary, or the exception its stream raised (the other cases go on). CasesDiffer (a
-    ValueError) naming the key that differs when the models cannot share a kernel."""
+    ValueError) naming the key that differs when the models cannot share a kernel. `infos`: the
+    models' ModelInfo made already (Model.stream's info), else each stream makes its own."""
     from ..kernel.batch import BatchMismatch
     if settings.method != "rk4":
         raise ValueError(f"a batch runs the rk4 method (fixed step), not {settings.method}")
@@ -275,9 +276,10 @@ def stream_batch(models, sinks, settings, progress=None, block_samples=BLOCK_SAM
     except BatchMismatch as exc:
         raise cases_differ(models, exc, labels) from None
     feeds = [_LaneFeed() for _ in models]
-    for model, feed, own in zip(models, feeds, sinks):
-        feed.start(lambda blocks, model=model, own=own: model.stream(settings.t_end, own, channels=channels,
-                                                                     settings=settings, blocks=blocks))
+    infos = [None] * len(models) if infos is None else infos
+    for model, feed, own, info in zip(models, feeds, sinks, infos):
+        feed.start(lambda blocks, model=model, own=own, info=info: model.stream(
+            settings.t_end, own, channels=channels, settings=settings, blocks=blocks, info=info))
     try:
         for blocks in batch:
             for b, block in blocks.items():

@@ -115,9 +115,11 @@ def _run_lanes(payloads, rows, cases) -> None:
             rows[0]["warmup_time"] = rows[0].get("warmup_time", 0.0) + warm_batch(cases[0].model)
         t, cpu = time.perf_counter(), time.process_time()
         if len(cases) == 1:  # alone in its structure: the single run
-            outcomes = [cases[0].model.stream(settings.t_end, cases[0].sinks, channels=None, settings=settings)]
+            outcomes = [cases[0].model.stream(settings.t_end, cases[0].sinks, channels=None, settings=settings,
+                                              info=cases[0].info)]
         else:
-            outcomes = stream_batch([c.model for c in cases], [c.sinks for c in cases], settings, channels=None)
+            outcomes = stream_batch([c.model for c in cases], [c.sinks for c in cases], settings, channels=None,
+                                    infos=[c.info for c in cases])
         wall, cpu = (time.perf_counter() - t) / len(cases), (time.process_time() - cpu) / len(cases)
     except Exception as exc:  # noqa: BLE001 - the batch itself failed: every case of it says why
         for row in rows:

@@ -53,15 +53,16 @@ def _simulate(p: dict, row: dict) -> None:
     case = prepare_case(p, row)
     t, cpu = time.perf_counter(), time.process_time()
     settings = resolve_run_settings(None, p["run"])
-    summary = case.model.stream(p["run"]["t_end"], case.sinks, channels=None, settings=settings)
+    summary = case.model.stream(p["run"]["t_end"], case.sinks, channels=None, settings=settings, info=case.info)
     finish_case(case, summary, row, time.perf_counter() - t, time.process_time() - cpu)
 
 
 class PreparedCase:
-    """A case's model and the sinks its run streams into: its statistics, design loads and store."""
+    """A case's model and the sinks its run streams into: its statistics, design loads and store;
+    its ModelInfo (made once: a modal analysis), for its run too."""
 
-    def __init__(self, model, sinks, design, store):
-        self.model, self.sinks, self.design, self.store = model, sinks, design, store
+    def __init__(self, model, sinks, design, store, info):
+        self.model, self.sinks, self.design, self.store, self.info = model, sinks, design, store, info
 
 
 def prepare_case(p: dict, row: dict) -> PreparedCase:
@@ -77,12 +78,13 @@ def prepare_case(p: dict, row: dict) -> PreparedCase:
     row["warmup_time"] = _warm(model)
     skip, _ = startup_skip(p["skip"], 0.0, p["run"]["t_end"])
     row["skip"] = skip
-    design = design_load_sinks(ModelInfo.from_model(model), skip, p.get("exponents"))  # fatigue, bearing life
+    info = ModelInfo.from_model(model)
+    design = design_load_sinks(info, skip, p.get("exponents"))  # fatigue, bearing life
     sinks = [WindowStats(skip, p["channels"]), *design]
     store = _store_sink(p.get("store"), row, model, p["channels"])
     if store is not None:
         sinks.append(store)
-    return PreparedCase(model, sinks, design, store)
+    return PreparedCase(model, sinks, design, store, info)
 
 
 def finish_case(case: PreparedCase, summary, row: dict, wall: float, cpu: float) -> None:

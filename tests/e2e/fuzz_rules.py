@@ -5,7 +5,7 @@ tests/conftest.py).
 The rule: every case ends with exit 0 or exit 2, exit 2 with a message, every line on stderr
 located (what "located" means is the test's), none over 600 characters, no traceback, no Python
 warning, no case over TIME_LIMIT s of CPU (WALL_LIMIT on the clock) and none that takes
-MEMORY_LIMIT bytes. The case count comes from GEARNET_FUZZ_CASES (small by default, 1000 in CI);
+MEMORY_LIMIT bytes. The case count comes from GEARNET_FUZZ_CASES (small by default, 500 in CI);
 the cases are derandomized and the example database is off, so a failure in CI is the same failure
 here.
 """

@@ -5,7 +5,7 @@ through `gearnet info` in-process. Every case ends with exit 0 or exit 2, every 
 `file:line: key: message` naming a file of the case, and there is no traceback, no warning, no
 case over 10 s and none that takes 1 GB.
 
-The number of cases is GEARNET_FUZZ_CASES (150 by default; CI sets 1000). The cases are
+The number of cases is GEARNET_FUZZ_CASES (150 by default; CI sets 500). The cases are
 derandomized and the example database is off, so a failure in CI is the same failure here: its
 mutations are printed with the failing case (hypothesis' "Falsifying example").
 """

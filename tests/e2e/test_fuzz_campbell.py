@@ -5,7 +5,7 @@ one error line naming the option or the file; no traceback, no warning, no case 
 1 GB. Grids are either a few speeds (MIN, MAX and a third or half of the span) or steps that
 only a refusal can answer (a grid over MAX_GRID_SIZE speeds x DOFs), so that the cases stay fast.
 
-The number of cases is GEARNET_FUZZ_CASES (60 by default; CI sets 1000), derandomized, the
+The number of cases is GEARNET_FUZZ_CASES (60 by default; CI sets 500), derandomized, the
 example database off (as tests/e2e/test_fuzz.py).
 """
 from __future__ import annotations

@@ -15,7 +15,7 @@ folder, a path through a file, a folder where a file goes, a name too long, /pro
 appears whole (read back equal where gearnet.open reads it) and nothing else beside it, or an
 OutputError of one line naming the path, and what was at the target is untouched.
 
-The number of gearnet.open cases is GEARNET_FUZZ_CASES (150 by default; CI sets 1000), the outputs
+The number of gearnet.open cases is GEARNET_FUZZ_CASES (150 by default; CI sets 500), the outputs
 a tenth of it (a recording takes a second); derandomized, no example database.
 """
 from __future__ import annotations

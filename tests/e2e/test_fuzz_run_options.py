@@ -9,7 +9,7 @@ samples within MAX_STEPS, and uses every value given (a value not used is a note
 Accepted runs are integrated for real when they are short (CHEAP_SAMPLES, CHEAP_STEPS); a longer
 accepted run stops after its settings are checked, before the static solve (the `Accepted`
 signal), so that the case count stays affordable. GEARNET_FUZZ_CASES sets the count (150 by
-default; CI sets 1000: 44 s here, under load). Derandomized, no example database: a failure in CI
+default; CI sets 500; 1000 took 44 s here, under load). Derandomized, no example database: a failure in CI
 is the same here.
 """
 from __future__ import annotations

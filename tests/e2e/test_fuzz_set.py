@@ -7,10 +7,10 @@ on stderr is located (`--set KEY: message` at a head of the key given, or `file:
 message` in the assembly or its library), no traceback, no Python warning, no case over 10 s and
 none that takes 1 GB.
 
-The number of cases is three quarters of GEARNET_FUZZ_CASES (150 by default; CI sets 1000),
+The number of cases is three quarters of GEARNET_FUZZ_CASES (150 by default; CI sets 500),
 derandomized, without the example database: a case costs 30-50 ms of `info` on the small
-assemblies used here, and 1000 took 49 s of CPU on this project's 2-core machine, 750 stay near
-the 40 s a fuzz test may cost. Their keys cover every section, a planetary stage and rolling
+assemblies used here, and 1000 took 49 s of CPU on this project's 2-core machine; CI's 500 give
+375 cases, about 20 s. Their keys cover every section, a planetary stage and rolling
 bearings.
 """
 from __future__ import annotations

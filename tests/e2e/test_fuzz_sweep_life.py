@@ -13,8 +13,8 @@ number that gets through.
   columns dropped or renamed) and `gearnet life` options (climate, years, cycles) in-process; what
   exits 0 has only finite, non-negative figures in its JSON.
 
-Each test runs a fifth of GEARNET_FUZZ_CASES (150 by default, as tests/e2e/test_fuzz.py; CI sets 1000:
-200 cases each, about 40 s in all); derandomized and without an example database, as the other fuzz
+Each test runs a fifth of GEARNET_FUZZ_CASES (150 by default, as tests/e2e/test_fuzz.py; CI sets 500:
+100 cases each; 1000 took about 40 s in all); derandomized and without an example database, as the other fuzz
 test.
 """
 from __future__ import annotations

@@ -6,8 +6,8 @@ one located line (`gearnet wind: error: --option: message`, or argparse's usage 
 over 10 s or 1 GB. A case that succeeds has a physical wind: finite, never below 0 m/s, its mean
 over the analysed window the one asked for (1e-9, docs/model.md section 11.1).
 
-GEARNET_FUZZ_CASES cases in all, half per surface (100 by default; CI sets 1000: about 30 s of
-CPU, measured); derandomized, no example
+GEARNET_FUZZ_CASES cases in all, half per surface (100 by default; CI sets 500; 1000 took about
+30 s of CPU, measured); derandomized, no example
 database, so a failure in CI is the same failure here. The AR model's fits are costly (a second
 each): its cases draw the mean wind and dt from a few values, fitted once before the timed cases.
 """

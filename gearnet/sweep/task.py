@@ -17,7 +17,7 @@ from datetime import datetime, timezone
 
 from ..version import __version__
 
-_WARM = {"done": False}
+_WARM = {}  # the warm-up runs done in this process, by method
 STATUSES = ("ok", "diverged", "failed")
 
 
@@ -75,7 +75,7 @@ def prepare_case(p: dict, row: dict) -> PreparedCase:
     t = time.perf_counter()
     model = load_case_model(p)
     row["load_time"] = time.perf_counter() - t
-    row["warmup_time"] = _warm(model)
+    row["warmup_time"] = _warm(model, p["run"]["method"])
     skip, _ = startup_skip(p["skip"], 0.0, p["run"]["t_end"])
     row["skip"] = skip
     info = ModelInfo.from_model(model)
@@ -132,16 +132,16 @@ def load_case_model(p: dict):
     return model
 
 
-def _warm(model) -> float:
-    """Load (or compile) the kernels once per process; the seconds it took (0 after the first)."""
-    from ..run_settings import WARM_UP, resolve_run_settings
-    if _WARM["done"]:
-        return 0.0
+def _warm(model, method=None) -> float:
+    """Load (or compile) the loop that runs `method` (None: every loop) once per process, as
+    gearnet run does (run_settings.warm_up_runs); the seconds it took (0 when already done)."""
+    from ..run_settings import resolve_run_settings, warm_up_runs
+    todo = {name: given for name, given in warm_up_runs(method).items() if name not in _WARM}
     t = time.perf_counter()
-    for method, given in WARM_UP.items():
-        model.simulate(settings=resolve_run_settings(None, {**given, "method": method}))
-    _WARM["done"] = True
-    return time.perf_counter() - t
+    for name, given in todo.items():
+        model.simulate(settings=resolve_run_settings(None, {**given, "method": name}))
+        _WARM[name] = True
+    return time.perf_counter() - t if todo else 0.0
 
 
 def zarr_sink_missing() -> str:

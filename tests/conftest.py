@@ -14,6 +14,8 @@ A test in one folder that checks what another tier checks says so with that tier
 """
 from __future__ import annotations
 
+import os
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -22,6 +24,9 @@ import yaml
 import gearnet
 
 ROOT = Path(__file__).resolve().parents[1]
+# The derived-data cache (gearnet.disk_cache) of this test run: not the user's, gone afterwards.
+_CACHE = tempfile.TemporaryDirectory(prefix="gearnet-test-cache-")
+os.environ.setdefault("GEARNET_CACHE_DIR", _CACHE.name)
 TIERS = ("unit", "equivalence", "literature", "e2e")
 LIN_PARKER_YAML = ROOT / "assemblies" / "lin_parker_1999.yaml"
 MODELS = Path(__file__).resolve().parent / "models"

@@ -49,6 +49,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ..disk_cache import on_disk
+
 N_BALL = 1.5
 N_ROLLER = 10.0 / 9.0
 
@@ -143,6 +145,12 @@ def hertz_point_contact(sum_rho, F_rho, E=E_STEEL, nu=NU_STEEL, E2=None, nu2=Non
     """
     E2 = E if E2 is None else E2
     nu2 = nu if nu2 is None else nu2
+    return PointContact(sum_rho, F_rho, *_point_contact_numbers(sum_rho, F_rho, E, nu, E2, nu2))
+
+
+@on_disk  # scipy.optimize and scipy.special cost 0.25 s to import: kept between processes (gearnet.disk_cache)
+def _point_contact_numbers(sum_rho, F_rho, E, nu, E2, nu2):
+    """(kappa, K(m), E(m), a*, b*, delta*, K_c) of hertz_point_contact."""
     s = (1.0 - nu * nu) / E + (1.0 - nu2 * nu2) / E2
     kappa = ellipticity(F_rho)
     m = 1.0 - 1.0 / (kappa * kappa)
@@ -153,7 +161,7 @@ def hertz_point_contact(sum_rho, F_rho, E=E_STEEL, nu=NU_STEEL, E2=None, nu2=Non
     b_star = (2.0 * Ek / (math.pi * kappa)) ** (1.0 / 3.0)
     delta_star = (2.0 * Kk / math.pi) * (math.pi / (2.0 * kappa * kappa * Ek)) ** (1.0 / 3.0)
     K = (2.0 / delta_star) ** 1.5 * (2.0 / (3.0 * s)) / math.sqrt(sum_rho)
-    return PointContact(sum_rho, F_rho, kappa, Kk, Ek, a_star, b_star, delta_star, K)
+    return kappa, Kk, Ek, a_star, b_star, delta_star, K
 
 
 def series_constant(K_a, K_b, n):

@@ -45,6 +45,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..disk_cache import on_disk
+
 __all__ = [
     "BETZ_LIMIT", "I_REF", "ORDER_BAND", "ORDER_TOL_DB", "MAX_ORDER", "kaimal_sigma", "kaimal_length",
     "kaimal_spectrum", "kaimal_autocovariance", "fit_ar", "ar_spectrum", "generate_wind",
@@ -206,6 +208,18 @@ def _yule_walker(r, order):
 @functools.lru_cache(maxsize=32)
 def _fit_cached(dt, order, scale):
     """Yule-Walker fit for unit variance and L/V = scale: (phi, unit noise variance, rho(0..p))."""
+    phi, nv, r, worst_db = _fit_unit(dt, order, scale)
+    if worst_db > ORDER_TOL_DB:
+        warnings.warn(f"AR order {MAX_ORDER} still deviates by {worst_db:.2f} dB "
+                      f"(> {ORDER_TOL_DB} dB) from the Kaimal spectrum at dt = {dt} s; using it anyway",
+                      RuntimeWarning, stacklevel=3)
+    return phi, nv, r
+
+
+@on_disk  # 0.2-0.5 s of QUADPACK integrals at dt = 0.1 s: kept between processes (gearnet.disk_cache)
+def _fit_unit(dt, order, scale):
+    """_fit_cached's fit and the largest deviation (dB) of its AR spectrum from the sampled Kaimal
+    spectrum over ORDER_BAND (0 for a given order)."""
     def correlation(n):
         return np.array([_rho(k * dt / scale) for k in range(n + 1)])
 
@@ -213,7 +227,7 @@ def _fit_cached(dt, order, scale):
         r = correlation(order)
         r.setflags(write=False)
         phi, nv = _yule_walker(r, order)
-        return phi, nv, r
+        return phi, nv, r, 0.0
 
     f_lo, f_hi = ORDER_BAND
     f_hi = min(f_hi, 0.8 * 0.5 / dt)
@@ -229,14 +243,11 @@ def _fit_cached(dt, order, scale):
             r = np.concatenate([r, [_rho(k * dt / scale) for k in range(n, p + 1)]])
         phi, nv = _yule_walker(r, p)
         dev = 10.0 * np.log10(ar_spectrum(f, phi, nv, dt)) - target_db
-        if np.max(np.abs(dev)) <= ORDER_TOL_DB:
-            r.setflags(write=False)
-            return phi, nv, r
+        worst_db = float(np.max(np.abs(dev)))
+        if worst_db <= ORDER_TOL_DB:
+            break
     r.setflags(write=False)
-    warnings.warn(f"AR order {MAX_ORDER} still deviates by {np.max(np.abs(dev)):.2f} dB "
-                  f"(> {ORDER_TOL_DB} dB) from the Kaimal spectrum at dt = {dt} s; using it anyway",
-                  RuntimeWarning, stacklevel=3)
-    return phi, nv, r
+    return phi, nv, r, worst_db
 
 
 def fit_ar(dt, order, mean_speed, sigma, length):

@@ -88,15 +88,22 @@ INFO_NEVER = ("pint", "networkx", "rerun", "pandas", "pyarrow", "zarr", "numcode
 # What it needs for what it prints: the static solve (numpy, scipy.linalg, the compiled kernel's
 # numba), the YAML; and per file: the AR wind's Kaimal autocovariance (scipy.integrate.quad) and the
 # ball bearings' Hertz contact (scipy.optimize.brentq, scipy.special) for the Ren et al. gearbox, not
-# for the NREL 5 MW one (Kaimal wind, roller bearings).
+# for the NREL 5 MW one (Kaimal wind, roller bearings). Both are kept on disk (gearnet.disk_cache):
+# with the cache filled, the Ren et al. gearbox needs none of the three either.
 INFO_NEEDS = ("numpy", "numba", "scipy.linalg", "yaml")
+DERIVED = ("scipy.integrate", "scipy.optimize", "scipy.special")
 
 
-@pytest.mark.parametrize("path, needs, never", [
-    ("ren2015_wind_turbine", ("scipy.integrate", "scipy.optimize", "scipy.special"), ()),
-    ("assemblies/nrel5mw_reference_gearbox.yaml", (), ("scipy.integrate", "scipy.optimize")),
+@pytest.mark.parametrize("path, needs_cold", [
+    ("ren2015_wind_turbine", DERIVED),
+    ("assemblies/nrel5mw_reference_gearbox.yaml", ()),
 ])
-def test_info_loads_only_what_it_computes_with(path, needs, never):
-    modules = imported(f"from gearnet.cli import main\nmain(['info', {path!r}])")
-    assert set(INFO_NEEDS + needs) <= set(modules)  # the command ran (and the budget below means something)
-    assert _over(modules, INFO_NEVER + never) == []
+def test_info_loads_only_what_it_computes_with(path, needs_cold, monkeypatch, tmp_path):
+    monkeypatch.setenv("GEARNET_CACHE_DIR", str(tmp_path / "cache"))
+    code = f"from gearnet.cli import main\nmain(['info', {path!r}])"
+    cold = imported(code)
+    assert set(INFO_NEEDS + needs_cold) <= set(cold)  # the command ran (and the budget below means something)
+    assert _over(cold, INFO_NEVER + tuple(set(DERIVED) - set(needs_cold))) == []
+    warm = imported(code)  # the derived data from the disk cache
+    assert set(INFO_NEEDS) <= set(warm)
+    assert _over(warm, INFO_NEVER + DERIVED) == []

@@ -46,17 +46,17 @@ def compile_timings():
 def warm_up(model) -> None:
     """Compile (or load from the cache) what runs of `model` use: the static solve, a 10-sample run
     of each compiled loop with its post-pass (gearnet.run_settings.WARM_UP), the right-hand side
-    the scipy methods call, and the rainflow counting (_warm_rainflow)."""
+    the scipy methods call, and the rainflow counting (warm_rainflow)."""
     from ..kernel.rhs import state_derivative
     model.static()
     for method, given in warm_up_runs().items():
         model.simulate(settings=resolve_run_settings(None, {**given, "method": method}))
     y = model.initial_state()
     state_derivative(0.0, y, model.compiled.kernel, np.empty_like(y))
-    _warm_rainflow()
+    warm_rainflow()
 
 
-def _warm_rainflow() -> None:
+def warm_rainflow() -> None:
     """The turning points and the streamed counting of a recording's fatigue loads, and the
     four-point counting of the residue rule "repeated" (gearnet.physics.rainflow)."""
     from ..physics.rainflow import StreamingRainflow, TurningPoints, rainflow_of_reversals

@@ -73,7 +73,7 @@ def run(args):
     if args.results:  # a missing or foreign file is found before any work
         with con.stage("read results", shown=False):
             results = read_results(args.results)
-    m = stages.load(con, args.file, overrides=args.set)
+    m = stages.load(con, args.file, overrides=args.set, runs=True)
     if not (getattr(m.spec, "reference", None) or {}):
         raise UsageError(f"{args.file}: model {m.name!r} has no `reference:` section to report against")
     if args.results:

@@ -158,7 +158,7 @@ def _omega_max(m):
 def run(args):
     con = stages.console_of(args)
     sink = None if args.check_step else _output_sink(args)
-    m = stages.load(con, args.file, overrides=args.set)
+    m = stages.load(con, args.file, overrides=args.set, runs=True)
     if args.method is None and args.check_step:
         args.method = "rk4"  # the step check is rk4's
     if args.check_step and args.method != "rk4":

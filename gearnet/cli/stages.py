@@ -23,10 +23,14 @@ from .console import Console, seconds
 # rolling_channels_series 9.6, rk4_chunk 8.0, mesh_channels_series 4.6, the rainflow counting 0.7,
 # the rest 0.6: 44.6 s of one core (its wall time 2.2 times that on the busy machine). A dopri5 run
 # compiles dopri_chunk instead of rk4_chunk (about 14 s). `gearnet warmup` prints each kernel's
-# time where it runs. The message states the figure; it never depends on this machine's speed.
+# time where it runs. A run compiles the post-pass kernels in a second process beside its loop
+# (gearnet.cli.compile_helper): measured on a quiet 2-core machine (2026-12-24, the same run),
+# the load with its static solve 25.7 s and the loop 7.8 s of wall time, 33.5 s in all (53.2 s
+# without the helper). The message states the figures; it never depends on this machine's speed.
 COMPILE_SECONDS = 45
-COMPILE_MESSAGE = (f"compiling kernels, first run only, about {COMPILE_SECONDS} s of one core "
-                   "(longer on a busy machine; `gearnet warmup` compiles them ahead)")
+COMPILE_WALL_SECONDS = 35
+COMPILE_MESSAGE = (f"compiling kernels, first run only: about {COMPILE_SECONDS} s of CPU, {COMPILE_WALL_SECONDS} s "
+                   "on two free cores (longer on a busy machine; `gearnet warmup` compiles them ahead)")
 
 
 def console_of(args) -> Console:
@@ -35,8 +39,12 @@ def console_of(args) -> Console:
     return con if con is not None else Console()
 
 
-def load(con: Console, path, shown=True, overrides=None):
+def load(con: Console, path, shown=True, overrides=None, runs=False):
+    """The model at `path`. `runs`: the command goes on to run it, so a first compile also starts
+    the helper that compiles the post-pass kernels beside it (gearnet.cli.compile_helper)."""
     from .common import load_model
+    if runs:
+        con.compile_helper = (path, tuple(overrides or ()))
     with con.stage("load", shown=shown) as st:
         model = load_model(path, overrides)
         st.update(note=f"{model.name}, {model.n_dofs} DOFs")
@@ -67,6 +75,10 @@ def announce_compiles(con: Console):
             if not self.said:
                 self.said = True
                 con.info(COMPILE_MESSAGE)
+                helper = getattr(con, "compile_helper", None)
+                if helper is not None:
+                    from . import compile_helper
+                    compile_helper.start(*helper)
 
         def on_end(self, ev):
             pass
@@ -85,13 +97,16 @@ def compile_kernels(con: Console, model, method=None) -> float:
     compiled loop that runs `method` (None: of each loop), whatever the run's own settings (its
     length or step); seconds."""
     from ..run_settings import resolve_run_settings, warm_up_runs
+    from . import compile_helper
     start = time.perf_counter()
     with con.stage("compile", shown=False):
+        compile_helper.wait()  # a first run's post-pass kernels, compiled beside the load's
         for warm, given in warm_up_runs(method).items():
             model.simulate(settings=resolve_run_settings(None, {**given, "method": warm}))
     took = time.perf_counter() - start
-    con.detail(f"kernels ready in {seconds(took)} (compiled by numba on first use, then cached in "
-               f"gearnet/kernel/__pycache__)")
+    import os
+    where = os.environ.get("NUMBA_CACHE_DIR") or "gearnet/kernel/__pycache__"
+    con.detail(f"kernels ready in {seconds(took)} (compiled by numba on first use, then cached in {where})")
     return took
 
 

@@ -20,9 +20,10 @@ thread), so a run's cost is a cost per simulated second, the same at any length,
 sinks' close costs once (a recording's detail window, spectra and blueprint; a file's move into
 place). The table shows the two: `ratio/s` is the streamed part's wall time with the output over
 the same without (per simulated second: compare it between the lengths), `close s` the close, and
-`600 s` the ratio of a 600 s case, (600 x streamed + close) / (600 x streamed without); with
---repeat, each output's runs alternate with the runs without, and the medians of the ratios are
-shown (this machine is shared: one run's wall time varies by tens of per cent). `cpu/s`
+`600 s` the ratio of a 600 s case, (600 x streamed + close) / (600 x streamed without). Each
+output's run has a run without output just before and just after it, and is compared with their
+mean; with --repeat, the medians of the ratios are shown (this machine is shared: one run's wall
+time varies by tens of per cent, and drifts within a minute). `cpu/s`
 is the process's CPU seconds per simulated second (the output's own threads included): the cost
 on a machine with no free core. The split is CPU seconds per simulated second in the thread that
 ran each part (RunSummary.split): integration, post-pass, each streamed analysis, writing.
@@ -147,9 +148,27 @@ def cost_once(model, kind, t_end, channels, folder, float32) -> dict:
     return row
 
 
-def median_row(rows) -> dict:
-    """The repetition with the median ratio (its other figures with it)."""
-    rows = sorted(rows, key=lambda r: r["ratio"])
+def bracketed(model, kinds, t_end, channels, folder, float32) -> list:
+    """One repetition: a run with no output before and after each output's run (none, zarr, none,
+    npz, none, ...), each output against the mean of the two beside it (this machine's speed drifts
+    by tens of per cent within a minute: a baseline taken once drifts away from the later runs)."""
+    without = [cost_once(model, "none", t_end, channels, folder, float32)]
+    rows = []
+    for kind in (k for k in kinds if k != "none"):
+        row = cost_once(model, kind, t_end, channels, folder, float32)
+        without.append(cost_once(model, "none", t_end, channels, folder, float32))
+        row["none"] = {key: (without[-2][key] + without[-1][key]) / 2 for key in ("streamed", "cpu")}
+        rows.append(row)
+    if "none" in kinds:
+        for r in without:
+            r["none"] = {key: sum(w[key] for w in without) / len(without) for key in ("streamed", "cpu")}
+        rows.insert(0, median_row(without, key="streamed"))
+    return rows
+
+
+def median_row(rows, key="ratio") -> dict:
+    """The repetition with the median `key` (its other figures with it)."""
+    rows = sorted(rows, key=lambda r: r[key])
     return rows[len(rows) // 2]
 
 
@@ -164,11 +183,11 @@ def cost(args) -> int:
     with tempfile.TemporaryDirectory(prefix="gearnet-bench-") as tmp:
         for kind in kinds:  # the first call of each sink's code, and the kernels from the cache, not timed
             cost_once(model, kind, 0.2, channels, Path(tmp), args.float32)
-        runs = [[cost_once(model, kind, t_end, channels, Path(tmp), args.float32) for kind in kinds]
-                for t_end in args.t_end for _ in range(args.repeat)]  # each repetition's runs side by side
+        runs = [bracketed(model, kinds, t_end, channels, Path(tmp), args.float32)
+                for t_end in args.t_end for _ in range(args.repeat)]
     for rep in runs:
-        none = next((r for r in rep if r["kind"] == "none"), None)
         for r in rep:
+            none = r["none"]
             r["ratio"] = r["streamed"] / none["streamed"] if none else float("nan")
             r["cpu_ratio"] = r["cpu"] / none["cpu"] if none else float("nan")
             r["est"] = ((r["streamed"] + r["fixed"] * r["t_end"] / LONG_CASE) / none["streamed"] if none

@@ -37,14 +37,15 @@ class BatchRK4Blocks:
     each stretch of steps. BatchMismatch (gearnet.kernel.batch) if the cases cannot share a kernel."""
 
     def __init__(self, cms, y0s, t_end, dt, output_dt=None, t0=0.0, progress=None, block_samples=BLOCK_SAMPLES):
-        from ..kernel.batch import stack_kernel_data
+        from ..kernel.batch import pad_laws, stack_kernel_data
         cms = list(cms)
         if not cms or len(cms) != len(y0s):
             raise ValueError(f"a batch needs one start state per case, at least one ({len(cms)} models, "
                              f"{len(y0s)} start states)")
-        stack_kernel_data([cm.kernel for cm in cms])  # BatchMismatch before the padding lanes hide which case
+        kernels = pad_laws([cm.kernel for cm in cms])  # cases below and above rated: the laws of both
+        stack_kernel_data(kernels)  # BatchMismatch before the padding lanes hide which case
         self.padded = -(-len(cms) // LANE_PAD) * LANE_PAD
-        self.data = stack_kernel_data([cm.kernel for cm in cms] + [cms[0].kernel] * (self.padded - len(cms)))
+        self.data = stack_kernel_data(kernels + [kernels[0]] * (self.padded - len(cms)))
         width = 2 * self.data.n
         y = [np.asarray(y, dtype=float) for y in y0s]
         self.y = np.ascontiguousarray(np.stack(y + [y[0]] * (self.padded - len(cms)), axis=1))

@@ -57,6 +57,7 @@ import socket
 import threading
 import time as clock
 import warnings
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -291,6 +292,9 @@ def _run(coroutine):
     with _loop_lock:
         if _loop is None:
             _loop = asyncio.new_event_loop()
+            # zarr compresses each chunk in the loop's executor (asyncio.to_thread): one thread, so that a
+            # run's writing takes one core beside the integration, never a burst of threads on its core
+            _loop.set_default_executor(ThreadPoolExecutor(max_workers=1, thread_name_prefix="gearnet-zarr-codec"))
             threading.Thread(target=_loop.run_forever, name="gearnet-zarr", daemon=True).start()
     return asyncio.run_coroutine_threadsafe(coroutine, _loop).result()
 

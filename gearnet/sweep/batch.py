@@ -6,7 +6,8 @@ together by the batched kernel (gearnet.analysis.simulate_batch), each case stil
 
 The driver groups by run settings only (building every case's model there would cost seconds a
 case); on the worker, cases whose kernels differ in structure (another number of DOFs, of bearing
-elements, ...) are split into batches of one structure each. A case that fails or diverges in a
+elements, ...) are split into batches of one structure each; load laws that differ (a speed law
+below rated, constant power above) do not split them (gearnet.kernel.batch.pad). A case that fails or diverges in a
 batch is its own row, as unbatched: the other lanes go on.
 """
 from __future__ import annotations
@@ -145,10 +146,16 @@ def _by_structure(prepared: dict) -> list:
 
 
 def structure_digest(kernel) -> str:
-    """sha256 of what cases of one batch must share (gearnet.kernel.batch.stack_kernel_data)."""
+    """sha256 of what cases of one batch must share (gearnet.kernel.batch.stack_kernel_data): not
+    the load-law entries that gearnet.kernel.batch.pad_laws gives every case of a batch."""
     import numpy as np
+
+    from ..kernel.batch.pad import NULL_ENTRIES, paddable
+    padded = {name for dof, values in NULL_ENTRIES.items() if paddable(kernel, dof) for name in (dof, *values)}
     h = hashlib.sha256(str(kernel.n).encode())
     for name, a in zip(kernel._fields[1:], kernel[1:]):
+        if name in padded:
+            continue
         a = np.asarray(a)
         h.update(f"{name}{a.shape}{a.dtype.kind}".encode())
         if a.dtype.kind == "i":

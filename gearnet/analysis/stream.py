@@ -10,7 +10,9 @@ blocks. Memory is a few blocks, whatever the run's length.
 """
 from __future__ import annotations
 
+import threading
 import time as wallclock
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -97,6 +99,40 @@ def stream_run(cm, info, meta, blocks, sinks, select=None, background=True) -> R
     (an in-memory run, one block): in this thread, without the copy. The summary's `split` holds the
     CPU seconds of each part, in the thread that ran it: integration, post-pass (with the tally and the cut
     to the output channels), each sink's writes and close (a sink's own threads not counted)."""
+    if background:
+        with one_blas_thread():
+            return _stream(cm, info, meta, blocks, sinks, select, background)
+    return _stream(cm, info, meta, blocks, sinks, select, background)
+
+
+_BLAS = {"runs": 0, "limits": None}
+_BLAS_LOCK = threading.Lock()
+
+
+@contextmanager
+def one_blas_thread():
+    """While a run streams: BLAS (the post-pass's products of the states with the connectors' rows)
+    on one thread. Its threads would spin on the integrating core; the products are small, so one
+    thread computes them as fast (measured, 1 s of the bundled gearbox's post-pass: 0.09 s of wall
+    and CPU on one thread, 0.09-0.12 s of wall and 0.17-0.23 s of CPU on OpenBLAS's two). The limit
+    is the process's: runs that stream at once (the lanes of a batch, on threads) share it, set by
+    the first and lifted by the last."""
+    from threadpoolctl import threadpool_limits
+    with _BLAS_LOCK:
+        if _BLAS["runs"] == 0:
+            _BLAS["limits"] = threadpool_limits(1, user_api="blas")
+        _BLAS["runs"] += 1
+    try:
+        yield
+    finally:
+        with _BLAS_LOCK:
+            _BLAS["runs"] -= 1
+            if _BLAS["runs"] == 0:
+                _BLAS["limits"].restore_original_limits()
+                _BLAS["limits"] = None
+
+
+def _stream(cm, info, meta, blocks, sinks, select, background) -> RunSummary:
     started = wallclock.perf_counter()
     feed = _Feed(cm, info, meta, select, len(sinks))
     opened, closed, worker = [], [], None

@@ -2,8 +2,8 @@
 
 No Python objects, dicts or allocation inside: `work` is the caller's scratch of length n.
 Compiled without numba's reference counting (`_nrt=False`: nothing here allocates), and the force
-sum with fused multiply-adds and reassociation allowed (never with the no-NaN/no-inf assumptions,
-so that a diverging run is still seen as one).
+sum with fused multiply-adds and reassociation allowed (gearnet.kernel.flags: never with the
+no-NaN/no-inf assumptions, so that a diverging run is still seen as one).
 
 `forces` is the core forces (the folded linear connectors and constant torques, gravity seen from
 turning frames) followed by each block of gearnet.kernel.schema.BLOCKS (the nonlinear connectors',
@@ -16,9 +16,8 @@ import math
 
 import numba as nb
 
+from .flags import FASTMATH
 from .schema import BLOCKS, UB_G, UB_INERTIA, UB_MASS, UB_MRHO, UB_PHASE, UB_SPEED, UB_THETA, UB_X, UB_Y
-
-FASTMATH = {"contract", "arcp", "nsz", "reassoc"}
 
 
 @nb.njit(cache=True, inline="always", _nrt=False)

@@ -35,6 +35,7 @@ import numba as nb
 import numpy as np
 
 from .arrays import Array
+from .flags import FASTMATH
 from .rolling_tilt import RB_TILT, RC_NCOL, contact_force5
 
 TWO_PI = 2.0 * math.pi
@@ -256,7 +257,7 @@ def apply(t, q, v, d, f):
             f[d.rb_row_dof[b, ROW_Z, k]] += Fz * d.rb_row_w[b, ROW_Z, k]
 
 
-@nb.njit(cache=True, _nrt=False, nogil=True)
+@nb.njit(cache=True, _nrt=False, nogil=True, fastmath=FASTMATH)  # as the right-hand side: 0.6 times the time
 def rolling_channels_series(times, Y, d, out):
     """Per sample and rolling bearing: force and moments on the inner race (Fx, Fy, Fz, Mx, My,
     contact + damping, in the bodies' frame; Mx = My = 0 for a three-row bearing) and the number of

@@ -25,7 +25,7 @@ from gearnet.kernel.batch import BatchMismatch, rk4_batch_chunk, stack_kernel_da
 from gearnet.kernel.rk4 import NOT_FINITE, OK, RUNAWAY, rk4_chunk
 
 # The batched kernel evaluates the scalar kernel's formulas in the same order, lane by lane, but both
-# force sums are compiled with reassociation allowed (gearnet.kernel.rhs.FASTMATH): the compiler sums
+# force sums are compiled with reassociation allowed (gearnet.kernel.flags.FASTMATH): the compiler sums
 # a stiffness row or a bearing's elements in an order of its choosing, not the same in the scalar
 # code (vectorised along the row) and the batched one (vectorised across the lanes). One force
 # evaluation differs by round-off (measured up to 2e-14 of the largest force: the beam model's CSR

@@ -101,3 +101,38 @@ def test_the_summary_splits_the_work(model):
     split = model.stream(None, [Collect(), Collect()], channels=None, settings=settings, block_samples=50).split
     assert set(split) == {"integration", "post-pass", "write", "close"}
     assert len(split["write"]) == len(split["close"]) == 2
+
+
+def blas_threads() -> list:
+    from threadpoolctl import threadpool_info
+    return [p["num_threads"] for p in threadpool_info() if p["user_api"] == "blas"]
+
+
+class BlasSeen(Collect):
+    """Records BLAS's thread count at each write (on the output thread)."""
+
+    def __init__(self):
+        super().__init__()
+        self.seen = []
+
+    def write(self, chunk):
+        self.seen.append(blas_threads())
+        super().write(chunk)
+
+
+def test_blas_is_on_one_thread_while_a_run_streams_and_restored_after(model):
+    from gearnet.analysis.stream import one_blas_thread
+    before = blas_threads()
+    sink = BlasSeen()
+    settings = model.run_settings(0.01, dt=1e-5, output_dt=1e-4, method="rk4")
+    model.stream(None, [sink], channels=None, settings=settings, block_samples=30)
+    assert sink.seen and all(s == [1] * len(before) for s in sink.seen)
+    assert blas_threads() == before
+    # runs that overlap (the lanes of a batch, on threads): the last to end lifts the limit
+    first, second = one_blas_thread(), one_blas_thread()
+    first.__enter__()
+    second.__enter__()
+    first.__exit__(None, None, None)
+    assert blas_threads() == [1] * len(before)
+    second.__exit__(None, None, None)
+    assert blas_threads() == before

@@ -15,7 +15,7 @@ import math
 
 import numba as nb
 
-from ..rhs import FASTMATH
+from ..flags import FASTMATH
 from ..schema import BLOCKS, UB_G, UB_INERTIA, UB_MASS, UB_MRHO, UB_PHASE, UB_SPEED, UB_THETA, UB_X, UB_Y
 
 TWINS = tuple(importlib.import_module(f"{__package__}.{b.__name__.rsplit('.', 1)[1]}") for b in BLOCKS)

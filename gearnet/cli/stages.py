@@ -12,6 +12,7 @@ start (cached kernels) stays silent: what is printed follows what numba does, no
 """
 from __future__ import annotations
 
+import os
 import time
 from contextlib import contextmanager
 
@@ -104,7 +105,6 @@ def compile_kernels(con: Console, model, method=None) -> float:
         for warm, given in warm_up_runs(method).items():
             model.simulate(settings=resolve_run_settings(None, {**given, "method": warm}))
     took = time.perf_counter() - start
-    import os
     where = os.environ.get("NUMBA_CACHE_DIR") or "gearnet/kernel/__pycache__"
     con.detail(f"kernels ready in {seconds(took)} (compiled by numba on first use, then cached in {where})")
     return took

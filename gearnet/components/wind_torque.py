@@ -171,8 +171,8 @@ class WindTorque(_TorqueLoad):
         return self._series
 
     def torque(self, v, omega):
-        """T = P / Omega along the rotation (gearnet.physics.wind.aerodynamic_power)."""
-        from ..physics.wind import aerodynamic_power
+        """T = P / Omega along the rotation (gearnet.physics.aerodynamics.aerodynamic_power)."""
+        from ..physics.aerodynamics import aerodynamic_power
         return aerodynamic_power(v, self.rotor_radius, self.power_coefficient, self.air_density) / omega
 
     def lowered(self, speed):

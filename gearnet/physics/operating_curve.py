@@ -41,7 +41,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .wind import BETZ_LIMIT
+from .aerodynamics import BETZ_LIMIT
 
 __all__ = ["CurveError", "OperatingCurve", "OperatingPoint", "high_pass"]
 

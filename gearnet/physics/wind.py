@@ -46,15 +46,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..disk_cache import on_disk
+from .aerodynamics import BETZ_LIMIT, aerodynamic_power, generator_torque, rotor_torque  # noqa: F401 (wind.*, as before)
+from .checks import positive as _positive
 
 __all__ = [
     "BETZ_LIMIT", "I_REF", "ORDER_BAND", "ORDER_TOL_DB", "MAX_ORDER", "kaimal_sigma", "kaimal_length",
     "kaimal_spectrum", "kaimal_autocovariance", "fit_ar", "ar_spectrum", "generate_wind",
     "aerodynamic_power", "rotor_torque", "generator_torque", "WindSeries",
 ]
-
-#: Betz limit on the power coefficient.
-BETZ_LIMIT = 16.0 / 27.0
 
 #: Reference turbulence intensity at 15 m/s, IEC 61400-1 ed. 3 table 1.
 I_REF = {"A": 0.16, "B": 0.14, "C": 0.12}
@@ -74,15 +73,6 @@ _ORDER_LADDER = tuple(p for p in _ORDER_LADDER if p <= MAX_ORDER)
 
 # ---------------------------------------------------------------------------------------------
 # validation helpers
-
-def _positive(name, value):
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise ValueError(f"{name} must be a real number, got {value!r}")
-    value = float(value)
-    if not math.isfinite(value) or value <= 0.0:
-        raise ValueError(f"{name} must be positive and finite, got {value!r}")
-    return value
-
 
 def _order(order):
     if isinstance(order, bool) or not isinstance(order, numbers.Integral) or order < 1:
@@ -352,42 +342,6 @@ def check_series(t, v, what):
     if np.any(np.diff(t) <= 0):
         raise ValueError(f"{what}: time must be strictly increasing")
     return t, v
-
-
-# ---------------------------------------------------------------------------------------------
-# aerodynamics
-
-def aerodynamic_power(v, rotor_radius, cp, air_density=1.225):
-    """Rotor power P = 1/2 rho pi R^2 v^3 C_p (W) for wind speed v (m/s; scalar or array).
-
-    docs/model.md section 4 (Ren et al. (2015) eq. 18 prints R^3 v^2, a typo).  ``cp`` may be an array (e.g.
-    C_p at each instant's tip-speed ratio); it must lie in [0, 16/27] (Betz limit).  Negative v
-    gives negative P.
-    """
-    r = _positive("rotor_radius", rotor_radius)
-    rho = _positive("air_density", air_density)
-    cp_arr = np.asarray(cp, dtype=float)
-    if not np.all((cp_arr >= 0.0) & (cp_arr <= BETZ_LIMIT)):
-        raise ValueError(f"cp must lie in [0, 16/27] (Betz limit), got {cp!r}")
-    v = np.asarray(v, dtype=float)
-    p = 0.5 * rho * math.pi * r ** 2 * v ** 3 * cp_arr
-    return p if p.ndim else float(p)
-
-
-def rotor_torque(v, omega, rotor_radius, cp, air_density=1.225):
-    """Rotor (gearbox input) torque T_in = P / omega (N m), omega the rotor speed (rad/s, > 0)."""
-    omega = np.asarray(omega, dtype=float)
-    if np.any(~(omega > 0)) or not np.all(np.isfinite(omega)):
-        raise ValueError("omega must be positive and finite")
-    t = aerodynamic_power(v, rotor_radius, cp, air_density) / omega
-    return t if np.ndim(t) else float(t)
-
-
-def generator_torque(t_in, ratio):
-    """Generator torque T_out = T_in / i (N m), i the gearbox speed-up ratio (Ren et al. (2015) eq. 19, lossless)."""
-    ratio = _positive("ratio", ratio)
-    t = np.asarray(t_in, dtype=float) / ratio
-    return t if t.ndim else float(t)
 
 
 # ---------------------------------------------------------------------------------------------

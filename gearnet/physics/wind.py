@@ -30,7 +30,8 @@ normal distribution with the Toeplitz covariance R(0..p-1) (which the Yule-Walke
 reproduces exactly), so no burn-in is needed and the series is stationary from t = 0.
 
 Aerodynamics (docs/model.md section 4, correcting Ren et al. (2015) eq. 18): P = 1/2 rho pi R^2 v^3 C_p,
-T_in = P / omega, T_out = T_in / i (Ren et al. (2015) eq. 19).
+T_in = P / omega, T_out = T_in / i (Ren et al. (2015) eq. 19), in gearnet.physics.aerodynamics (and
+here by their old names).
 
 All quantities are SI: m/s, m, s, Hz, W, N m, rad/s, kg/m^3.
 """

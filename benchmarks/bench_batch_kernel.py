@@ -24,7 +24,7 @@ import numpy as np
 
 import gearnet
 from gearnet.kernel.batch import rk4_batch_chunk, stack_kernel_data
-from gearnet.kernel.rk4 import rk4_chunk
+from gearnet.kernel.rk4 import rk4_chunk, rk4_scratch
 
 ROOT = Path(__file__).resolve().parents[1]
 MODELS = {"ren2015": ("assemblies/ren2015_wind_turbine.yaml", 1e-5),
@@ -55,10 +55,10 @@ def scalar_step(model, dt, steps):
     d = model.compiled.kernel
     y0 = states(model, 1)[:, 0].copy()
     out = np.zeros((1, y0.size))
-    work = np.zeros((5, y0.size))
+    work, no_record = rk4_scratch(d, 0)
     limit = np.full(y0.size, np.inf)
-    rk4_chunk(d, y0.copy(), 0.0, dt, 4, 10**9, 0, out, 0, limit, work)
-    return best_of(lambda: rk4_chunk(d, y0.copy(), 0.0, dt, steps, 10**9, 0, out, 0, limit, work)) / steps
+    rk4_chunk(d, y0.copy(), 0.0, dt, 4, 10**9, 0, out, 0, limit, work, no_record)
+    return best_of(lambda: rk4_chunk(d, y0.copy(), 0.0, dt, steps, 10**9, 0, out, 0, limit, work, no_record)) / steps
 
 
 def batch_step(model, dt, steps, B):

@@ -17,7 +17,7 @@ import numpy as np
 import yaml
 
 import gearnet
-from gearnet.kernel.rk4 import rhs_loop, rk4_chunk
+from gearnet.kernel.rk4 import rhs_loop, rk4_chunk, rk4_scratch
 
 ROOT = Path(__file__).resolve().parents[1]
 MODELS = ["assemblies/lin_parker_1999.yaml", "assemblies/three_stage_linear.yaml",
@@ -62,13 +62,13 @@ def bench(source, n_calls=200_000):
     y[: model.n_dofs] += np.random.default_rng(0).normal(size=model.n_dofs) * 1e-7
     dy = np.zeros_like(y)
     out = np.zeros((1, y.size))
-    work = np.zeros((5, y.size))
+    work, no_record = rk4_scratch(d, 0)
     limit = np.full(y.size, np.inf)
     rhs_loop(d, y, 0.0, 10, dy)  # compile / load from cache
-    rk4_chunk(d, y.copy(), 0.0, 1e-6, 10, 10**9, 0, out, 0, limit, work)
+    rk4_chunk(d, y.copy(), 0.0, 1e-6, 10, 10**9, 0, out, 0, limit, work, no_record)
     t_rhs = best_of(lambda: rhs_loop(d, y, 0.123, n_calls, dy)) / n_calls
     t_step = best_of(lambda: rk4_chunk(d, y.copy(), 0.0, 1e-6, n_calls // 4, 10**9, 0, out, 0, limit,
-                                       work)) / (n_calls // 4)
+                                       work, no_record)) / (n_calls // 4)
     return model, t_rhs, t_step
 
 

@@ -10,7 +10,8 @@ import numpy as np
 from ..components.base import Connector
 from ..kernel import dopri
 from ..kernel.rhs import state_derivative
-from ..kernel.rk4 import NOT_FINITE, OK, rk4_chunk
+from ..kernel.rk4 import NOT_FINITE, OK, rk4_chunk, rk4_scratch
+from ..kernel.rolling import rolling_channels_series
 from ..output.declared import check_made
 from ..output.results import Results
 from ..physics.load_sharing import sharing_channels
@@ -52,7 +53,9 @@ class RK4Blocks:
     """Fixed-step RK4 from t0 to t_end as consecutive blocks of output samples, every output_dt (a
     multiple of dt): iterate for (times, Y) blocks of at most `block_samples` rows, the first row
     the start state. Memory is one block, whatever t_end. After the last block `status` is "ok" or
-    why the run stopped (the block that ends with the offending sample is the last).
+    why the run stopped (the block that ends with the offending sample is the last). While a block
+    is held, `recorded` is what the kernel kept of its samples for the post-pass (make_results):
+    {"rolling": the rolling bearings' channels (samples, bearings, 6)}, or None.
 
     progress(fraction, elapsed_s) is called after each stretch of steps."""
 
@@ -67,12 +70,13 @@ class RK4Blocks:
         self.block_samples = max(2, int(block_samples))
         self.y = np.array(y0, dtype=float)
         self.status = "ok"
+        self.recorded = None
 
     def __iter__(self):
         cm, dt, dec = self.cm, self.dt, self.decimation
         width = len(self.y)
         out = np.empty((min(self.block_samples, self.n_samples), width))
-        work = np.zeros((5, width))
+        work, rec = rk4_scratch(cm.kernel, out.shape[0])
         limit = divergence_limits(cm, self.y)
         out[0], count, first, done = self.y, 1, 0, 0  # first: the run's sample index of out[0]
         last_step = (self.n_samples - 1) * dec  # steps past it give no output sample
@@ -80,23 +84,36 @@ class RK4Blocks:
         start = wallclock.perf_counter()
         while done < last_step:
             steps = min(stretch, (out.shape[0] - count) * dec, last_step - done)
-            count, code, bad = rk4_chunk(cm.kernel, self.y, self.t0, dt, steps, dec, done, out, count, limit, work)
+            count, code, bad = rk4_chunk(cm.kernel, self.y, self.t0, dt, steps, dec, done, out, count, limit, work,
+                                         rec)
             done += steps
             if code != OK:
                 self.status = self._diverged(code, bad, first + count - 1)
-                yield self._times(first, count), out[:count]
+                yield self._block(first, count, out, rec)
                 return
             if self.progress is not None:
                 self.progress(done / self.n_steps, wallclock.perf_counter() - start)
             if count == out.shape[0] and done < last_step:
-                yield self._times(first, count), out
+                yield self._block(first, count, out, rec)
                 first, count = first + count, 0
         if self.n_steps > last_step:  # the steps beyond the last output sample, as a run to t_end takes them
             rk4_chunk(cm.kernel, self.y, self.t0, dt, self.n_steps - last_step, self.n_steps + 1, done, out,
-                      out.shape[0], limit, work)
+                      out.shape[0], limit, work, rec[:0])
             if self.progress is not None:
                 self.progress(1.0, wallclock.perf_counter() - start)
-        yield self._times(first, count), out[:count]
+        yield self._block(first, count, out, rec)
+
+    def _block(self, first, count, out, rec):
+        """(times, Y) of out[:count], and `recorded` for it: the kernel kept the bearings' channels of
+        every sample but the last, whose next step is not in the block (computed here, as the
+        post-pass would)."""
+        times = self._times(first, count)
+        self.recorded = None
+        if rec.shape[0] and count:
+            rec[count - 1] = 0.0
+            rolling_channels_series(times[count - 1:], out[count - 1:count], self.cm.kernel, rec[count - 1:count])
+            self.recorded = {"rolling": rec[:count]}
+        return times, out[:count]
 
     def _times(self, first, count):
         return self.t0 + np.arange(first, first + count) * self.decimation * self.dt
@@ -297,9 +314,11 @@ def run_blocks(cm, y0, settings, progress=None, block_samples=BLOCK_SAMPLES):
     return LOOPS[settings.entry.loop](cm, y0, settings, progress if settings.entry.streams else None, block_samples)
 
 
-def make_results(cm, times, Y, status, meta) -> Results:
+def make_results(cm, times, Y, status, meta, recorded=None) -> Results:
     """Results of a run's samples (the whole run or one block of it): the states, and the
-    post-pass channels of every connector type and planetary stage, sample by sample."""
+    post-pass channels of every connector type and planetary stage, sample by sample. `recorded`:
+    what the integrator kept of these samples, by kernel block (RK4Blocks.recorded), handed to
+    that block's connector type."""
     n = len(cm.dof_names)
     q, v = Y[:, :n], Y[:, n:]
     mesh_names, force, dte = [], np.zeros((len(times), 0)), np.zeros((len(times), 0))
@@ -315,7 +334,7 @@ def make_results(cm, times, Y, status, meta) -> Results:
             check_made(con.type_name, [con], supports={name: support_dofs[name]}, channels=own)
             channels.update(own)
     for group in cm.groups.values():
-        part = group.cls.post_pass(cm, group, times, Y)
+        part = group.cls.post_pass(cm, group, times, Y, recorded=(recorded or {}).get(group.cls.kernel_block))
         check_made(group.cls.type_name, group.items, part.meshes[0] if part.meshes else (),
                    {k: v for k, (_, v) in (part.supports or {}).items()}, part.channels or {})
         if part.meshes is not None:

@@ -151,10 +151,12 @@ def _stream(cm, info, meta, blocks, sinks, select, background) -> RunSummary:
             feed.split["integration"] += wallclock.thread_time() - cpu
             if block is None:
                 break
+            recorded = getattr(blocks, "recorded", None)  # what the kernel kept for the post-pass (RK4Blocks)
             if worker is None:
-                feed.handle(block)
+                feed.handle((*block, recorded))
             else:  # the integrator reuses its block: the thread gets a copy
-                worker.put((block[0], np.array(block[1])))
+                worker.put((block[0], np.array(block[1]),
+                            None if recorded is None else {k: np.array(v) for k, v in recorded.items()}))
         if worker is not None:
             worker.finish()
         status = getattr(blocks, "status", "ok")
@@ -190,9 +192,9 @@ class _Feed:
         self.split = {"integration": 0.0, "post-pass": 0.0, "write": [0.0] * n_sinks, "close": [0.0] * n_sinks}
 
     def handle(self, block) -> None:
-        times, Y = block
+        times, Y, recorded = block
         cpu = wallclock.thread_time()
-        chunk = make_results(self.cm, times, Y, "ok", self.meta)
+        chunk = make_results(self.cm, times, Y, "ok", self.meta, recorded)
         chunk.info = self.info
         self.mesh_names = chunk.mesh_names
         self.tally.add(chunk.mesh_dte)

@@ -277,7 +277,10 @@ class Connector(Component):
         return {}
 
     @classmethod
-    def post_pass(cls, cm, group: Group, times, Y) -> PostPass:
+    def post_pass(cls, cm, group: Group, times, Y, recorded=None) -> PostPass:
+        """The type's channels at the output samples (times, Y = [q, v] rows). `recorded`: what the
+        integrator kept of them for this type's kernel block (gearnet.kernel.rk4: the rolling
+        bearings' channels), or None: compute everything from the states."""
         raise NotImplementedError
 
     # --- choices resolved from the static load --------------------------------------------------

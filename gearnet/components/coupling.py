@@ -95,7 +95,7 @@ class TorsionalCoupling(Shaft):
         return {"support_force": {name: np.array([-T[c]]) for c, name in enumerate(group.names)}}
 
     @classmethod
-    def post_pass(cls, cm, group, times, Y) -> PostPass:
+    def post_pass(cls, cm, group, times, Y, recorded=None) -> PostPass:
         torque, twist = np.zeros((len(times), len(group.names))), np.zeros((len(times), len(group.names)))
         coupling_channels_series(np.ascontiguousarray(Y), cm.kernel, torque, twist)
         return PostPass(supports={name: (torque[:, [c]], ["theta"]) for c, name in enumerate(group.names)},

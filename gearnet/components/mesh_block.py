@@ -118,7 +118,7 @@ class MeshBlock:
         return {"mesh_force": dict(zip(group.names, total)), "face_load_factor": factors}
 
     @classmethod
-    def post_pass(cls, cm, group, times, Y) -> PostPass:
+    def post_pass(cls, cm, group, times, Y, recorded=None) -> PostPass:
         nm = len(group.names)
         times, Y = np.ascontiguousarray(times), np.ascontiguousarray(Y)
         force, dte = np.zeros((len(times), nm)), np.zeros((len(times), nm))

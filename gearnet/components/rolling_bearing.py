@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..input.units import UnitError, shown, to_si
-from ..kernel.rolling import RB_NINT, RB_NPAR, RB_ROWS, RB_Z, cage_angle, pack_rb_par, rolling_channels_series
+from ..kernel.rolling import RB_NINT, RB_NPAR, RB_REC, RB_ROWS, RB_Z, cage_angle, pack_rb_par, rolling_channels_series
 from ..kernel.rolling_tilt import RB_AXIAL, RB_C0, RB_NC, RB_TILT, RC_NCOL
 from ..layout import GROUND, Layout, combine
 from ..output.channel_spec import ChannelSpec, support_specs
@@ -316,9 +316,12 @@ class RollingBearing(RatedBearing, Connector):
         return {"support_force": {name: force for name, (force, _) in cls.contacts(cm, group, q).items()}}
 
     @classmethod
-    def post_pass(cls, cm, group, times, Y) -> PostPass:
-        rb = np.zeros((len(times), len(group.names), 6))
-        rolling_channels_series(np.ascontiguousarray(times), np.ascontiguousarray(Y), cm.kernel, rb)
+    def post_pass(cls, cm, group, times, Y, recorded=None) -> PostPass:
+        if recorded is not None:  # kept by the integrator, at the samples' first stages (gearnet.kernel.rk4)
+            rb = recorded
+        else:
+            rb = np.zeros((len(times), len(group.names), RB_REC))
+            rolling_channels_series(np.ascontiguousarray(times), np.ascontiguousarray(Y), cm.kernel, rb)
         tilt = cm.kernel.rb_int[:, RB_TILT]
         return PostPass(supports={name: (rb[:, b, :5], ["x", "y", "z", "rx", "ry"]) if tilt[b] else
                                   (rb[:, b, :3], ["x", "y", "z"]) for b, name in enumerate(group.names)},

@@ -59,6 +59,7 @@ RB_Z = 0       # rb_int columns: elements per row, rows (1, or 2 for a pair at +
 RB_ROWS = 1    # RB_TILT, RB_AXIAL, RB_C0, RB_NC of gearnet.kernel.rolling_tilt
 RB_NINT = 6
 ROW_X, ROW_Y, ROW_Z, ROW_RX, ROW_RY = 0, 1, 2, 3, 4  # rows of d = inner - outer: frame x, y, axial z, tilts
+RB_REC = 6  # channels per bearing: Fx, Fy, Fz, Mx, My on the inner race, loaded elements (rolling_channels_series)
 
 ARRAYS = (
     Array("rb_row_dof", "i8", ("nrb", 5, "slots"), "DOF indices of the rows ROW_X .. ROW_RY of d (three-row "
@@ -233,9 +234,14 @@ def bearing_force5(d, b, q, v, c, s):
 
 @nb.njit(cache=True, inline="always", _nrt=False)
 def apply(t, q, v, d, f):
+    """The bearings' forces added to f[:n]; when f has room for them (f[n:] of length RB_REC per
+    bearing: gearnet.kernel.rk4 gives it on the first stage of a step), each bearing's channels
+    are kept there as well, in the layout of rolling_channels_series."""
+    nrb = d.rb_int.shape[0]
+    keep = f.shape[0] >= d.n + RB_REC * nrb
     c0 = 1.0
     s0 = 0.0
-    for b in range(d.rb_int.shape[0]):
+    for b in range(nrb):
         if b == 0 or d.rb_par[b, RB_CAGE_SPEED] != d.rb_par[b - 1, RB_CAGE_SPEED] \
                 or d.rb_par[b, RB_CAGE_PHASE] != d.rb_par[b - 1, RB_CAGE_PHASE]:
             ang = cage_angle(d.rb_par, b, t)  # a new cage: bearings of one cage share it
@@ -249,12 +255,22 @@ def apply(t, q, v, d, f):
                 f[d.rb_row_dof[b, ROW_Z, k]] += Fz * d.rb_row_w[b, ROW_Z, k]
                 f[d.rb_row_dof[b, ROW_RX, k]] += Mx * d.rb_row_w[b, ROW_RX, k]
                 f[d.rb_row_dof[b, ROW_RY, k]] += My * d.rb_row_w[b, ROW_RY, k]
-            continue
-        Fx, Fy, Fz, nl = bearing_force(d, b, q, v, c0, s0)
-        for k in range(d.rb_row_dof.shape[2]):
-            f[d.rb_row_dof[b, ROW_X, k]] += Fx * d.rb_row_w[b, ROW_X, k]
-            f[d.rb_row_dof[b, ROW_Y, k]] += Fy * d.rb_row_w[b, ROW_Y, k]
-            f[d.rb_row_dof[b, ROW_Z, k]] += Fz * d.rb_row_w[b, ROW_Z, k]
+        else:
+            Fx, Fy, Fz, nl = bearing_force(d, b, q, v, c0, s0)
+            Mx = 0.0
+            My = 0.0
+            for k in range(d.rb_row_dof.shape[2]):
+                f[d.rb_row_dof[b, ROW_X, k]] += Fx * d.rb_row_w[b, ROW_X, k]
+                f[d.rb_row_dof[b, ROW_Y, k]] += Fy * d.rb_row_w[b, ROW_Y, k]
+                f[d.rb_row_dof[b, ROW_Z, k]] += Fz * d.rb_row_w[b, ROW_Z, k]
+        if keep:
+            at = d.n + RB_REC * b
+            f[at] = Fx
+            f[at + 1] = Fy
+            f[at + 2] = Fz
+            f[at + 3] = Mx
+            f[at + 4] = My
+            f[at + 5] = nl
 
 
 @nb.njit(cache=True, _nrt=False, nogil=True, fastmath=FASTMATH)  # as the right-hand side: 0.6 times the time

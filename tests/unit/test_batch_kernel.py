@@ -22,7 +22,7 @@ from conftest import ROOT
 import gearnet
 from gearnet.analysis.simulate import divergence_limits
 from gearnet.kernel.batch import BatchMismatch, rk4_batch_chunk, stack_kernel_data
-from gearnet.kernel.rk4 import NOT_FINITE, OK, RUNAWAY, rk4_chunk
+from gearnet.kernel.rk4 import NOT_FINITE, OK, RUNAWAY, rk4_chunk, rk4_scratch
 
 # The batched kernel evaluates the scalar kernel's formulas in the same order, lane by lane, but both
 # force sums are compiled with reassociation allowed (gearnet.kernel.flags.FASTMATH): the compiler sums
@@ -106,10 +106,10 @@ def single_run(kernel, y0, dt, limit, n_out):
     """The scalar kernel's run of STEPS steps in CHUNKS: (y, out, count, status, bad)."""
     y = y0.copy()
     out = np.full((n_out, y.size), np.nan)
-    work = np.zeros((5, y.size))
+    work, no_record = rk4_scratch(kernel, 0)
     count, done, status, bad = 0, 0, OK, -1
     for steps in CHUNKS:
-        count, status, bad = rk4_chunk(kernel, y, 0.0, dt, steps, DECIMATION, done, out, count, limit, work)
+        count, status, bad = rk4_chunk(kernel, y, 0.0, dt, steps, DECIMATION, done, out, count, limit, work, no_record)
         done += steps
         if status != OK:
             break

@@ -31,7 +31,7 @@ import pytest
 import gearnet
 from gearnet.components.mesh import Mesh
 from gearnet.kernel.rhs import forces
-from gearnet.kernel.rk4 import rk4_chunk
+from gearnet.kernel.rk4 import rk4_chunk, rk4_scratch
 
 SIX = ["x", "y", "z", "rx", "ry", "theta"]
 SPIN_RPM = 3000.0
@@ -92,9 +92,9 @@ def run_rk4(model, y0, dt, n_steps, every):
     """States every `every` steps (the first row: y0) of the compiled RK4 loop."""
     y = y0.copy()
     out = np.zeros((n_steps // every, y.size))
-    work = np.zeros((5, y.size))
+    work, no_record = rk4_scratch(model.compiled.kernel, 0)
     limit = np.full(y.size, np.inf)
-    count, status, _ = rk4_chunk(model.compiled.kernel, y, 0.0, dt, n_steps, every, 0, out, 0, limit, work)
+    count, status, _ = rk4_chunk(model.compiled.kernel, y, 0.0, dt, n_steps, every, 0, out, 0, limit, work, no_record)
     assert status == 0 and count == out.shape[0]
     return np.vstack([y0, out])
 

@@ -158,8 +158,9 @@ def zarr_sink_missing() -> str:
 
 def _store_sink(path, row, model, channels):
     """The case's store of the channels matching `channels` as a sink that never stops the run
-    (StoreSink), or None (no store asked for; no .zarr sink: the reason in the row). The selection
-    is made only for a store (matching the patterns takes a good part of a second on a large model)."""
+    (StoreSink), or None (no store asked for; no .zarr sink: the reason in the row), in the case's
+    outputs.precision (its assembly's, or the sweep's `set`). The selection is made only for a store
+    (matching the patterns takes a good part of a second on a large model)."""
     if not path:
         return None
     missing = zarr_sink_missing()
@@ -168,7 +169,9 @@ def _store_sink(path, row, model, channels):
         return None
     from ..output.selection import SelectedSink
     from ..sinks import sink_for
-    return StoreSink(SelectedSink(sink_for(path), model.output_selection(model.output_names(channels))))
+    precision = model.spec.outputs.get("precision") or "float64"
+    return StoreSink(SelectedSink(sink_for(path, precision=precision),
+                                  model.output_selection(model.output_names(channels))))
 
 
 class StoreSink:

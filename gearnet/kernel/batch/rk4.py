@@ -28,7 +28,7 @@ def _check_lane(y, limit, b):
     return worst
 
 
-@nb.njit(**JIT)
+@nb.njit(nogil=True, **JIT)  # as rk4_chunk: the lanes' output threads and a Dask worker's run beside it
 def _rk4_batch(d, y, t0, dt, n_steps, decimation, step0, out_y, out_count, limit, work, status, bad, tmp, live):
     m = y.shape[0]
     n = m // 2

@@ -265,8 +265,8 @@ def test_every_block_has_its_batched_twin_in_the_generated_forces():
 def test_the_batched_loop_releases_the_gil_as_the_scalar_one_does():
     """The loop must not hold the GIL while it integrates: a batch's lanes run their post-pass,
     analyses and writes on output threads of their own (gearnet.analysis.stream), and a Dask
-    worker's own threads (heartbeats, transfers) must keep running; one chunk of a 600 s case's
-    batch is up to a block of steps, about 8 s at 8 lanes. Measured, NREL 5 MW at 8 lanes: a Python
+    worker's own threads (heartbeats, transfers) must keep running; one chunk of a 600 s NREL 5 MW
+    case's batch is 150,000 steps (a 200th of the run), about 6 s at 8 lanes. Measured, 8 lanes: a Python
     thread beside the loop counted 0.02 million increments per second with the GIL held, 11.6
     million without."""
     from gearnet.kernel.batch import rk4 as batch_rk4

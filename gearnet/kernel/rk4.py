@@ -55,8 +55,9 @@ def rk4_chunk(d, y, t0, dt, n_steps, decimation, step0, out_y, out_count, limit,
     n = m // 2
     q = y[:n]
     v = y[n:]
-    nrec = d.rb_int.shape[0] * RB_REC
-    records = (out_rec.shape[0] > 0 and nrec > 0 and out_rec.shape[1] * out_rec.shape[2] == nrec
+    nrb = d.rb_int.shape[0]
+    nrec = nrb * RB_REC
+    records = (out_rec.shape[0] > 0 and nrb > 0 and out_rec.shape[1] == nrb and out_rec.shape[2] == RB_REC
                and work.shape[1] >= n + nrec)
     a1 = work[0, :n + nrec] if records else work[0, :n]  # room after the forces: rolling.apply keeps its channels
     a2 = work[1, :n]
@@ -73,7 +74,7 @@ def rk4_chunk(d, y, t0, dt, n_steps, decimation, step0, out_y, out_count, limit,
         t = t0 + (step0 + s) * dt
         acceleration(t, q, v, d, a1)
         if pending:
-            for b in range(out_rec.shape[1]):
+            for b in range(nrb):
                 for k in range(RB_REC):
                     out_rec[out_count - 1, b, k] = a1[n + RB_REC * b + k]
             pending = False

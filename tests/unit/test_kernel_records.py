@@ -18,10 +18,10 @@ import pytest
 
 import gearnet
 from gearnet.analysis.simulate import RK4Blocks, divergence_limits
+from gearnet.analysis.stream import Collect
 from gearnet.kernel.rk4 import rk4_chunk, rk4_scratch
 from gearnet.kernel.rolling import RB_REC
 from gearnet.kernel.rolling_tilt import RB_TILT
-from gearnet.output.sink import Sink
 
 ROOT = Path(__file__).resolve().parents[2]
 TOL = 1e-12  # of each bearing's largest force: round-off (module docstring)
@@ -117,35 +117,16 @@ def test_keeping_the_channels_leaves_the_states_bit_equal(case):
     np.testing.assert_array_equal(runs[0], runs[1])
 
 
-class Chunks(Sink):
-    """Keeps each streamed chunk's bearing loads (the output thread's copies of the kernel's)."""
-
-    def __init__(self):
-        self.chunks = []
-
-    def open(self, info, meta):
-        pass
-
-    def write(self, chunk):
-        self.chunks.append(chunk)
-
-    def close(self, status):
-        return self.chunks
-
-    def abort(self):
-        pass
-
-
 def test_a_streamed_run_writes_each_blocks_own_channels():
     """The integrator reuses its block while the output thread writes the last: the thread's
     bearing loads are its block's, equal to the post-pass's from the written states."""
     model = gearnet.load(ROOT / "assemblies" / "ren2015_wind_turbine.yaml")
     cm = model.compiled
     group = cm.groups["RollingBearing"]
-    sink = Chunks()
+    sink = Collect()  # keeps each chunk the output thread wrote
     model.stream(0.0101, [sink], dt=DT, output_dt=OUTPUT_DT, method="rk4", channels=None, block_samples=ROWS)
-    assert len(sink.chunks) == 6
-    for chunk in sink.chunks:
+    assert len(sink.chunks.items) == 6
+    for chunk in sink.chunks.items:
         Y = np.hstack([chunk.q, chunk.v])
         ref = type(group.items[0]).post_pass(cm, group, chunk.time, Y)
         for name, (force, _) in ref.supports.items():

@@ -9,7 +9,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
 
 from .static import damping_matrix, rigid_body_modes, tangent_stiffness
 
@@ -72,6 +71,7 @@ def modal_analysis(cm, q_static) -> Modes:
     mass = np.diag(M) if not np.any(M - np.diag(np.diag(M))) else M  # M itself where a beam couples it
     n_rigid = rigid_body_modes(M, K).shape[1]
     if not G.any() and np.allclose(K, K.T, rtol=1e-10, atol=1e-12 * np.abs(K).max()):
+        import scipy.linalg  # imported when used: `gearnet info` loads this module, not scipy.linalg
         w2, phi = scipy.linalg.eigh(0.5 * (K + K.T), M)
         w2[:n_rigid] = 0.0
         if (w2 < 0).any():

@@ -8,11 +8,9 @@ rigid-body motion; an unbalanced load's rigid-body acceleration is reported rath
 """
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
-import scipy.linalg
 
 from ..components.load_laws import LAWS
 from ..kernel.rhs import forces
@@ -133,8 +131,7 @@ def solve_static(cm, max_iter=60, tol=1e-10) -> StaticResult:
     Newton step with a stiffness floor while the tangent is singular. Floating-point warnings of
     an ill-conditioned model are not printed: a state that is not finite is an error.
     """
-    with warnings.catch_warnings(), np.errstate(all="ignore"):
-        warnings.simplefilter("ignore", scipy.linalg.LinAlgWarning)
+    with np.errstate(all="ignore"):
         result = _solve_static(cm, max_iter, tol)
     if not np.all(np.isfinite(result.q)):
         raise ValueError("the static solve diverged (the state is not finite): check the stiffnesses and loads")
@@ -172,7 +169,7 @@ def _solve_static(cm, max_iter, tol) -> StaticResult:
     it = 0
     for it in range(1, max_iter + 1):  # noqa: B007 - the count is returned (iterations=it)
         A = tangent_stiffness(cm, q) + _open_floor(cm, floor, q) + shift * Mphi @ Mphi.T / scale
-        dq = scipy.linalg.solve(A, r)
+        dq = np.linalg.solve(A, r)  # LAPACK gesv; numpy's: `gearnet info` stays without scipy.linalg
         if has_rigid:
             dq -= phi @ np.linalg.solve(phi.T @ Mphi, Mphi.T @ dq)  # stay M-orthogonal to the rigid motion
         step, r_norm = 1.0, np.linalg.norm(r)

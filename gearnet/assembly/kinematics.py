@@ -8,7 +8,6 @@ torsional support to ground holds a body's nominal speed at 0 (a fixed ring, a f
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg
 
 from ..errors import SpecErrors
 from ..layout import GROUND
@@ -44,7 +43,7 @@ def nominal_speeds(spec) -> dict:
         raise SpecErrors([where.error("value", "the gear train locks: its speed constraints are inconsistent "
                                                "(a loop of meshes and shafts with different ratios, "
                                                "or two fixed members)")])
-    null = scipy.linalg.null_space(A)
+    null = _null_space(A)
     if null.size:
         meshed = {p for c in spec.connectors.values() if c.speed_constraint(spec.bodies) for p in c.ports}
         loose = [names[i] for i in np.nonzero(np.abs(null).max(axis=1) > 1e-9)[0]
@@ -58,3 +57,11 @@ def nominal_speeds(spec) -> dict:
     scale = np.abs(omega).max(initial=0.0)
     omega[np.abs(omega) <= 1e-12 * scale] = 0.0
     return {n: float(omega[col[n]]) for n in names}
+
+
+def _null_space(A: np.ndarray) -> np.ndarray:
+    """An orthonormal basis of A's null space, as scipy.linalg.null_space (numpy's SVD: `gearnet
+    info` stays without scipy.linalg's import, 0.15-0.2 s)."""
+    _, s, vh = np.linalg.svd(A, full_matrices=True)
+    tol = s.max(initial=0.0) * np.finfo(float).eps * max(A.shape)
+    return vh[int(np.sum(s > tol)):].T

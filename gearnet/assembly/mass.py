@@ -9,8 +9,6 @@ C empty, and the kernel's two loops over it do nothing.
 from __future__ import annotations
 
 import numpy as np
-import scipy.sparse
-from scipy.sparse.csgraph import reverse_cuthill_mckee
 
 
 def mass_arrays(M: np.ndarray) -> dict:
@@ -23,12 +21,20 @@ def mass_arrays(M: np.ndarray) -> dict:
     inv_mass[diag > 0] = 1.0 / diag[diag > 0]
     inv_mass[coupled] = 1.0
     block = M[np.ix_(coupled, coupled)]
-    order = reverse_cuthill_mckee(scipy.sparse.csr_matrix(block), symmetric_mode=True) if len(coupled) else []
+    order = _rcm(block) if len(coupled) else []
     dofs = coupled[np.asarray(order, dtype=np.int64)]
     L = np.linalg.cholesky(M[np.ix_(dofs, dofs)]) if len(dofs) else np.zeros((0, 0))
     lo, up = np.tril(L, -1), np.tril(L, -1).T
     return dict(inv_mass=inv_mass, mc_dof=dofs.astype(np.int64), mc_diag=np.diag(L).copy(),
                 **_csr("mc_lo", lo), **_csr("mc_up", up))
+
+
+def _rcm(block: np.ndarray) -> np.ndarray:
+    """The reverse Cuthill-McKee order of a symmetric block (scipy.sparse.csgraph's, imported only
+    for a model with a coupled mass: `gearnet info` on a model without stays without scipy.sparse)."""
+    import scipy.sparse
+    from scipy.sparse.csgraph import reverse_cuthill_mckee
+    return reverse_cuthill_mckee(scipy.sparse.csr_matrix(block), symmetric_mode=True)
 
 
 def _csr(prefix, a) -> dict:

@@ -317,9 +317,9 @@ def generate_wind(mean_speed, duration, dt, turbulence_class="B", intensity=None
 @functools.lru_cache(maxsize=32)
 def _stationary_factor(dt, order, scale):
     """Lower Cholesky factor of the stationary covariance of p consecutive unit-variance samples."""
-    from scipy import linalg  # imported when used: start-up
     phi, _, r = _fit_cached(dt, order, scale)
-    return np.linalg.cholesky(linalg.toeplitz(r[:phi.size]))
+    k = np.arange(phi.size)
+    return np.linalg.cholesky(r[np.abs(k[:, None] - k[None, :])])  # toeplitz(r): no scipy.linalg at start-up
 
 
 def series_problem(duration, dt):

@@ -82,11 +82,14 @@ def test_import_time_of_the_command_line_is_the_standard_library_and_gearnet():
 # What `gearnet info` may never load (measured: python -X importtime): the unit registry (the bundled
 # files' units are in gearnet.input.units._FAST), the graph library (Model.graph is built when asked
 # for), the outputs' libraries and scipy.signal (its import alone took 1.4 s: the wind's filters are
-# gearnet.physics.linear_filter).
+# gearnet.physics.linear_filter), and scipy.sparse (its import, with the array-API layer, took
+# 0.1-0.14 s: a beam's consistent mass orders its factor with it, and neither bundled gearbox has one).
 INFO_NEVER = ("pint", "networkx", "rerun", "pandas", "pyarrow", "zarr", "numcodecs", "dask", "distributed",
               "matplotlib", "scipy.signal", "scipy.stats")
-# What it needs for what it prints: the static solve (numpy, scipy.linalg, the compiled kernel's
-# numba), the YAML; and per file: the AR wind's Kaimal autocovariance (scipy.integrate.quad) and the
+SPARSE = ("scipy.sparse",)  # never, but for the derived data's scipy.optimize, which imports it
+# What it needs for what it prints: the static solve (numpy; the compiled kernel's numba, whose first
+# call imports scipy.linalg for its BLAS: gearnet's own start-up path uses numpy.linalg), the YAML; and
+# per file: the AR wind's Kaimal autocovariance (scipy.integrate.quad) and the
 # ball bearings' Hertz contact (scipy.optimize.brentq, scipy.special) for the Ren et al. gearbox, not
 # for the NREL 5 MW one (Kaimal wind, roller bearings). Both are kept on disk (gearnet.disk_cache):
 # with the cache filled, the Ren et al. gearbox needs none of the three either.
@@ -103,7 +106,7 @@ def test_info_loads_only_what_it_computes_with(path, needs_cold, monkeypatch, tm
     code = f"from gearnet.cli import main\nmain(['info', {path!r}])"
     cold = imported(code)
     assert set(INFO_NEEDS + needs_cold) <= set(cold)  # the command ran (and the budget below means something)
-    assert _over(cold, INFO_NEVER + tuple(set(DERIVED) - set(needs_cold))) == []
+    assert _over(cold, INFO_NEVER + tuple(set(DERIVED) - set(needs_cold)) + (() if needs_cold else SPARSE)) == []
     warm = imported(code)  # the derived data from the disk cache
     assert set(INFO_NEEDS) <= set(warm)
-    assert _over(warm, INFO_NEVER + DERIVED) == []
+    assert _over(warm, INFO_NEVER + DERIVED + SPARSE) == []

@@ -10,13 +10,12 @@ blocks. Memory is a few blocks, whatever the run's length.
 """
 from __future__ import annotations
 
-import threading
 import time as wallclock
-from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..blas_threads import one_blas_thread  # the post-pass's small products: see there
 from ..kernel.laws import apart_fraction
 from ..output.background import OutputThread
 from ..output.results import Results
@@ -103,33 +102,6 @@ def stream_run(cm, info, meta, blocks, sinks, select=None, background=True) -> R
         with one_blas_thread():
             return _stream(cm, info, meta, blocks, sinks, select, background)
     return _stream(cm, info, meta, blocks, sinks, select, background)
-
-
-_BLAS = {"runs": 0, "limits": None}
-_BLAS_LOCK = threading.Lock()
-
-
-@contextmanager
-def one_blas_thread():
-    """While a run streams: BLAS (the post-pass's products of the states with the connectors' rows)
-    on one thread. Its threads would spin on the integrating core; the products are small, so one
-    thread computes them as fast (measured, 1 s of the bundled gearbox's post-pass: 0.09 s of wall
-    and CPU on one thread, 0.09-0.12 s of wall and 0.17-0.23 s of CPU on OpenBLAS's two). The limit
-    is the process's: runs that stream at once (the lanes of a batch, on threads) share it, set by
-    the first and lifted by the last."""
-    from threadpoolctl import threadpool_limits
-    with _BLAS_LOCK:
-        if _BLAS["runs"] == 0:
-            _BLAS["limits"] = threadpool_limits(1, user_api="blas")
-        _BLAS["runs"] += 1
-    try:
-        yield
-    finally:
-        with _BLAS_LOCK:
-            _BLAS["runs"] -= 1
-            if _BLAS["runs"] == 0:
-                _BLAS["limits"].restore_original_limits()
-                _BLAS["limits"] = None
 
 
 def _stream(cm, info, meta, blocks, sinks, select, background) -> RunSummary:

@@ -46,6 +46,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..blas_threads import one_blas_thread
 from ..disk_cache import on_disk
 from .aerodynamics import BETZ_LIMIT, aerodynamic_power, generator_torque, rotor_torque  # noqa: F401 (wind.*, as before)
 from .checks import positive as _positive
@@ -319,7 +320,8 @@ def _stationary_factor(dt, order, scale):
     """Lower Cholesky factor of the stationary covariance of p consecutive unit-variance samples."""
     phi, _, r = _fit_cached(dt, order, scale)
     k = np.arange(phi.size)
-    return np.linalg.cholesky(r[np.abs(k[:, None] - k[None, :])])  # toeplitz(r): no scipy.linalg at start-up
+    with one_blas_thread():  # the same last bits on any core count, and in a sweep's workers (see there)
+        return np.linalg.cholesky(r[np.abs(k[:, None] - k[None, :])])  # toeplitz(r): no scipy.linalg at start-up
 
 
 def series_problem(duration, dt):

@@ -121,7 +121,7 @@ class BlasSeen(Collect):
 
 
 def test_blas_is_on_one_thread_while_a_run_streams_and_restored_after(model):
-    from gearnet.analysis.stream import one_blas_thread
+    from gearnet.blas_threads import one_blas_thread
     before = blas_threads()
     sink = BlasSeen()
     settings = model.run_settings(0.01, dt=1e-5, output_dt=1e-4, method="rk4")

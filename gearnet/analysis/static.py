@@ -169,7 +169,7 @@ def _solve_static(cm, max_iter, tol) -> StaticResult:
     it = 0
     for it in range(1, max_iter + 1):  # noqa: B007 - the count is returned (iterations=it)
         A = tangent_stiffness(cm, q) + _open_floor(cm, floor, q) + shift * Mphi @ Mphi.T / scale
-        dq = np.linalg.solve(A, r)  # LAPACK gesv; numpy's: `gearnet info` stays without scipy.linalg
+        dq = np.linalg.solve(A, r)  # LAPACK gesv, as scipy.linalg.solve: start-up imports numpy.linalg only
         if has_rigid:
             dq -= phi @ np.linalg.solve(phi.T @ Mphi, Mphi.T @ dq)  # stay M-orthogonal to the rigid motion
         step, r_norm = 1.0, np.linalg.norm(r)

@@ -60,8 +60,8 @@ def nominal_speeds(spec) -> dict:
 
 
 def _null_space(A: np.ndarray) -> np.ndarray:
-    """An orthonormal basis of A's null space, as scipy.linalg.null_space (numpy's SVD: `gearnet
-    info` stays without scipy.linalg's import, 0.15-0.2 s)."""
+    """An orthonormal basis of A's null space, as scipy.linalg.null_space (numpy's SVD: gearnet's
+    start-up path imports numpy.linalg only; tests/unit/test_kinematics.py compares the two)."""
     _, s, vh = np.linalg.svd(A, full_matrices=True)
     tol = s.max(initial=0.0) * np.finfo(float).eps * max(A.shape)
     return vh[int(np.sum(s > tol)):].T

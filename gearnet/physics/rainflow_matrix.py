@@ -106,9 +106,10 @@ class MarkovMatrix:
     def to_dict(self) -> dict:
         """Plain lists (json.dumps-able): bin_width, exponents, cells [[i, j, cycles, sums...]], the numbers
         to SIGNIFICANT digits (a sweep row's size; the DEL from them within 1e-11)."""
+        digits = f"{{:.{SIGNIFICANT}g}}".format  # on Python floats (tolist): 3.5 times numpy scalars' speed
         return {"bin_width": self.bin_width, "bins": self.bins, "exponents": list(self.exponents),
-                "cells": [[int(i), int(j)] + [float(f"{x:.{SIGNIFICANT}g}") for x in v]
-                          for (i, j), v in zip(self._index, self._values)]}
+                "cells": [[i, j, *map(float, map(digits, v))]
+                          for (i, j), v in zip(self._index.tolist(), self._values.tolist())]}
 
     @classmethod
     def from_dict(cls, d: dict) -> MarkovMatrix:

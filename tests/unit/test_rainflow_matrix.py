@@ -89,6 +89,20 @@ def test_coarsening_and_combining_keep_the_damage():
         assert again.damage_sum(m) == pytest.approx(both.damage_sum(m), rel=1e-11)
 
 
+def test_to_dict_cells_are_each_number_to_twelve_significant_digits():
+    """A cell [i, j, cycles, sums...]: the bin indices as ints and each number as f"{x:.12g}" read back,
+    the same text in JSON as the numbers rounded one by one."""
+    rng = np.random.default_rng(3)
+    m = MarkovMatrix([3, 4, 10])
+    m.add(rng.uniform(0, 1e5, 2000), rng.uniform(-3e4, 2e4, 2000), rng.choice([0.5, 1.0], 2000))
+    index, cycles, sums = m.cells()
+    expected = [[int(i), int(j), *(float(f"{x:.12g}") for x in [c, *s])]
+                for (i, j), c, s in zip(index, cycles, sums)]
+    cells = m.to_dict()["cells"]
+    assert len(cells) > 100 and all(type(i) is int and type(j) is int for i, j, *_ in cells)
+    assert json.dumps(cells) == json.dumps(expected)
+
+
 def test_repeated_residue_by_hand():
     """Turning points 0, 4, 1, 3, 0 (N): the four-point method closes 1-3 (2 N), its residue 0, 4, 0
     closes by repetition into one full 4 N cycle: repeated = {2 N: 1, 4 N: 1}; ASTM counts 1-3 as a

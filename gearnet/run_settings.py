@@ -72,6 +72,9 @@ METHODS = {m.name: m for m in (
 
 
 FIXED_STEP = next(m.name for m in METHODS.values() if m.takes_dt)  # the method a message offers for a step dt
+# The methods whose loop has a batched twin (gearnet.analysis.simulate_batch): cases of one structure
+# integrated together, one step size for every lane (a sweep's --batch).
+BATCHED_METHODS = tuple(m.name for m in METHODS.values() if m.loop in ("rk4", "pair"))
 
 
 def warm_up_runs(method: str | None = None) -> dict:

@@ -222,12 +222,17 @@ class DopriBlocks:
         return t
 
     def _diverged(self, code, bad, sample, state):
-        if code == dopri.STEP_TOO_SMALL:
-            return f"diverged at t = {state[dopri.S_T]:.6g} s: the step size fell below the rounding of t"
-        names = self.cm.dof_names
-        what = "is not finite" if code == NOT_FINITE else "ran away (beyond 1 m or 1e4 rad)"
-        return (f"diverged at t = {self.t0 + sample * self.output_dt:.6g} s: {names[bad % len(names)]}"
-                f"{'' if bad < len(names) else ' velocity'} {what}")
+        return pair_diverged(self.cm.dof_names, code, bad, self.t0 + sample * self.output_dt, state[dopri.S_T])
+
+
+def pair_diverged(names, code, bad, t_sample, t_now) -> str:
+    """The status of an error-controlled run that stopped: at the output sample at t_sample, entry
+    `bad` not finite or beyond its limit, or at t_now, the step below the rounding of t."""
+    if code == dopri.STEP_TOO_SMALL:
+        return f"diverged at t = {t_now:.6g} s: the step size fell below the rounding of t"
+    what = "is not finite" if code == NOT_FINITE else "ran away (beyond 1 m or 1e4 rad)"
+    return (f"diverged at t = {t_sample:.6g} s: {names[bad % len(names)]}"
+            f"{'' if bad < len(names) else ' velocity'} {what}")
 
 
 def run_dopri(cm, y0, t_end, output_dt, rtol=DEFAULT_RTOL, atol=None, t0=0.0, progress=None, **options):

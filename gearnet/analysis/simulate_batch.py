@@ -1,5 +1,6 @@
 """B cases of one structure integrated together by fixed-step RK4 (the batched kernel,
-gearnet.kernel.batch), each case's output handed to the same downstream as a single run.
+gearnet.kernel.batch), or by an error-controlled pair (gearnet.analysis.batch_dopri), each case's
+output handed to the same downstream as a single run.
 
     blocks = BatchRK4Blocks([m.compiled for m in models], [m.initial_state() for m in models], t_end, dt, output_dt)
     summaries = stream_batch(models, [[sink] for m in models], settings)  # per case: a RunSummary, or its exception
@@ -19,6 +20,7 @@ import numpy as np
 
 from ..input.overrides import plain
 from ..kernel.rk4 import OK
+from ..run_settings import BATCHED_METHODS  # rk4 here; the pairs: gearnet.analysis.batch_dopri
 from .simulate import BLOCK_SAMPLES, check_steps, diverged_message, divergence_limits
 
 # A batch is padded to a multiple of this many lanes with frozen copies of its first case: the
@@ -29,6 +31,29 @@ LANE_PAD = 4
 PADDING = 99  # the status of a padding lane: not OK, so never advanced
 
 
+def padded_batch(cms, y0s) -> tuple:
+    """(BatchData, start states (2n, P), P) of the cases, padded to P lanes (LANE_PAD) with copies of
+    the first. ValueError without one start state per case; BatchMismatch if they cannot share a kernel."""
+    from ..kernel.batch import pad_laws, stack_kernel_data
+    if not cms or len(cms) != len(y0s):
+        raise ValueError(f"a batch needs one start state per case, at least one ({len(cms)} models, "
+                         f"{len(y0s)} start states)")
+    kernels = pad_laws([cm.kernel for cm in cms])  # cases below and above rated: the laws of both
+    stack_kernel_data(kernels)  # BatchMismatch before the padding lanes hide which case
+    padded = -(-len(cms) // LANE_PAD) * LANE_PAD
+    data = stack_kernel_data(kernels + [kernels[0]] * (padded - len(cms)))
+    y = [np.asarray(y, dtype=float) for y in y0s]
+    y = np.ascontiguousarray(np.stack(y + [y[0]] * (padded - len(cms)), axis=1))
+    if y.shape != (2 * data.n, padded):
+        raise ValueError(f"start states of {y.shape[0]} values, the models have {2 * data.n}")
+    return data, y, padded
+
+
+def lane_columns(per_lane, padded) -> np.ndarray:
+    """(size, P): one column per case, the first case's again in the padding lanes."""
+    return np.ascontiguousarray(np.stack(per_lane + [per_lane[0]] * (padded - len(per_lane)), axis=1))
+
+
 class BatchRK4Blocks:
     """Fixed-step RK4 of B cases (their compiled models `cms`, start states `y0s`) from t0 to t_end,
     output every output_dt. Iterate for {lane: (times, Y)}: the lanes that have a block this time,
@@ -37,20 +62,9 @@ class BatchRK4Blocks:
     each stretch of steps. BatchMismatch (gearnet.kernel.batch) if the cases cannot share a kernel."""
 
     def __init__(self, cms, y0s, t_end, dt, output_dt=None, t0=0.0, progress=None, block_samples=BLOCK_SAMPLES):
-        from ..kernel.batch import pad_laws, stack_kernel_data
         cms = list(cms)
-        if not cms or len(cms) != len(y0s):
-            raise ValueError(f"a batch needs one start state per case, at least one ({len(cms)} models, "
-                             f"{len(y0s)} start states)")
-        kernels = pad_laws([cm.kernel for cm in cms])  # cases below and above rated: the laws of both
-        stack_kernel_data(kernels)  # BatchMismatch before the padding lanes hide which case
-        self.padded = -(-len(cms) // LANE_PAD) * LANE_PAD
-        self.data = stack_kernel_data(kernels + [kernels[0]] * (self.padded - len(cms)))
+        self.data, self.y, self.padded = padded_batch(cms, y0s)
         width = 2 * self.data.n
-        y = [np.asarray(y, dtype=float) for y in y0s]
-        self.y = np.ascontiguousarray(np.stack(y + [y[0]] * (self.padded - len(cms)), axis=1))
-        if self.y.shape != (width, self.padded):
-            raise ValueError(f"start states of {self.y.shape[0]} values, the models have {width}")
         check_steps(t_end - t0, dt, output_dt or dt, width * len(cms), in_memory=False)
         self.cms, self.t0, self.dt, self.progress = cms, float(t0), float(dt), progress
         self.lanes = len(cms)
@@ -69,8 +83,7 @@ class BatchRK4Blocks:
         rows = min(self.block_samples, self.n_samples)
         out = np.empty((rows, width, P))
         work = np.zeros((5, width, P))
-        limits = [divergence_limits(cm, self.y[:, b]) for b, cm in enumerate(self.cms)]
-        limit = np.ascontiguousarray(np.stack(limits + [limits[0]] * (P - B), axis=1))
+        limit = lane_columns([divergence_limits(cm, self.y[:, b]) for b, cm in enumerate(self.cms)], P)
         code, bad = np.zeros(P, dtype=np.int64), np.full(P, -1, dtype=np.int64)
         code[B:] = PADDING  # never advanced: computed beside the others and masked
         live = np.arange(P) < B
@@ -214,7 +227,7 @@ class _LaneFeed:
     the last block (stream_run reads blocks.status)."""
 
     def __init__(self):
-        self.status, self.result, self.error, self.ended = "ok", None, None, False
+        self.status, self.stats, self.result, self.error, self.ended = "ok", None, None, None, False
         self._item, self._over = None, False
         self._ready = threading.Semaphore(0)  # an item (a block, None for the end, an exception) is there
         self._idle = threading.Semaphore(0)  # the consumer waits for its next item, or has ended
@@ -260,20 +273,27 @@ class _LaneFeed:
 
 def stream_batch(models, sinks, settings, progress=None, block_samples=BLOCK_SAMPLES, channels="outputs",
                  labels=None, infos=None) -> list:
-    """Integrate `models` (gearnet.Model, one structure) together with resolved rk4 `settings`
-    (gearnet.run_settings.RunSettings, shared) from their static equilibria, each into its own
-    sinks as Model.stream writes a single run (channels as there). Per case, in order: its
-    RunSummary, or the exception its stream raised (the other cases go on). CasesDiffer (a
-    ValueError) naming the key that differs when the models cannot share a kernel. `infos`: the
-    models' ModelInfo made already (Model.stream's info), else each stream makes its own."""
+    """Integrate `models` (gearnet.Model, one structure) together with resolved `settings` of a
+    batched method (BATCHED_METHODS; gearnet.run_settings.RunSettings, shared) from their static
+    equilibria, each into its own sinks as Model.stream writes a single run (channels as there).
+    Per case, in order: its RunSummary, or the exception its stream raised (the other cases go on).
+    CasesDiffer (a ValueError) naming the key that differs when the models cannot share a kernel.
+    `infos`: the models' ModelInfo made already (Model.stream's info), else each stream makes its own."""
     from ..kernel.batch import BatchMismatch
-    if settings.method != "rk4":
-        raise ValueError(f"a batch runs the rk4 method (fixed step), not {settings.method}")
+    if settings.method not in BATCHED_METHODS:
+        raise ValueError(f"a batch runs one of the methods {', '.join(BATCHED_METHODS)}, not {settings.method}")
     if len(sinks) != len(models):
         raise ValueError(f"{len(models)} models and {len(sinks)} lists of sinks: one per case")
+    cms, y0s = [m.compiled for m in models], [m.initial_state() for m in models]
     try:
-        batch = BatchRK4Blocks([m.compiled for m in models], [m.initial_state() for m in models], settings.t_end,
-                               settings.dt, settings.output_dt, progress=progress, block_samples=block_samples)
+        if settings.method == "rk4":
+            batch = BatchRK4Blocks(cms, y0s, settings.t_end, settings.dt, settings.output_dt, progress=progress,
+                                   block_samples=block_samples)
+        else:
+            from .batch_dopri import BatchDopriBlocks
+            batch = BatchDopriBlocks(cms, y0s, settings.t_end, settings.output_dt, rtol=settings.rtol,
+                                     atol=settings.atol, progress=progress, block_samples=block_samples,
+                                     method=settings.method)
     except BatchMismatch as exc:
         raise cases_differ(models, exc, labels) from None
     feeds = [_LaneFeed() for _ in models]
@@ -291,5 +311,6 @@ def stream_batch(models, sinks, settings, progress=None, block_samples=BLOCK_SAM
         raise
     for b, feed in enumerate(feeds):
         feed.status = batch.status[b]
+        feed.stats = getattr(batch, "stats", None)  # an error-controlled batch: its steps, every lane's
         feed.hand(None)
     return [feed.error if feed.error is not None else feed.result for feed in feeds]

@@ -124,5 +124,6 @@ def test_models_that_cannot_share_a_kernel_are_refused_with_the_key(models, tmp_
     with pytest.raises(BatchMismatch):  # the kernel's own error, below the driver
         BatchRK4Blocks([models[0].compiled, other.compiled], [models[0].initial_state(), other.initial_state()],
                        1e-3, DT)
-    with pytest.raises(ValueError, match="a batch runs the rk4 method"):
-        stream_batch(models[:2], [[Collect()], [Collect()]], resolve_run_settings(None, {"t_end": 1e-3}))
+    with pytest.raises(ValueError, match="a batch runs one of the methods dopri5, tsit5, rk4, not RK45"):
+        stream_batch(models[:2], [[Collect()], [Collect()]], resolve_run_settings(None, {"t_end": 1e-3,
+                                                                                         "method": "RK45"}))

@@ -1,5 +1,6 @@
-"""Batches of a sweep: cases with the same run settings (method rk4) run as one Dask task, integrated
-together by the batched kernel (gearnet.analysis.simulate_batch), each case still its own row.
+"""Batches of a sweep: cases with the same run settings (method rk4, dopri5 or tsit5) run as one Dask
+task, integrated together by the batched kernel (gearnet.analysis.simulate_batch), each case still
+its own row.
 
     batches = form_batches(pending, size=8)               # lists of cases: one task each
     rows = run_batch([c.payload(spec, store) for c in batch])   # on a worker: a row per case, in order
@@ -18,18 +19,19 @@ import math
 import time
 from datetime import datetime, timezone
 
+from ..run_settings import BATCHED_METHODS  # rk4, and the error-controlled pairs with the batch's error norm
+
 # Cases per batch, at most. benchmarks/bench_sweep.py --batch 8 16 --seeds 8 (the NREL 5 MW DLC smoke
 # sweep with 24 cases of 1.5 s, one worker, best of 2 alternated; 2026-12-24, this 2-core AVX2
 # machine, load 3.6-3.9): cases per core-hour 2145 alone, 3797 (1.77x) at 8, 3298 (1.54x) at 16; the
 # kernel alone (CPU s per case, BatchRK4Blocks against RK4Blocks): 0.84x at 4 lanes, 1.7x at 8,
 # 2.3x at 16. 8 measured best for the sweep, and keeps twice the batches of 16 for the workers.
 DEFAULT_BATCH = 8
-BATCHED_METHODS = ("rk4",)  # one step size for every lane: the fixed-step method
 
 
 def batch_key(case) -> str | None:
-    """What cases of one batch share: their run settings (t_end, dt, output_dt, method); None for a
-    case that runs alone (a method other than rk4)."""
+    """What cases of one batch share: their run settings (t_end, dt, output_dt, method, rtol, atol);
+    None for a case that runs alone (a method without a batched loop: scipy's)."""
     if case.run.get("method") not in BATCHED_METHODS:
         return None
     return json.dumps(case.run, sort_keys=True, default=str)
@@ -70,14 +72,15 @@ def describe(batches, size) -> list:
         n = sum(len(b) for b in together)
         sizes = sorted({len(b) for b in together})
         shown = " or ".join(str(s) for s in sizes)
+        methods = " and ".join(m for m in BATCHED_METHODS if any(c.run.get("method") == m for b in together for c in b))
         lines.append(f"queued: {n} cases in {len(together)} batch{'es' if len(together) > 1 else ''} of {shown} "
-                     f"(the batched rk4 kernel, at most {size} cases a batch: --batch)")
+                     f"(the batched {methods} kernel, at most {size} cases a batch: --batch)")
     by_method = [c for c in alone if c.run.get("method") not in BATCHED_METHODS]
     single = [c for c in alone if c.run.get("method") in BATCHED_METHODS]
     if by_method:
         methods = ", ".join(sorted({str(c.run.get("method")) for c in by_method}))
         lines.append(f"queued: {len(by_method)} case{'s' if len(by_method) > 1 else ''} one by one: method {methods} "
-                     f"(batches are rk4 only)")
+                     f"(batches are {', '.join(BATCHED_METHODS)} only)")
     if single:
         why = "--batch 1" if size <= 1 else "no other case has the same run settings"
         lines.append(f"queued: {len(single)} case{'s' if len(single) > 1 else ''} one by one ({why})")
@@ -113,7 +116,7 @@ def _run_lanes(payloads, rows, cases) -> None:
     settings = resolve_run_settings(None, payloads[0]["run"])
     try:
         if len(cases) > 1:
-            rows[0]["warmup_time"] = rows[0].get("warmup_time", 0.0) + warm_batch(cases[0].model)
+            rows[0]["warmup_time"] = rows[0].get("warmup_time", 0.0) + warm_batch(cases[0].model, settings.method)
         t, cpu = time.perf_counter(), time.process_time()
         if len(cases) == 1:  # alone in its structure: the single run
             outcomes = [cases[0].model.stream(settings.t_end, cases[0].sinks, channels=None, settings=settings,
@@ -163,19 +166,26 @@ def structure_digest(kernel) -> str:
     return h.hexdigest()
 
 
-_WARM = {"done": False}
+_WARM: set = set()  # the loops warmed in this process
 
 
-def warm_batch(model) -> float:
-    """Load (or compile) the batched kernel once per process: ten steps of two lanes of `model`;
-    the seconds it took (0 after the first)."""
+def warm_batch(model, method="rk4") -> float:
+    """Load (or compile) the batched loop of `method` once per process: a few steps of two lanes of
+    `model`; the seconds it took (0 after the first)."""
     from ..analysis.simulate_batch import BatchRK4Blocks
-    if _WARM["done"]:
+    from ..run_settings import METHODS
+    loop = METHODS[method].loop
+    if loop in _WARM:
         return 0.0
     t = time.perf_counter()
     cm, y0 = model.compiled, model.initial_state()
     dt = 1e-6
-    for _ in BatchRK4Blocks([cm, cm], [y0, y0], 10 * dt, dt):
+    if loop == "pair":
+        from ..analysis.batch_dopri import BatchDopriBlocks
+        blocks = BatchDopriBlocks([cm, cm], [y0, y0], 2 * dt, dt, method=method)
+    else:
+        blocks = BatchRK4Blocks([cm, cm], [y0, y0], 10 * dt, dt)
+    for _ in blocks:
         pass
-    _WARM["done"] = True
+    _WARM.add(loop)
     return time.perf_counter() - t

@@ -34,6 +34,9 @@ cases:
     connectors.mesh34.slices: 3
   - label: error-controlled
     run: {{method: dopri5}}
+  - label: error-controlled, heavier
+    run: {{method: dopri5}}
+    loads.input.value: 60 kN*m
 run: {{t_end: 4 ms, output_dt: 4e-5 s}}
 outputs: {{channels: ["*.theta", "*.force", "*.F[xyz]", "loads.*"]}}
 analysis: {{skip: 1 ms}}
@@ -114,8 +117,18 @@ def test_batched_and_unbatched_tables_are_the_same(batched, sweep_file):
                       batch=1)
     a, b = outcome.frame(), alone.frame()
     assert list(a.columns) == list(b.columns)
-    assert_same_table(comparable(a), comparable(b))
-    assert list(a["status"]) == ["ok"] * 6 + ["diverged", "ok", "ok"]
+    fixed = ~a["label"].astype(str).str.startswith("error-controlled")  # rk4: to the rounding of its sums
+    assert fixed.sum() == 8
+    assert_same_table(comparable(a[fixed]), comparable(b[fixed]))
+    # the error-controlled pair, batched: each case within its tolerance of its run alone (the steps
+    # are its batch's: tests/unit/test_batch_dopri.py), its statistics to 1e-3 of their column's scale
+    stats = [c for c in a.columns if c.rsplit(".", 1)[-1] in ("mean", "std", "min", "max", "rms")]
+    assert len(stats) > 10
+    for c in stats:
+        x, y = a.loc[~fixed, c].to_numpy(float), b.loc[~fixed, c].to_numpy(float)
+        scale = np.nanmax(np.abs(b[c].to_numpy(float)))
+        assert (np.abs(x - y) <= 1e-3 * scale).all(), (c, x, y)
+    assert list(a["status"]) == ["ok"] * 6 + ["diverged", "ok", "ok", "ok"]
     bad = a.iloc[6]
     assert bad["error"] == "diverged at t = 0.00036 s: gear4.y ran away (beyond 1 m or 1e4 rad)"
     assert bad["label"] == "light gear 4 (diverges at this step)"
@@ -130,13 +143,13 @@ def test_the_sweep_says_what_it_does_in_order(batched):
     lines = said.splitlines()
     order = ["loading the kernels in this process", "starting a local cluster of 1 worker process (Dask)",
              "scheduler up at tcp://", "worker 1 of 1 up (tcp://",
-             "sweep pair_batches: 9 cases to run on a local cluster of 1 worker process",
-             "queued: 8 cases in 2 batches of 4 (the batched rk4 kernel, at most 4 cases a batch: --batch)",
-             "queued: 1 case one by one: method dopri5 (batches are rk4 only)", "[1/9] case "]
+             "sweep pair_batches: 10 cases to run on a local cluster of 1 worker process",
+             "queued: 10 cases in 3 batches of 2 or 4 (the batched dopri5 and rk4 kernel, at most 4 cases a batch: "
+             "--batch)", "[1/10] case "]
     at = [next((i for i, line in enumerate(lines) if line.startswith(text)), None) for text in order]
     assert None not in at, (order[at.index(None)], lines)
     assert at == sorted(at), lines
-    assert sum(line.startswith("[") for line in lines) == 9 and outcome.counts == {"ok": 8, "diverged": 1, "failed": 0}
+    assert sum(line.startswith("[") for line in lines) == 10 and outcome.counts == {"ok": 9, "diverged": 1, "failed": 0}
 
 
 def case(index, method="rk4", dt=2e-5):
@@ -144,17 +157,18 @@ def case(index, method="rk4", dt=2e-5):
 
 
 def test_batches_group_cases_of_the_same_run_settings_evenly():
-    cases = [case(i) for i in range(6)] + [case(6, dt=1e-5), case(7, method="dopri5", dt=None)] + \
-        [case(i) for i in range(8, 12)]
+    cases = [case(i) for i in range(6)] + [case(6, dt=1e-5), case(7, method="RK45", dt=None)] + \
+        [case(i) for i in range(8, 12)] + [case(12, method="dopri5", dt=None), case(13, method="dopri5", dt=None)]
     sizes = lambda batches: [[c.index for c in b] for b in batches]  # noqa: E731
-    assert sizes(form_batches(cases, 8)) == [[0, 1, 2, 3, 4], [5, 8, 9, 10, 11], [6], [7]]
-    assert sizes(form_batches(cases, 4)) == [[0, 1, 2, 3], [4, 5, 8], [6], [7], [9, 10, 11]]
-    assert sizes(form_batches(cases, 1)) == [[i] for i in range(12)]
+    assert sizes(form_batches(cases, 8)) == [[0, 1, 2, 3, 4], [5, 8, 9, 10, 11], [6], [7], [12, 13]]
+    assert sizes(form_batches(cases, 4)) == [[0, 1, 2, 3], [4, 5, 8], [6], [7], [9, 10, 11], [12, 13]]
+    assert sizes(form_batches(cases, 1)) == [[i] for i in range(14)]
     assert describe(form_batches(cases, 4), 4) == [
-        "queued: 10 cases in 3 batches of 3 or 4 (the batched rk4 kernel, at most 4 cases a batch: --batch)",
-        "queued: 1 case one by one: method dopri5 (batches are rk4 only)",
+        "queued: 12 cases in 4 batches of 2 or 3 or 4 (the batched dopri5 and rk4 kernel, at most 4 cases a batch: "
+        "--batch)",
+        "queued: 1 case one by one: method RK45 (batches are dopri5, tsit5, rk4 only)",
         "queued: 1 case one by one (no other case has the same run settings)"]
-    assert describe(form_batches(cases, 1), 1)[-1] == "queued: 11 cases one by one (--batch 1)"
+    assert describe(form_batches(cases, 1), 1)[-1] == "queued: 13 cases one by one (--batch 1)"
     assert DEFAULT_BATCH > 1
 
 

@@ -1,6 +1,6 @@
 """`gearnet sweep SWEEP.yaml [--scheduler ADDRESS] [--workers N] [--batch N] [-o TABLE.parquet] [--strict]`:
 run the cases of a sweep file on Dask distributed (a local cluster by default) and write their table;
-rk4 cases of the same run settings are integrated in batches (gearnet.sweep.batch).
+cases of the same run settings (rk4, dopri5, tsit5) are integrated in batches (gearnet.sweep.batch).
 
 Exit codes: 0 the sweep ran: every case is a row, those that diverged or failed say why (their
 count is printed; with --strict, 1 when there are any); 2 a problem in the sweep file or a case's
@@ -21,8 +21,9 @@ def add_parser(sub, common):
     s.add_argument("--workers", type=int, default=None, metavar="N",
                    help="worker processes of the local cluster (default: one per core)")
     s.add_argument("--batch", type=_batch, default=None, metavar="N",
-                   help="integrate at most N cases together (rk4 cases of the same run settings; 1: every case "
-                        "alone; default: the sweep file's batch:, else 8, gearnet.sweep.batch.DEFAULT_BATCH)")
+                   help="integrate at most N cases together (cases of the same run settings, rk4, dopri5 or "
+                        "tsit5; 1: every case alone; default: the sweep file's batch:, else 8, "
+                        "gearnet.sweep.batch.DEFAULT_BATCH)")
     s.add_argument("-o", "--output", default=None, metavar="TABLE",
                    help="the table (Parquet; default <sweep stem>.parquet in the current folder); cases already "
                         "in it are skipped")

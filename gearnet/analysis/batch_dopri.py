@@ -12,7 +12,6 @@ run alone (the steps follow the batch's most demanding lane, so they are at most
 """
 from __future__ import annotations
 
-import math
 import time as wallclock
 
 import numpy as np
@@ -54,11 +53,7 @@ class BatchDopriBlocks:
         code, bad = np.zeros(P, dtype=np.int64), np.full(P, -1, dtype=np.int64)
         code[B:] = PADDING  # never advanced, never in the error norm
         live = np.arange(P) < B
-        state = np.zeros(dopri.N_STATE)
-        state[dopri.S_T], state[dopri.S_ERR_OLD], state[dopri.S_NEXT_OUT] = self.t0, 1e-4, 1.0
-        state[dopri.S_AT_BP] = 1.0  # as DopriBlocks: the start may lie on a switch
-        stats = np.zeros(dopri.N_STATS)
-        stats[dopri.ST_HMIN] = math.inf
+        state, stats = dopri.start_state(self.t0)
         out[0], count, first = self.y, 1, 0
         span = self.t_stop - self.t0
         start = wallclock.perf_counter()

@@ -183,12 +183,7 @@ class DopriBlocks:
         out = np.empty((min(self.block_samples, self.n_samples), width))
         work = np.zeros((A.shape[0] + 3, width))
         limit = divergence_limits(cm, self.y)
-        state = np.zeros(dopri.N_STATE)
-        state[dopri.S_T], state[dopri.S_ERR_OLD], state[dopri.S_NEXT_OUT] = self.t0, 1e-4, 1.0
-        state[dopri.S_H] = self.h0
-        state[dopri.S_AT_BP] = 1.0  # the start may lie on a switch: its first stage inside the step
-        stats = np.zeros(dopri.N_STATS)
-        stats[dopri.ST_HMIN] = math.inf
+        state, stats = dopri.start_state(self.t0, self.h0)
         out[0], count, first = self.y, 1, 0
         span = self.t_stop - self.t0
         start = wallclock.perf_counter()

@@ -247,28 +247,45 @@ def dopri_chunk(d, y, state, stats, A, b, e, c, P, atol, rtol, t0, out_dt, n_out
         for i in range(m):
             yold[i] = y[i]
             y[i] = ys[i]
-        # K[s-1] is f(t+h, y_new): the next step's first stage (copied when it starts, after the
-        # dense output of this step's samples) unless the step ended on a breakpoint
-        state[S_T_PREV] = t
-        state[S_H_PREV] = h
-        state[S_T] = tb if ends else t + h
-        state[S_PENDING] = 1.0
-        state[S_FSAL] = 0.0 if (ends and bp) else 2.0
-        state[S_AT_BP] = 1.0 if (ends and bp) else 0.0
+        accepted(state, stats, t, h, tb, ends, bp, err)
         steps += 1
-        stats[ST_STEPS] += 1
-        if ends and bp:
-            stats[ST_BREAKPOINTS] += 1
-        if h < stats[ST_HMIN]:
-            stats[ST_HMIN] = h
-        if h > stats[ST_HMAX]:
-            stats[ST_HMAX] = h
-        # PI controller
-        errc = max(err, 1e-10)
-        fac = SAFETY * errc ** (-(1.0 / (ORDER_LOW + 1)) + 0.75 * BETA) * state[S_ERR_OLD] ** BETA
-        fac = min(FAC_MAX, max(FAC_MIN, fac))
-        state[S_ERR_OLD] = errc
-        hn = h * fac
-        if ends and bp:
-            hn = max(hn, state[S_H])  # the step was cut to the breakpoint, not by the error
-        state[S_H] = hn
+
+
+@nb.njit(cache=True, inline="always", _nrt=False)
+def accepted(state, stats, t, h, tb, ends, bp, err):
+    """The state and stats after a step from t of h (ending on tb if `ends`, a breakpoint if `bp`)
+    accepted at error norm err, and the PI controller's next step (this loop's and the batched one's)."""
+    # K[s-1] is f(t+h, y_new): the next step's first stage (copied when it starts, after the
+    # dense output of this step's samples) unless the step ended on a breakpoint
+    state[S_T_PREV] = t
+    state[S_H_PREV] = h
+    state[S_T] = tb if ends else t + h
+    state[S_PENDING] = 1.0
+    state[S_FSAL] = 0.0 if (ends and bp) else 2.0
+    state[S_AT_BP] = 1.0 if (ends and bp) else 0.0
+    stats[ST_STEPS] += 1
+    if ends and bp:
+        stats[ST_BREAKPOINTS] += 1
+    if h < stats[ST_HMIN]:
+        stats[ST_HMIN] = h
+    if h > stats[ST_HMAX]:
+        stats[ST_HMAX] = h
+    # PI controller
+    errc = max(err, 1e-10)
+    fac = SAFETY * errc ** (-(1.0 / (ORDER_LOW + 1)) + 0.75 * BETA) * state[S_ERR_OLD] ** BETA
+    fac = min(FAC_MAX, max(FAC_MIN, fac))
+    state[S_ERR_OLD] = errc
+    hn = h * fac
+    if ends and bp:
+        hn = max(hn, state[S_H])  # the step was cut to the breakpoint, not by the error
+    state[S_H] = hn
+
+
+def start_state(t0, h0=0.0) -> tuple:
+    """(state, stats) of a run's start at t0 with a first step h0 (0: Hairer's starting step)."""
+    state = np.zeros(N_STATE)
+    state[S_T], state[S_ERR_OLD], state[S_NEXT_OUT], state[S_H] = t0, 1e-4, 1.0, h0
+    state[S_AT_BP] = 1.0  # the start may lie on a switch: its first stage inside the step
+    stats = np.zeros(N_STATS)
+    stats[ST_HMIN] = math.inf
+    return state, stats

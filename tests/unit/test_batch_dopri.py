@@ -129,10 +129,7 @@ def test_the_kernel_stops_a_lane_at_its_first_sample_beyond_its_limits(models):
     P, width = blocks.padded, y.shape[0]
     limit = np.ascontiguousarray(np.stack([divergence_limits(m.compiled, y[:, 0])] * P, axis=1))
     limit[:, 1] = 1e-30  # lane 1: any motion runs away
-    state = np.zeros(dopri.N_STATE)
-    state[dopri.S_T], state[dopri.S_ERR_OLD], state[dopri.S_NEXT_OUT], state[dopri.S_AT_BP] = 0.0, 1e-4, 1.0, 1.0
-    stats = np.zeros(dopri.N_STATS)
-    stats[dopri.ST_HMIN] = math.inf
+    state, stats = dopri.start_state(0.0)
     out = np.empty((50, width, P))
     out[0] = y
     work = np.zeros((blocks.tableau[0].shape[0] + 3, width, P))

@@ -25,14 +25,11 @@ import numba as nb
 import numpy as np
 
 from ..dopri import (
-    BETA,
-    FAC_MAX,
     FAC_MIN,
     N_STATE,
     N_STATS,
     ORDER_LOW,
     S_AT_BP,
-    S_ERR_OLD,
     S_FSAL,
     S_H,
     S_H_PREV,
@@ -41,12 +38,9 @@ from ..dopri import (
     S_T,
     S_T_PREV,
     SAFETY,
-    ST_BREAKPOINTS,
-    ST_HMAX,
-    ST_HMIN,
     ST_REJECTED,
-    ST_STEPS,
     STEP_TOO_SMALL,
+    accepted,
 )
 from ..mesh import RECT_SHARP, RECT_SWITCH
 from ..rk4 import NOT_FINITE, OK, RUNAWAY
@@ -293,28 +287,8 @@ def _dopri_batch(d, y, state, stats, A, e, c, P, atol, rtol, t0, out_dt, n_out, 
             for b in range(B):
                 yold[i, b] = y[i, b]
                 y[i, b] = ys[i, b] if live[b] else y[i, b]
-        state[S_T_PREV] = t
-        state[S_H_PREV] = h
-        state[S_T] = tb if ends else t + h
-        state[S_PENDING] = 1.0
-        state[S_FSAL] = 0.0 if (ends and bp) else 2.0
-        state[S_AT_BP] = 1.0 if (ends and bp) else 0.0
+        accepted(state, stats, t, h, tb, ends, bp, err)
         steps += 1
-        stats[ST_STEPS] += 1
-        if ends and bp:
-            stats[ST_BREAKPOINTS] += 1
-        if h < stats[ST_HMIN]:
-            stats[ST_HMIN] = h
-        if h > stats[ST_HMAX]:
-            stats[ST_HMAX] = h
-        errc = max(err, 1e-10)
-        fac = SAFETY * errc ** (-(1.0 / (ORDER_LOW + 1)) + 0.75 * BETA) * state[S_ERR_OLD] ** BETA
-        fac = min(FAC_MAX, max(FAC_MIN, fac))
-        state[S_ERR_OLD] = errc
-        hn = h * fac
-        if ends and bp:
-            hn = max(hn, state[S_H])  # the step was cut to the breakpoint, not by the error
-        state[S_H] = hn
 
 
 def dopri_batch_chunk(bd, y, state, stats, tableau, atol, rtol, t0, out_dt, n_out, t_stop, h_max, out_y, out_count,

@@ -18,7 +18,15 @@ import numpy as np
 
 from ..kernel import dopri
 from ..kernel.rk4 import OK
-from .simulate import BLOCK_SAMPLES, DEFAULT_RTOL, DopriBlocks, absolute_tolerances, divergence_limits, pair_diverged
+from .simulate import (
+    BLOCK_SAMPLES,
+    DEFAULT_RTOL,
+    DopriBlocks,
+    absolute_tolerances,
+    divergence_limits,
+    pair_diverged,
+    pair_stats,
+)
 from .simulate_batch import PADDING, lane_columns, padded_batch
 
 
@@ -77,17 +85,9 @@ class BatchDopriBlocks:
                     first, count = first + count, 0
             yield self._blocks(out, first, count, live)
         finally:
-            steps = int(stats[dopri.ST_STEPS])
-            self.stats = {"steps": steps, "rejected": int(stats[dopri.ST_REJECTED]),
-                          "h_min": float(stats[dopri.ST_HMIN]) if steps else None,
-                          "h_max": float(stats[dopri.ST_HMAX]) if steps else None,
-                          "breakpoint_steps": int(stats[dopri.ST_BREAKPOINTS])}
+            self.stats = pair_stats(stats)
 
-    def _times(self, first, count):
-        t = self.t0 + np.arange(first, first + count) * self.output_dt
-        if first + count == self.n_samples and count:
-            t[-1] = self.t_stop
-        return t
+    _times = DopriBlocks._times  # the same output times as a case alone
 
     def _blocks(self, out, first, count, live) -> dict:
         times = self._times(first, count)

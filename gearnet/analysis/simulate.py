@@ -205,12 +205,10 @@ class DopriBlocks:
                     first, count = first + count, 0
             yield self._times(first, count), out[:count]
         finally:
-            self.stats = {"steps": int(stats[dopri.ST_STEPS]), "rejected": int(stats[dopri.ST_REJECTED]),
-                          "h_min": float(stats[dopri.ST_HMIN]) if stats[dopri.ST_STEPS] else None,
-                          "h_max": float(stats[dopri.ST_HMAX]) if stats[dopri.ST_STEPS] else None,
-                          "breakpoint_steps": int(stats[dopri.ST_BREAKPOINTS])}
+            self.stats = pair_stats(stats)
 
     def _times(self, first, count):
+        """The times of output samples first .. first + count - 1 (the last sample at t_stop exactly)."""
         t = self.t0 + np.arange(first, first + count) * self.output_dt
         if first + count == self.n_samples and count:
             t[-1] = self.t_stop
@@ -218,6 +216,15 @@ class DopriBlocks:
 
     def _diverged(self, code, bad, sample, state):
         return pair_diverged(self.cm.dof_names, code, bad, self.t0 + sample * self.output_dt, state[dopri.S_T])
+
+
+def pair_stats(stats) -> dict:
+    """The kernel's stats array of an error-controlled loop as a run's `integrator` record."""
+    steps = int(stats[dopri.ST_STEPS])
+    return {"steps": steps, "rejected": int(stats[dopri.ST_REJECTED]),
+            "h_min": float(stats[dopri.ST_HMIN]) if steps else None,
+            "h_max": float(stats[dopri.ST_HMAX]) if steps else None,
+            "breakpoint_steps": int(stats[dopri.ST_BREAKPOINTS])}
 
 
 def pair_diverged(names, code, bad, t_sample, t_now) -> str:

@@ -43,9 +43,9 @@ from ..dopri import (
     accepted,
 )
 from ..mesh import RECT_SHARP, RECT_SWITCH
-from ..rk4 import NOT_FINITE, OK, RUNAWAY
+from ..rk4 import OK
 from .rhs import JIT, NTMP, acceleration
-from .rk4 import _check_lane
+from .rk4 import check_lanes
 
 EPS = 2.220446049250313e-16
 
@@ -192,17 +192,8 @@ def _dopri_batch(d, y, state, stats, A, e, c, P, atol, rtol, t0, out_dt, n_out, 
                     _dense(yold, y, K, P, s, hp, (tk - tp) / hp, live, row)
                 out_count += 1
                 state[S_NEXT_OUT] = k + 1
-                stopped = False
-                for b in range(B):
-                    if not live[b]:
-                        continue
-                    worst = _check_lane(row, limit, b)
-                    if worst >= 0:
-                        status[b] = NOT_FINITE if not np.isfinite(row[worst, b]) else RUNAWAY
-                        bad[b] = worst
-                        stopped = True
-                if stopped:
-                    return out_count
+                if check_lanes(row, limit, live, status, bad):
+                    return out_count  # the lane stops at this sample, as alone
             state[S_PENDING] = 0.0
         if state[S_NEXT_OUT] >= n_out or steps >= max_steps:
             return out_count

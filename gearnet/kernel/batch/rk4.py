@@ -28,6 +28,24 @@ def _check_lane(y, limit, b):
     return worst
 
 
+@nb.njit(**JIT)
+def check_lanes(y, limit, live, status, bad):
+    """Each live lane of y (2n, B) against its limits (_check_lane): a lane not finite or beyond
+    them gets its status (NOT_FINITE, RUNAWAY) and offending index and leaves `live`. Returns how
+    many left."""
+    stopped = 0
+    for b in range(live.shape[0]):
+        if not live[b]:
+            continue
+        worst = _check_lane(y, limit, b)
+        if worst >= 0:
+            status[b] = NOT_FINITE if not np.isfinite(y[worst, b]) else RUNAWAY
+            bad[b] = worst
+            live[b] = False
+            stopped += 1
+    return stopped
+
+
 @nb.njit(nogil=True, **JIT)  # as rk4_chunk: the lanes' output threads and a Dask worker's run beside it
 def _rk4_batch(d, y, t0, dt, n_steps, decimation, step0, out_y, out_count, limit, work, status, bad, tmp, live):
     m = y.shape[0]
@@ -83,15 +101,7 @@ def _rk4_batch(d, y, t0, dt, n_steps, decimation, step0, out_y, out_count, limit
                     for b in range(B):
                         out_y[out_count, i, b] = y[i, b]
                 out_count += 1
-            for b in range(B):
-                if not live[b]:
-                    continue
-                worst = _check_lane(y, limit, b)
-                if worst >= 0:
-                    status[b] = NOT_FINITE if not np.isfinite(y[worst, b]) else RUNAWAY
-                    bad[b] = worst
-                    live[b] = False
-                    n_live -= 1
+            n_live -= check_lanes(y, limit, live, status, bad)
             if n_live == 0:
                 return out_count
     return out_count

@@ -142,6 +142,10 @@ def test_the_kernel_stops_a_lane_at_its_first_sample_beyond_its_limits(models):
                               blocks.n_samples, blocks.t_stop, blocks.h_max, out, count, limit, work, status, bad)
     assert count == out.shape[0] and status[0] == OK  # lane 0 on to a full buffer
     assert (out[2:count, :, 1] == out[2, :, 1]).all()  # lane 1 frozen: its state repeated
+    shape = r"dopri_batch_chunk: work must be C-contiguous of shape \(10, 16, 4\), got \(9, 16, 4\)"
+    with pytest.raises(ValueError, match=shape):  # compiled without bounds checks: refused before
+        dopri_batch_chunk(blocks.data, y, state, stats, blocks.tableau, blocks.atol, RTOL, 0.0, OUTPUT_DT,
+                          blocks.n_samples, blocks.t_stop, blocks.h_max, out, 0, limit, work[:9], status, bad)
 
 
 def test_stream_batch_runs_the_pairs_with_their_step_statistics(models, references):

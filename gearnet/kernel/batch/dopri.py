@@ -45,7 +45,7 @@ from ..dopri import (
 from ..mesh import RECT_SHARP, RECT_SWITCH
 from ..rk4 import OK
 from .rhs import JIT, NTMP, acceleration
-from .rk4 import check_lanes
+from .rk4 import check_arrays, check_lanes
 
 EPS = 2.220446049250313e-16
 
@@ -292,14 +292,10 @@ def dopri_batch_chunk(bd, y, state, stats, tableau, atol, rtol, t0, out_dt, n_ou
     status != OK is frozen. Returns the new out_count."""
     A, _, e, c, P = (np.ascontiguousarray(x, dtype=float) for x in tableau)
     B, width, s = y.shape[1], 2 * bd.n, A.shape[0]
-    for name, a, shape in (("y", y, (width, B)), ("atol", atol, (width, B)), ("limit", limit, (width, B)),
-                           ("work", work, (s + 3, width, B)), ("out_y", out_y, (out_y.shape[0], width, B)),
-                           ("status", status, (B,)), ("bad", bad, (B,)), ("state", state, (N_STATE,)),
-                           ("stats", stats, (N_STATS,))):
-        if a.shape != shape or not a.flags.c_contiguous:
-            raise ValueError(f"dopri_batch_chunk: {name} must be C-contiguous of shape {shape}, got {a.shape}")
-    if B != bd.lanes:
-        raise ValueError(f"dopri_batch_chunk: y has {B} lanes, the batch data {bd.lanes}")
+    check_arrays("dopri_batch_chunk", bd, B, (
+        ("y", y, (width, B)), ("atol", atol, (width, B)), ("limit", limit, (width, B)),
+        ("work", work, (s + 3, width, B)), ("out_y", out_y, (out_y.shape[0], width, B)), ("status", status, (B,)),
+        ("bad", bad, (B,)), ("state", state, (N_STATE,)), ("stats", stats, (N_STATS,))))
     tmp = np.zeros((NTMP, B))
     live = np.zeros(B, dtype=np.bool_)
     lane_err = np.zeros(B)

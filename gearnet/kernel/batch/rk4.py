@@ -115,14 +115,20 @@ def rk4_batch_chunk(bd, y, t0, dt, n_steps, decimation, step0, out_y, out_count,
     later output samples repeat its last state); a lane entered with status != OK is not advanced.
     Returns the new out_count, when n_steps are done or every lane has stopped."""
     B = y.shape[1]
-    for name, a, shape in (("y", y, (2 * bd.n, B)), ("limit", limit, (2 * bd.n, B)), ("work", work, (5, 2 * bd.n, B)),
-                           ("out_y", out_y, (out_y.shape[0], 2 * bd.n, B)), ("status", status, (B,)),
-                           ("bad", bad, (B,))):
-        if a.shape != shape or not a.flags.c_contiguous:
-            raise ValueError(f"rk4_batch_chunk: {name} must be C-contiguous of shape {shape}, got {a.shape}")
-    if B != bd.lanes:
-        raise ValueError(f"rk4_batch_chunk: y has {B} lanes, the batch data {bd.lanes}")
+    check_arrays("rk4_batch_chunk", bd, B, (
+        ("y", y, (2 * bd.n, B)), ("limit", limit, (2 * bd.n, B)), ("work", work, (5, 2 * bd.n, B)),
+        ("out_y", out_y, (out_y.shape[0], 2 * bd.n, B)), ("status", status, (B,)), ("bad", bad, (B,))))
     tmp = np.zeros((NTMP, B))
     live = np.zeros(B, dtype=np.bool_)
     return int(_rk4_batch(bd, y, float(t0), float(dt), int(n_steps), int(decimation), int(step0), out_y,
                           int(out_count), limit, work, status, bad, tmp, live))
+
+
+def check_arrays(caller, bd, lanes, arrays) -> None:
+    """ValueError unless every (name, array, shape) of `arrays` is C-contiguous of its shape and the
+    batch data has `lanes` lanes: the loops are compiled without bounds checks."""
+    for name, a, shape in arrays:
+        if a.shape != shape or not a.flags.c_contiguous:
+            raise ValueError(f"{caller}: {name} must be C-contiguous of shape {shape}, got {a.shape}")
+    if lanes != bd.lanes:
+        raise ValueError(f"{caller}: y has {lanes} lanes, the batch data {bd.lanes}")

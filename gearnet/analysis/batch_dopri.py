@@ -18,19 +18,11 @@ import numpy as np
 
 from ..kernel import dopri
 from ..kernel.rk4 import OK
-from .simulate import (
-    BLOCK_SAMPLES,
-    DEFAULT_RTOL,
-    DopriBlocks,
-    absolute_tolerances,
-    divergence_limits,
-    pair_diverged,
-    pair_stats,
-)
-from .simulate_batch import PADDING, lane_columns, padded_batch
+from .simulate import BLOCK_SAMPLES, DEFAULT_RTOL, DopriBlocks, pair_diverged, pair_stats
+from .simulate_batch import LaneBlocks, lane_columns, padded_batch
 
 
-class BatchDopriBlocks:
+class BatchDopriBlocks(LaneBlocks):
     """The compiled pair `method` of B cases (their compiled models `cms`, start states `y0s`) from
     t0 to the last output time, output every output_dt (module docstring)."""
 
@@ -45,22 +37,19 @@ class BatchDopriBlocks:
         self.cms, self.lanes, self.progress = cms, len(cms), progress
         self.t0, self.output_dt, self.n_samples, self.t_stop = first.t0, first.output_dt, first.n_samples, first.t_stop
         self.rtol, self.h_max, self.tableau = first.rtol, first.h_max, first.tableau
-        self.atol = lane_columns([absolute_tolerances(cm, rtol, atol) for cm in cms], self.padded)
+        self.atol = lane_columns([a.atol for a in alone], self.padded)
         self.block_samples = max(2, int(block_samples))
         self.status = ["ok"] * self.lanes
         self.stats = dict(first.stats)
 
     def __iter__(self):
         from ..kernel.batch.dopri import dopri_batch_chunk
-        B, P = self.lanes, self.padded
+        P = self.padded
         width = self.y.shape[0]
         rows = min(self.block_samples, self.n_samples)
         out = np.empty((rows, width, P))
         work = np.zeros((self.tableau[0].shape[0] + 3, width, P))
-        limit = lane_columns([divergence_limits(cm, self.y[:, b]) for b, cm in enumerate(self.cms)], P)
-        code, bad = np.zeros(P, dtype=np.int64), np.full(P, -1, dtype=np.int64)
-        code[B:] = PADDING  # never advanced, never in the error norm
-        live = np.arange(P) < B
+        limit, code, bad, live = self._start_lanes()  # a padding lane: never in the error norm
         state, stats = dopri.start_state(self.t0)
         out[0], count, first = self.y, 1, 0
         span = self.t_stop - self.t0
@@ -88,10 +77,6 @@ class BatchDopriBlocks:
             self.stats = pair_stats(stats)
 
     _times = DopriBlocks._times  # the same output times as a case alone
-
-    def _blocks(self, out, first, count, live) -> dict:
-        times = self._times(first, count)
-        return {int(b): (times, np.ascontiguousarray(out[:count, :, b])) for b in np.flatnonzero(live)}
 
     def _lane_end(self, b, out, first, count, code, bad, state):
         """Lane b's last block (the kernel returned as it stopped: its last sample the offending

@@ -54,7 +54,25 @@ def lane_columns(per_lane, padded) -> np.ndarray:
     return np.ascontiguousarray(np.stack(per_lane + [per_lane[0]] * (padded - len(per_lane)), axis=1))
 
 
-class BatchRK4Blocks:
+class LaneBlocks:
+    """What the batched loops' blocks share (BatchRK4Blocks, gearnet.analysis.batch_dopri): from
+    self.cms, self.y, self.lanes, self.padded and self._times, each lane's start and blocks."""
+
+    def _start_lanes(self) -> tuple:
+        """(limit, code, bad, live) at the start: each case's divergence limits (its padding lanes
+        the first case's), every case OK and live, every padding lane PADDING."""
+        B, P = self.lanes, self.padded
+        limit = lane_columns([divergence_limits(cm, self.y[:, b]) for b, cm in enumerate(self.cms)], P)
+        code, bad = np.zeros(P, dtype=np.int64), np.full(P, -1, dtype=np.int64)
+        code[B:] = PADDING  # never advanced: computed beside the others and masked
+        return limit, code, bad, np.arange(P) < B
+
+    def _blocks(self, out, first, count, live) -> dict:
+        times = self._times(first, count)
+        return {int(b): (times, np.ascontiguousarray(out[:count, :, b])) for b in np.flatnonzero(live)}
+
+
+class BatchRK4Blocks(LaneBlocks):
     """Fixed-step RK4 of B cases (their compiled models `cms`, start states `y0s`) from t0 to t_end,
     output every output_dt. Iterate for {lane: (times, Y)}: the lanes that have a block this time,
     each (times, Y) the block RK4Blocks would yield for that case (a lane that stopped has no more).
@@ -78,15 +96,12 @@ class BatchRK4Blocks:
 
     def __iter__(self):
         from ..kernel.batch import rk4_batch_chunk
-        dt, dec, B, P = self.dt, self.decimation, self.lanes, self.padded
+        dt, dec, P = self.dt, self.decimation, self.padded
         width = self.y.shape[0]
         rows = min(self.block_samples, self.n_samples)
         out = np.empty((rows, width, P))
         work = np.zeros((5, width, P))
-        limit = lane_columns([divergence_limits(cm, self.y[:, b]) for b, cm in enumerate(self.cms)], P)
-        code, bad = np.zeros(P, dtype=np.int64), np.full(P, -1, dtype=np.int64)
-        code[B:] = PADDING  # never advanced: computed beside the others and masked
-        live = np.arange(P) < B
+        limit, code, bad, live = self._start_lanes()
         out[0], count, first, done = self.y, 1, 0, 0  # as RK4Blocks: first is the run's sample index of out[0]
         last_step = (self.n_samples - 1) * dec
         stretch = max(dec, min(rows * dec, (self.n_steps // 200) // dec * dec))
@@ -117,10 +132,6 @@ class BatchRK4Blocks:
 
     def _times(self, first, count):
         return self.t0 + np.arange(first, first + count) * self.decimation * self.dt
-
-    def _blocks(self, out, first, count, live) -> dict:
-        times = self._times(first, count)
-        return {int(b): (times, np.ascontiguousarray(out[:count, :, b])) for b in np.flatnonzero(live)}
 
     def _lane_end(self, b, out, before, count, first, limit, code, bad):
         """Lane b's last block, ending with its offending sample (the first of this stretch beyond
@@ -286,7 +297,7 @@ def stream_batch(models, sinks, settings, progress=None, block_samples=BLOCK_SAM
         raise ValueError(f"{len(models)} models and {len(sinks)} lists of sinks: one per case")
     cms, y0s = [m.compiled for m in models], [m.initial_state() for m in models]
     try:
-        if settings.method == "rk4":
+        if settings.entry.loop == "rk4":
             batch = BatchRK4Blocks(cms, y0s, settings.t_end, settings.dt, settings.output_dt, progress=progress,
                                    block_samples=block_samples)
         else:

@@ -171,11 +171,11 @@ _WARM: set = set()  # the loops warmed in this process
 
 def warm_batch(model, method="rk4") -> float:
     """Load (or compile) the batched loop of `method` once per process: a few steps of two lanes of
-    `model`; the seconds it took (0 after the first)."""
+    `model`; the seconds it took (0 after the first, and for a method without one)."""
     from ..analysis.simulate_batch import BatchRK4Blocks
     from ..run_settings import METHODS
     loop = METHODS[method].loop
-    if loop in _WARM:
+    if loop in _WARM or method not in BATCHED_METHODS:
         return 0.0
     t = time.perf_counter()
     cm, y0 = model.compiled, model.initial_state()

@@ -328,14 +328,13 @@ def available_cores() -> int:
 def _warm_here(spec, case, batched=False) -> None:
     """Build the first case's model and take ten steps in this process (and of the batched kernel,
     `batched`): a cold kernel cache is compiled once here, not by every worker at the same time."""
-    from ..run_settings import BATCHED_METHODS
     from .batch import warm_batch
     from .task import _warm, load_case_model
     try:
         model = load_case_model(case.payload(spec, None))
         _warm(model)
-        if batched and case.run.get("method") in BATCHED_METHODS:
-            warm_batch(model, case.run["method"])
+        if batched:
+            warm_batch(model, case.run["method"])  # nothing for a method without a batched loop
     except Exception:  # noqa: BLE001 - the case fails on its worker too, and its row says why
         pass
 

@@ -43,9 +43,8 @@ from ..dopri import (
     accepted,
 )
 from ..mesh import RECT_SHARP, RECT_SWITCH
-from ..rk4 import OK
 from .rhs import JIT, NTMP, acceleration
-from .rk4 import check_arrays, check_lanes
+from .rk4 import check_arrays, check_lanes, start_lanes
 
 EPS = 2.220446049250313e-16
 
@@ -165,11 +164,7 @@ def _dopri_batch(d, y, state, stats, A, e, c, P, atol, rtol, t0, out_dt, n_out, 
     yold = work[s]
     ys = work[s + 1]
     scratch = work[s + 2]
-    n_live = 0
-    for b in range(B):
-        live[b] = status[b] == OK
-        n_live += 1 if live[b] else 0
-    if n_live == 0:
+    if start_lanes(status, live) == 0:
         return out_count
     steps = 0
     while True:

@@ -29,6 +29,16 @@ def _check_lane(y, limit, b):
 
 
 @nb.njit(**JIT)
+def start_lanes(status, live):
+    """live[b]: lane b is advanced (status OK); returns how many are."""
+    n_live = 0
+    for b in range(live.shape[0]):
+        live[b] = status[b] == OK
+        n_live += 1 if live[b] else 0
+    return n_live
+
+
+@nb.njit(**JIT)
 def check_lanes(y, limit, live, status, bad):
     """Each live lane of y (2n, B) against its limits (_check_lane): a lane not finite or beyond
     them gets its status (NOT_FINITE, RUNAWAY) and offending index and leaves `live`. Returns how
@@ -59,10 +69,7 @@ def _rk4_batch(d, y, t0, dt, n_steps, decimation, step0, out_y, out_count, limit
     a4 = work[3, :n]
     qs = work[4, :n]
     vs = work[4, n:]
-    n_live = 0
-    for b in range(B):
-        live[b] = status[b] == OK
-        n_live += 1 if live[b] else 0
+    n_live = start_lanes(status, live)
     if n_live == 0:
         return out_count
     h2 = 0.5 * dt
